@@ -31,6 +31,8 @@ from typing import TYPE_CHECKING, Any
 from PySide6.QtCore import QCoreApplication, QDeadlineTimer, QEventLoop, QObject, Signal, Slot
 from PySide6.QtGui import QUndoCommand, QUndoStack
 
+from calib_gui.core_text import error_text, shown, word
+from calib_gui.tr import tr
 from core.errors import BaseCalError
 from core.model import edits
 from core.model.paths import SessionPath
@@ -268,13 +270,13 @@ class SessionController(StructureEdits, SessionFiles, LaserAlignment, RobotRecor
         try:
             edits.set_world(self.session, robot)
         except ValueError as exc:
-            self.statusMessage.emit(str(exc))
+            self.statusMessage.emit(error_text(exc))
             return False
         if robot == self.session.world:
             return False
-        self.push(WorldCommand(self._doc, self.session.world, robot, f"World frame: {robot or 'first robot'}"))
-        self.statusMessage.emit(f"World frame: {self.session.world_robot}'s base"
-                                + (" (frames re-expressed, no refit)" if self.last_world_reexpressed else ""))
+        self.push(WorldCommand(self._doc, self.session.world, robot, tr("World frame: {0}").format(robot or tr("first robot"))))
+        self.statusMessage.emit(tr("World frame: {0}'s base").format(self.session.world_robot)
+                                + (tr(" (frames re-expressed, no refit)") if self.last_world_reexpressed else ""))
         return True
 
     # --------------------------------------------------------------- did you mean
@@ -289,20 +291,20 @@ class SessionController(StructureEdits, SessionFiles, LaserAlignment, RobotRecor
         except ValueError:
             path = None
         if path is None or path.touch is None:
-            self.statusMessage.emit(f"Cannot apply the suggestion: {s.where} is not a touch")
+            self.statusMessage.emit(tr("Cannot apply the suggestion: {0} is not a touch").format(s.where))
             return False
         ref = ListRef("axis", path.positioner, path.axis or 0) if path.positioner is not None else ListRef("pair", path.pair or 0)
         rows = ref.resolve(self.session)
         if rows is None or not 0 <= path.touch < len(rows):
-            self.statusMessage.emit(f"Cannot apply the suggestion: {s.label} is gone")
+            self.statusMessage.emit(tr("Cannot apply the suggestion: {0} is gone").format(s.label))
             return False
         values = getattr(rows[path.touch], s.field)
         if any(i >= len(values) or values[i] != t for i, t in zip(s.indices, s.typed)):
-            self.statusMessage.emit(f"{s.label} changed since the suggestion: not applied")
+            self.statusMessage.emit(tr("{0} changed since the suggestion: not applied").format(s.label))
             return False
         self.set_fields(ref, [(path.touch, f"{s.field}.{i}", float(v)) for i, v in zip(s.indices, s.suggested)],
-                        f"Did you mean: {s.label} ({s.kind})")
-        self.statusMessage.emit(f"Applied: {s.text} (Undo takes it back)")
+                        tr("Did you mean: {0} ({1})").format(s.label, word(s.kind)))
+        self.statusMessage.emit(tr("Applied: {0} (Undo takes it back)").format(shown(s.text)))
         return True
 
     # ------------------------------------------------------------------ solve

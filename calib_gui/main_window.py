@@ -36,6 +36,7 @@ from PySide6.QtCore import QSettings, QSize, Qt, QTimer
 from PySide6.QtGui import QCloseEvent, QDragEnterEvent, QDropEvent, QGuiApplication
 from PySide6.QtWidgets import QApplication, QMainWindow, QMessageBox, QTabWidget, QWidget
 
+from calib_gui.core_text import shown
 from calib_gui.tr import tr
 
 from . import i18n
@@ -224,7 +225,7 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
 
     def _show_error(self, text: str) -> None:
         self.error_label.setText(text)
-        self.error_label.setToolTip("\n".join(f"{w}: {m}" if w else m for w, m in self.ctl.problems))
+        self.error_label.setToolTip("\n".join(f"{w}: {shown(m)}" if w else shown(m) for w, m in self.ctl.problems))
 
     def _convention_changed(self, key: str, save: bool = True) -> None:
         for p in self.panels:

@@ -16,6 +16,7 @@ from core.calibration.track import calibrate_track_pair, calibrate_tracks, pair_
 from core.errors import CalibrationError, Problem
 from core.model.paths import SessionPath
 from core.model.session import Session
+from core.note import Note
 
 __all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "solve", "with_circle_uncertainty"]
 
@@ -25,7 +26,7 @@ def with_circle_uncertainty(pos, session: Session, where: str, fit: PositionerFi
     try:
         per_axis, extra, frame_covs = circle_mode_uncertainty(pos, session, where)
     except CalibrationError as exc:
-        return fit, [Problem(where, f"no uncertainty for the circle fit: {exc.message}", "no_sigma")]
+        return fit, [Problem(where, Note("no uncertainty for the circle fit: {0}", exc.message), "no_sigma")]
     axes = tuple(dataclasses.replace(a, sigma=s) for a, s in zip(fit.axes, per_axis))
     return dataclasses.replace(fit, axes=axes, sigma=extra, frame_covariances=tuple(frame_covs)), []
 

@@ -14,6 +14,8 @@ from typing import Any
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QBrush
 
+from calib_gui.core_text import shown
+
 from ..session.document import get_field
 from .cells import (
     INVALID_BG,
@@ -51,9 +53,9 @@ class CellAppearance:
         """Problems of a row's touch; ``incomplete=False`` leaves out 'incomplete' (its yellow cells say it)."""
         where = self.ref.touch_where(row)
         res = self.ctl.results
-        out = [m for w, m in self.ctl.problems if w == where]
+        out = [shown(m) for w, m in self.ctl.problems if w == where]
         if res is not None:
-            out += [p.message for p in res.warnings if p.where == where and (incomplete or p.code != "incomplete_touch")]
+            out += [shown(p.message) for p in res.warnings if p.where == where and (incomplete or p.code != "incomplete_touch")]
         return out
 
     def row_state(self, row: int) -> tuple[float | None, Any, str]:

@@ -34,6 +34,7 @@ from PySide6.QtWidgets import QCheckBox, QVBoxLayout, QWidget
 
 from core.sensor import AlignmentSensor, PortInfo, SensorEvent, SensorState, SerialAlignmentSensor
 
+from ..core_text import error_text
 from ..tr import tr
 from .alignment_parts import HAVE_SOUND, AlignmentAlert, BoardPad, LevelBar
 from .device_dock import DeviceDock, wrapping_label
@@ -206,7 +207,7 @@ class AlignmentPanel(DeviceDock):
         try:
             sensor = self._factory(url)
         except Exception as exc:  # noqa: BLE001 - shown in the panel, not raised
-            self._refused(f"{url}: {exc}" if url else tr("(no port): {0}").format(exc), exc)
+            self._refused(f"{url}: {error_text(exc)}" if url else tr("(no port): {0}").format(error_text(exc)), exc)
             self._apply_state(SensorState.FAULT)
             return False
         self._listen(sensor)

@@ -21,13 +21,29 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from calib_gui.tr import tr
+from calib_gui.core_text import shown
+from calib_gui.tr import QT_TR_NOOP, tr
 from core.geometry.poses import CONVENTIONS
 from core.model.session import Session
 from core.solve import Results
 
 from ..controller import SessionController
 from ..session.document import describe_where
+
+#: The rotation conventions' names as the GUI shows them (the keys of :data:`core.geometry.poses.CONVENTIONS`).
+CONVENTION_NAMES: dict[str, str] = {
+    "kuka_abc": QT_TR_NOOP("KUKA A,B,C (deg)"),
+    "fanuc_wpr": QT_TR_NOOP("FANUC W,P,R (deg)"),
+    "yaskawa_rxyz": QT_TR_NOOP("Yaskawa Rx,Ry,Rz (deg)"),
+    "abb_quat": QT_TR_NOOP("ABB quaternion q1..q4"),
+    "ur_rotvec": QT_TR_NOOP("UR rotation vector (rad)"),
+    "matrix": QT_TR_NOOP("3x3 matrix"),
+}
+
+
+def convention_name(key: str) -> str:
+    """The name of rotation convention ``key`` in the installed language."""
+    return tr(CONVENTION_NAMES[key]) if key in CONVENTION_NAMES else CONVENTIONS.get(key, key)
 
 
 class ConventionChooser(QComboBox):
@@ -37,8 +53,8 @@ class ConventionChooser(QComboBox):
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        for key, text in CONVENTIONS.items():
-            self.addItem(text, key)
+        for key in CONVENTIONS:
+            self.addItem(convention_name(key), key)
         self.setToolTip(tr("Rotation convention for poses and copy buttons"))
         self.currentIndexChanged.connect(lambda _i: self.conventionChanged.emit(self.convention))
 
@@ -116,7 +132,8 @@ class ProblemList(QLabel):
     def show_problems(self, session: Session, errors: Sequence[tuple[str, str]], warnings: Sequence[tuple[str, str]]) -> None:
         def where(w: str) -> str:
             return describe_where(session, w) + ": " if w else ""
-        self.lines = [f"\u2716 error: {where(w)}{m}" for w, m in errors] + [f"\u26a0 {where(w)}{m}" for w, m in warnings]
+        self.lines = ([tr("\u2716 error: {0}{1}").format(where(w), shown(m)) for w, m in errors]
+                      + [f"\u26a0 {where(w)}{shown(m)}" for w, m in warnings])
         self.setText("\n".join(self.lines))
         self.setStyleSheet("color: #8e1b1b;" if errors else "color: #7a4f00;")
         self.setVisible(bool(self.lines))
@@ -197,9 +214,9 @@ class ResultsPanel(RefreshWhenShown, QWidget):
     def _copy(self, text: str | None) -> None:
         if text:
             QGuiApplication.clipboard().setText(text)
-            self.ctl.statusMessage.emit(f"Copied to the clipboard ({CONVENTIONS.get(self.convention, self.convention)})")
+            self.ctl.statusMessage.emit(tr("Copied to the clipboard ({0})").format(convention_name(self.convention)))
         else:
-            self.ctl.statusMessage.emit("Nothing to copy: not solved yet")
+            self.ctl.statusMessage.emit(tr("Nothing to copy: not solved yet"))
 
     def set_convention(self, key: str) -> None:
         self.convention = key
@@ -209,4 +226,4 @@ class ResultsPanel(RefreshWhenShown, QWidget):
         raise NotImplementedError
 
 
-__all__ = ["ConventionChooser", "ProblemList", "RefreshWhenShown", "ResultsPanel", "fit_height", "grid", "problems_under", "scrolling_body", "set_cell"]
+__all__ = ["CONVENTION_NAMES", "ConventionChooser", "convention_name", "ProblemList", "RefreshWhenShown", "ResultsPanel", "fit_height", "grid", "problems_under", "scrolling_body", "set_cell"]

@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from ..core_text import error_text
 from ..tr import tr
 from .device_texts import fault_text, state_name
 from .indicator import make_indicator, show_look
@@ -129,13 +130,15 @@ class DeviceDock(QDockWidget):
     # -------------------------------------------------------------- looks
     @property
     def reason(self) -> str:
-        """The fault's detail (the core's one line naming the device), empty unless in fault."""
+        """The fault's detail (the core's one line naming the device, in the installed language), empty unless in fault."""
+        if self._error is not None and self._reason == str(self._error):
+            return error_text(self._error)  # the core's own line: its Note translated, addresses as they are
         return self._reason
 
     @property
     def fault_text(self) -> str:
         """The fault in the installed language: a heading from the error class, the core's detail under it."""
-        return fault_text(self._error, self._reason, self._faults)
+        return fault_text(self._error, self.reason, self._faults)
 
     def _paint(self, look: tuple[str, str, str], flash: bool, tip: str, state: object, extra: str = "") -> None:
         """Paint the indicator with ``look`` and its tooltip ``tip``; the status line says ``state`` (and ``extra``)."""

@@ -1,11 +1,13 @@
 """What the device docks (laser sensor, robot controller) say, in the installed language.
 
 The core reports a device problem as an exception class (the structured part:
-*what* went wrong) carrying a one-line English detail that names the port or
-the controller and its address (``KUKA kuka://10.0.0.5: connection refused on
+*what* went wrong) carrying a one-line detail that names the port or the
+controller and its address (``KUKA kuka://10.0.0.5: connection refused on
 port 7000``).  The docks translate the class into a heading here and show the
-detail under it unchanged: it quotes addresses, ports and the controller's own
-words, which an operator or a service engineer must see as they are.
+detail under it: its wording is the core's :class:`~core.note.Note`, translated
+(:func:`calib_gui.core_text.error_text`), while addresses, ports and the
+controller's own words (quoted in it as values) stay as they are, as an
+operator or a service engineer must see them.
 Connection states (:class:`core.robot.RobotState`, :class:`core.sensor.SensorState`)
 are translated by their value.
 """

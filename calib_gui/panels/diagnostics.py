@@ -30,7 +30,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from calib_gui.tr import tr
+from calib_gui.core_text import shown, word
+from calib_gui.tr import QT_TR_NOOP, tr
 from core.analysis.diagnostics import Diagnostics
 from core.model.paths import SessionPath
 
@@ -44,9 +45,11 @@ WARN_STYLE = "color: #7a4f00;"
 OK_STYLE = "color: #1b5e20;"
 BAD_STYLE = "color: #8e1b1b;"
 
-TOUCH_COLUMNS = ("Touch", "Label", "Residual", "Normalised", "Flag", "LOO shift", "LOO rotation", "Fit without it")
-SOLUTION_COLUMNS = ("Axis", "Touches", "Origin", "Radius", "Off fitted axis")
-CHECK_COLUMNS = ("Check", "Label", "Measured", "Predicted", "Distance", "Expected (RMS)", "Sigmas")
+TOUCH_COLUMNS = (QT_TR_NOOP("Touch"), QT_TR_NOOP("Label"), QT_TR_NOOP("Residual"), QT_TR_NOOP("Normalised"), QT_TR_NOOP("Flag"),
+                 QT_TR_NOOP("LOO shift"), QT_TR_NOOP("LOO rotation"), QT_TR_NOOP("Fit without it"))
+SOLUTION_COLUMNS = (QT_TR_NOOP("Axis"), QT_TR_NOOP("Touches"), QT_TR_NOOP("Origin"), QT_TR_NOOP("Radius"), QT_TR_NOOP("Off fitted axis"))
+CHECK_COLUMNS = (QT_TR_NOOP("Check"), QT_TR_NOOP("Label"), QT_TR_NOOP("Measured"), QT_TR_NOOP("Predicted"), QT_TR_NOOP("Distance"),
+                 QT_TR_NOOP("Expected (RMS)"), QT_TR_NOOP("Sigmas"))
 
 
 def _top(where: str) -> str:
@@ -69,7 +72,7 @@ def _vec(v: Sequence[float] | None, digits: int = 3) -> str:
 
 def _table(columns: Sequence[str], parent: QWidget) -> QTableWidget:
     t = QTableWidget(0, len(columns), parent)
-    t.setHorizontalHeaderLabels(list(columns))
+    t.setHorizontalHeaderLabels([tr(c) for c in columns])
     t.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
     t.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
     t.verticalHeader().setVisible(False)
@@ -237,7 +240,7 @@ class DiagnosticsPanel(QWidget):
 
     def _show_warnings(self, diag: Diagnostics) -> None:
         ws = [w for w in diag.warnings if self._mine(w.where)]
-        self.warnings.setText("\n".join(f"\u26a0 {w.message}" for w in ws) if ws else "None: the touch geometry is sound.")
+        self.warnings.setText("\n".join(f"\u26a0 {shown(w.message)}" for w in ws) if ws else tr("None: the touch geometry is sound."))
         self.warnings.setStyleSheet(WARN_STYLE if ws else OK_STYLE)
 
     def _show_consistency(self, diag: Diagnostics) -> None:
@@ -247,11 +250,11 @@ class DiagnosticsPanel(QWidget):
             if not self._mine(c.where):
                 continue
             if c.p_upper is None:
-                lines.append(f"{c.name}: {c.verdict}")
+                lines.append(f"{c.name}: {shown(c.verdict)}")
                 continue
-            text = f"{c.name}: chi-square {c.chi2:.2f} for {c.dof} dof, p = {c.p_upper:.3g}: {c.verdict}"
+            text = tr("{0}: chi-square {1:.2f} for {2} dof, p = {3:.3g}: {4}").format(c.name, c.chi2, c.dof, c.p_upper, shown(c.verdict))
             if c.residual_sigma is not None:
-                text += f"; touches scatter like {c.residual_sigma:.3f} {L} (touch_sigma {c.touch_sigma:.3f} {L})"
+                text += tr("; touches scatter like {0:.3f} {1} (touch_sigma {2:.3f} {1})").format(c.residual_sigma, L, c.touch_sigma)
             bad |= c.verdict != "consistent"
             lines.append(text)
         self.consistency.setText("\n".join(lines) or "\u2014")
@@ -264,19 +267,20 @@ class DiagnosticsPanel(QWidget):
         t.setRowCount(len(touches))
         for r, d in enumerate(touches):
             bg = OUTLIER_BG if d.outlier else SUSPECT_BG if d.suspect else None
-            tip = (f"normalised {_num(d.normalised, 2)} sigma (chi-square {_num(d.chi2, 2)}, {d.dof} dof, p {_num(d.p, 4)})"
-                   + (f"; {_num(d.normalised_clean, 2)} sigma once the outliers are left out" if d.normalised_clean is not None else "")
-                   + (" (approximate: equal leverage)" if d.approximate else ""))
+            tip = (tr("normalised {0} sigma (chi-square {1}, {2} dof, p {3})").format(_num(d.normalised, 2), _num(d.chi2, 2), d.dof, _num(d.p, 4))
+                   + (tr("; {0} sigma once the outliers are left out").format(_num(d.normalised_clean, 2))
+                      if d.normalised_clean is not None else "")
+                   + (tr(" (approximate: equal leverage)") if d.approximate else ""))
             loo = d.loo or {}
             without = "\u2014"
             if d.loo_error:
-                without = f"cannot solve: {d.loo_error}"
+                without = tr("cannot solve: {0}").format(shown(d.loo_error))
             elif loo.get("p") is not None:
-                without = f"chi-square {loo['chi2']:.1f}, p {loo['p']:.2g}"
+                without = tr("chi-square {0:.1f}, p {1:.2g}").format(loo["chi2"], loo["p"])
             normalised = _num(d.normalised, 2)
             if d.normalised is not None and d.normalised_clean is not None and abs(d.normalised - d.normalised_clean) > 0.05:
                 normalised += f" \u2192 {d.normalised_clean:.2f}"  # once the outliers are left out
-            cells = [self.short_place(d.where), d.label, f"{_num(d.residual)} {L}", normalised, d.flag,
+            cells = [self.short_place(d.where), d.label, f"{_num(d.residual)} {L}", normalised, word(d.flag),
                      f"{_num(loo.get('shift'))} {L}" if loo else "\u2014", f"{_num(loo.get('rotation'))} {A}" if loo else "\u2014", without]
             for c, text in enumerate(cells):
                 t.setItem(r, c, _item(text, tip, bg, d.where))
@@ -284,21 +288,21 @@ class DiagnosticsPanel(QWidget):
         sus = [d for d in touches if d.suspect]
         parts = []
         if outl:
-            parts.append("Outliers: " + ", ".join(f"{d.label} ({_num(d.normalised, 1)} sigma)" for d in outl)
-                         + " \u2014 disable them or touch them again.")
+            parts.append(tr("Outliers: {0} \u2014 disable them or touch them again.").format(
+                ", ".join(tr("{0} ({1} sigma)").format(d.label, _num(d.normalised, 1)) for d in outl)))
         if sus:
-            parts.append("Suspect: " + ", ".join(f"{d.label} ({_num(d.normalised_clean, 1)} sigma)" for d in sus)
-                         + " (the fit is still consistent; about 1 touch in 370 is this far by chance).")
+            parts.append(tr("Suspect: {0} (the fit is still consistent; about 1 touch in 370 is this far by chance).").format(
+                ", ".join(tr("{0} ({1} sigma)").format(d.label, _num(d.normalised_clean, 1)) for d in sus)))
         t.setColumnHidden(0, all(not self.cell_text(t, r, 0) for r in range(t.rowCount())))  # one pair: said above
         _fit_rows(t)
-        self.outliers.setText("\n".join(parts) or "No outliers.")
+        self.outliers.setText("\n".join(parts) or tr("No outliers."))
         self.outliers.setStyleSheet(BAD_STYLE if outl else WARN_STYLE if sus else OK_STYLE)
         lines = []
         for prefix in sorted({_top(d.where) for d in touches}):
             top = diag.most_influential(prefix + ".")
             if top is not None and self._mine(top.where):
-                lines.append(f"{self.place(prefix)}: leaving out {top.label} moves the result most "
-                             f"({_num(top.loo['shift'])} {L}, {_num(top.loo['rotation'])} {A}).")
+                lines.append(tr("{0}: leaving out {1} moves the result most ({2} {3}, {4} {5}).").format(
+                    self.place(prefix), top.label, _num(top.loo["shift"]), L, _num(top.loo["rotation"]), A))
         self.influence.setText("\n".join(lines))
         self.influence.setVisible(bool(lines))
 
@@ -312,10 +316,10 @@ class DiagnosticsPanel(QWidget):
         for s in sols:
             for k, so in enumerate(s.solutions):
                 bg = QColor("#eeeeee") if so.error else None
-                cells = [f"{s.axis} {k + 1}", "+".join(so.labels), so.error or _vec(so.origin), _num(so.radius),
+                cells = [f"{s.axis} {k + 1}", "+".join(so.labels), shown(so.error) if so.error else _vec(so.origin), _num(so.radius),
                          f"{_num(so.off_axis)} {L}" if so.off_axis is not None else "\u2014"]
                 for c, text in enumerate(cells):
-                    t.setItem(r, c, _item(text, f"spread of {s.axis}'s solutions: {_num(s.spread)} {L}", bg))
+                    t.setItem(r, c, _item(text, tr("spread of {0}'s solutions: {1} {2}").format(s.axis, _num(s.spread), L), bg))
                 r += 1
         _fit_rows(t, 20)
         self.solutions_box.setVisible(bool(sols))
@@ -324,10 +328,10 @@ class DiagnosticsPanel(QWidget):
             if not self._mine(ls.where):
                 continue
             vals = ", ".join(_num(v) for v in ls.values)
-            text = f"{ls.positioner} first link length per solution pair: {vals}; average {_num(ls.average)} {L}"
+            text = tr("{0} first link length per solution pair: {1}; average {2} {3}").format(ls.positioner, vals, _num(ls.average), L)
             text += f"  \u2014  BaseCal {_num(ls.fitted)} {PM} {_num(ls.fitted_sigma)} {L}"
             if ls.nominal is not None:
-                text += f" (nominal {ls.nominal:g})"
+                text += tr(" (nominal {0:g})").format(ls.nominal)
             lines.append(text)
         self.links.setText("\n".join(lines))
         self.links.setVisible(bool(lines))
@@ -339,9 +343,9 @@ class DiagnosticsPanel(QWidget):
         t.setRowCount(len(checks))
         for r, c in enumerate(checks):
             bad = c.normalised is not None and c.normalised > 3
-            cells = [self.place(c.where), c.label, _vec(c.measured), _vec(c.predicted) if c.predicted else (c.error or "\u2014"),
+            cells = [self.place(c.where), c.label, _vec(c.measured), _vec(c.predicted) if c.predicted else (shown(c.error) if c.error else "\u2014"),
                      f"{_num(c.distance)} {L}", f"{_num(c.predicted_sigma)} {L}", _num(c.normalised, 1)]
-            tip = f"predicted from {c.reference}" if c.reference else "predicted from the fitted model"
+            tip = tr("predicted from {0}").format(c.reference) if c.reference else tr("predicted from the fitted model")
             for col, text in enumerate(cells):
                 t.setItem(r, col, _item(text, tip, OUTLIER_BG if bad else None))
         _fit_rows(t)

@@ -32,6 +32,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from calib_gui.core_text import error_text, shown
 from calib_gui.tr import QT_TR_NOOP, tr
 from core.analysis.nominal import nominal_checks, tolerance_of
 from core.geometry.poses import CONVENTIONS, pose_labels, pose_values
@@ -198,22 +199,23 @@ class PositionerResultsPanel(ResultsPanel):
         try:
             return True, (None if not text else parse_number(text))
         except ValueError as exc:
-            self.ctl.statusMessage.emit(f"{what} {key}: {exc}")
+            self.ctl.statusMessage.emit(f"{tr(what)} {key}: {error_text(exc)}")
             return False, None
 
     def _tolerance_edited(self, key: str, edit: QLineEdit) -> None:
-        ok, value = self._edited_number("Tolerance", key, edit)
+        ok, value = self._edited_number(QT_TR_NOOP("Tolerance"), key, edit)
         if not ok:
             return
         if value is not None and not value > 0:
-            self.ctl.statusMessage.emit(f"Tolerance {key}: must be a positive number (empty for the 3-sigma rule), got {edit.text().strip()}")
+            self.ctl.statusMessage.emit(tr("Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}").format(
+                key, edit.text().strip()))
             edit.setText(_tol_text(self.tolerance(key)))
             return
         if value != self.tolerance(key):
             self.ctl.set_tolerance(self.index, key, value)
 
     def _nominal_edited(self, key: str, edit: QLineEdit) -> None:
-        ok, value = self._edited_number("Nominal", key, edit)
+        ok, value = self._edited_number(QT_TR_NOOP("Nominal"), key, edit)
         if ok and value != self.ctl.session.positioners[self.index].nominal.get(key):
             self.ctl.set_nominal(self.index, key, value)
 
@@ -282,9 +284,9 @@ class PositionerResultsPanel(ResultsPanel):
             self.axis_fields.pop()
             box.setParent(None)
             box.deleteLater()
-        tips = {"origin": "Centre of the first feature's circle, on the axis line",
-                "origin_sigma": "1-sigma of the origin across the axis (what matters) / along it",
-                "frame": "Axis frame in the chosen convention: Z along the axis, X toward the feature at zero"}
+        tips = {"origin": tr("Centre of the first feature's circle, on the axis line"),
+                "origin_sigma": tr("1-sigma of the origin across the axis (what matters) / along it"),
+                "frame": tr("Axis frame in the chosen convention: Z along the axis, X toward the feature at zero")}
         while len(self.axis_boxes) < n:
             box = QGroupBox(self)
             form = QFormLayout(box)
@@ -329,14 +331,15 @@ class PositionerResultsPanel(ResultsPanel):
                 self.verdicts[key] = ""
                 continue
             dev = actual - nominal
-            tip = f"actual {pm(actual, c.sigma, unit=unit)}, nominal {nominal:g} {unit}: |deviation| {abs(dev):.3f} {unit}; rule: {c.criterion}"
+            tip = tr("actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}").format(
+                pm(actual, c.sigma, unit=unit), nominal, unit, abs(dev), shown(c.criterion))
             set_cell(t, r, 2, f"{dev:+.3f} {unit}", tip)
             if c.passed is None:
-                set_cell(t, r, 3, "\u2014 no rule", tip + "\nNo sigma for this quantity: give a tolerance")
+                set_cell(t, r, 3, tr("\u2014 no rule"), tip + "\n" + tr("No sigma for this quantity: give a tolerance"))
                 self.verdicts[key] = ""
                 continue
             limit = f"{c.tolerance:g}" if c.tolerance is not None else "3\u03c3"
-            text = f"\u2714 PASS (\u2264 {limit})" if c.passed else f"\u2716 FAIL (> {limit})"
+            text = tr("\u2714 PASS (\u2264 {0})").format(limit) if c.passed else tr("\u2716 FAIL (> {0})").format(limit)
             set_cell(t, r, 3, text, tip, PASS_BG if c.passed else FAIL_BG)
             self.verdicts[key] = "PASS" if c.passed else "FAIL"
         em = t.fontMetrics().horizontalAdvance("3 sigma__")

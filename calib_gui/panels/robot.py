@@ -34,6 +34,7 @@ from PySide6.QtWidgets import QCheckBox, QPushButton, QVBoxLayout, QWidget
 from core.robot import RobotConnection, RobotError, RobotEvent, RobotReading, RobotState, open_robot
 from core.robot.sim import SimCell, SimRobot
 
+from ..core_text import error_text
 from ..tr import tr
 from .device_dock import DeviceDock, wrapping_label
 from .device_texts import ROBOT_FAULTS
@@ -190,7 +191,7 @@ class RobotPanel(DeviceDock):
         try:
             robot = self._factory(url)
         except Exception as exc:  # noqa: BLE001 - shown in the panel, not raised
-            detail = f"{url}: {exc}" if url else tr("(no address): {0}").format(exc)
+            detail = f"{url}: {error_text(exc)}" if url else tr("(no address): {0}").format(error_text(exc))
             self._refused(str(exc) if isinstance(exc, RobotError) else detail, exc)
             self._apply_state(RobotState.FAULT)
             return False

@@ -17,6 +17,8 @@ from typing import Any
 
 from PySide6.QtWidgets import QHBoxLayout, QLabel, QMainWindow, QPushButton, QVBoxLayout, QWidget
 
+from calib_gui.core_text import shown, word
+from calib_gui.tr import tr
 from core.analysis.typos import typed_text
 
 __all__ = ["VerdictBanner", "VerdictLabel", "bad_verdicts", "suggestion_button_text", "verdict_status"]
@@ -34,10 +36,10 @@ def suggestion_button_text(s: Any) -> str:
     """``Apply: B3 Z -40.221 -> 40.221 (sign slip)``."""
     names = {"xyz": "XYZ", "master": "XYZ", "slave": "XYZ"}.get(s.field)
     comps = ", ".join((names[i] if names else f"J{i + 1}") for i in s.indices)
-    side = f" {s.field}" if s.field in ("master", "slave") else ""
+    side = f" {word(s.field)}" if s.field in ("master", "slave") else ""
     typed = ", ".join(typed_text(v) for v in s.typed)
     new = ", ".join(typed_text(v) for v in s.suggested)
-    return f"Apply: {s.label}{side} {comps} {typed} \u2192 {new} ({s.kind})"
+    return tr("Apply: {0}{1} {2} {3} \u2192 {4} ({5})").format(s.label, side, comps, typed, new, word(s.kind))
 
 
 class VerdictBanner(QWidget):
@@ -75,11 +77,11 @@ class VerdictBanner(QWidget):
             self.setVisible(False)
             return
         v = self.verdict
-        self.label.setText(f"\u2716 {v.message}")
+        self.label.setText(f"\u2716 {shown(v.message)}")
         for s in v.suggestions:
             b = QPushButton(suggestion_button_text(s), self)
             b.setObjectName("applySuggestion")
-            b.setToolTip(s.text + "\nOne click changes this value (Undo takes it back)")
+            b.setToolTip(shown(s.text) + "\n" + tr("One click changes this value (Undo takes it back)"))
             b.clicked.connect(lambda _c=False, s=s: self.ctl.apply_suggestion(s))
             self._row.addWidget(b)
             self.buttons.append(b)
@@ -104,10 +106,10 @@ class VerdictLabel(QLabel):
             self.setText("")
             return
         v = bad[0]
-        suspect = f": suspect {', '.join(v.suspect_labels)}" if v.suspect_labels else ""
-        more = f" (+{len(bad) - 1} more)" if len(bad) > 1 else ""
-        self.setText(f"\u2716 {v.name} {v.state}{suspect}{more}")
-        self.setToolTip("\n".join(x.message for x in bad))
+        suspect = tr(": suspect {0}").format(", ".join(v.suspect_labels)) if v.suspect_labels else ""
+        more = tr(" (+{0} more)").format(len(bad) - 1) if len(bad) > 1 else ""
+        self.setText(tr("\u2716 {0} {1}{2}{3}").format(v.name, word(v.state), suspect, more))
+        self.setToolTip("\n".join(shown(x.message) for x in bad))
         self.setVisible(True)
 
 

@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.analysis.where import PLATE, Where, WhereError, joints_to_model, track_span, tracked_bases, where
 
@@ -247,7 +248,7 @@ class WherePanel(QWidget):
         try:
             w = where(r, name, q, point, self.point_in_box.currentText() or PLATE, tracks=self.track_values())
         except WhereError as exc:
-            self.status.setText(f"\u26a0 {exc}")
+            self.status.setText(f"\u26a0 {error_text(exc)}")
             self.answered.emit(None)
             return
         self._last = w

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import QTimer
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.errors import BaseCalError, SessionError
 from core.io.point_csv import load_point_csv
@@ -101,7 +102,7 @@ class SessionFiles:
         if loaded is None:
             if not isinstance(exc, BaseCalError):
                 _log.error("opening %s failed", path, exc_info=exc)
-            self.openFailed.emit(str(exc) if isinstance(exc, BaseCalError) else f"{path}: cannot open: {exc}")
+            self.openFailed.emit(error_text(exc) if isinstance(exc, BaseCalError) else f"{path}: cannot open: {exc}")
             return
         self.scheduler.invalidate()
         self.document.reset(loaded[0], path, False)

@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
+from calib_gui.core_text import error_text
 from core.model import edits
 from core.model.edits import DEFAULT_AXES
 from core.model.session import Session
@@ -35,7 +36,7 @@ class StructureEdits:
         try:
             after = change(self.document.session)
         except ValueError as exc:
-            self.statusMessage.emit(str(exc))
+            self.statusMessage.emit(error_text(exc))
             return False
         self.document.push(SessionSnapshotCommand(self.document, self.document.session, after, text))
         self.statusMessage.emit(text)

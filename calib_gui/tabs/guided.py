@@ -10,6 +10,7 @@ from typing import Any
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QKeySequence, QShortcut
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 
 from ..controller import SessionController
@@ -67,7 +68,7 @@ class GuidedMode:
         try:
             new = plan_touches(pos, plan, s.units.angle, "laser" if self.ctl.sensor_connected else "visual")
         except ValueError as exc:
-            self.ctl.statusMessage.emit(f"Plan not used: {exc}")
+            self.ctl.statusMessage.emit(tr("Plan not used: {0}").format(error_text(exc)))
             return False
         stack = self.ctl.undo_stack
         stack.beginMacro(f"Use plan '{plan.name}'")

@@ -20,8 +20,8 @@ from PySide6.QtGui import QBrush, QColor, QFont, QPainter, QPen
 from PySide6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem, QSizePolicy, QVBoxLayout, QWidget
 
 from calib_gui.tr import tr
+from core.note import Note
 from core.present.cell_graph import CellGraph, cell_graph
-from core.present.note import Note
 
 __all__ = ["CellGraphWidget", "GraphCanvas", "EDGE_LOOKS", "LOOP_LOOKS", "MAX_ASPECT"]
 

@@ -8,10 +8,10 @@ from PySide6.QtGui import QColor
 
 import core.present.scene as scene_module
 from calib_gui.tr import QT_TR_NOOP, tr
-from core.present.note import Note
+from core.note import Note
 from core.present.scene import Scene
 
-#: The templates of the notes the core's scene builder writes (:class:`core.present.note.Note`), listed so
+#: The templates of the notes the core's scene builder writes (:class:`core.note.Note`), listed so
 #: that the translation tools collect them; a test checks the list against the notes of the sample scenes.
 CORE_NOTES = (
     QT_TR_NOOP("positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"),

@@ -16,6 +16,7 @@ from typing import Any
 from PySide6.QtCore import QT_TR_NOOP, QSettings
 from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.errors import BaseCalError
 
@@ -81,8 +82,8 @@ class SessionFiles:
             self.ctl.open(p)
         except BaseCalError as exc:
             if not open_marked(self.ctl, p, self.show_status):  # bad touch values: open them marked
-                self.show_status(str(exc))
-                QMessageBox.critical(self._me(), tr("Cannot open"), str(exc))
+                self.show_status(error_text(exc))
+                QMessageBox.critical(self._me(), tr("Cannot open"), error_text(exc))
                 return False
         self._add_recent(p)
         self.settings.setValue("last_dir", str(p.resolve().parent))
@@ -133,8 +134,8 @@ class SessionFiles:
         try:
             self.ctl.import_points_csv(path, model.ref)
         except BaseCalError as exc:
-            self.show_status(str(exc))
-            QMessageBox.warning(self._me(), tr("Cannot import points"), str(exc))
+            self.show_status(error_text(exc))
+            QMessageBox.warning(self._me(), tr("Cannot import points"), error_text(exc))
             return False
         self.tabs.setCurrentWidget(self.positioner_tab)
         return True

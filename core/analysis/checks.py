@@ -13,6 +13,7 @@ from core.calibration.pairs import PairFit
 from core.calibration.positioner import PositionerFit, batch_jacobian, feature_links
 from core.geometry.transforms import rotation_about_line, skew
 from core.model.session import Positioner, Session
+from core.note import Note
 
 Array = NDArray[np.float64]
 
@@ -106,7 +107,7 @@ def positioner_checks(pos: Positioner, p_index: int, fit: PositionerFit, session
         missing = [k for k in range(len(q)) if k not in fit.axis_indices and abs(q[k]) > 1e-12]
         if missing:
             out.append(CheckResult(where, label, tuple(meas.tolist()), None, None, None, None, None,  # type: ignore[arg-type]
-                                   error=f"axis '{pos.axes[missing[0]].name}' is not solved"))
+                                   error=Note("axis '{0}' is not solved", pos.axes[missing[0]].name)))
             continue
         feat = t.feature
         if feat is not None and feat in known:

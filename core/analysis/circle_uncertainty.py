@@ -16,6 +16,7 @@ from core.calibration.positioner import (
 )
 from core.errors import CalibrationError
 from core.model.session import Positioner, Session
+from core.note import Note
 
 Array = NDArray[np.float64]
 
@@ -36,7 +37,7 @@ def circle_mode_uncertainty(pos: Positioner, session: Session, where: str = "pos
     """
     base, errors, _ = calibrate_positioner(pos, session, where)
     if base is None or errors:
-        raise CalibrationError(errors[0].message if errors else "cannot be solved", where)
+        raise CalibrationError(errors[0].message if errors else Note("cannot be solved"), where)
     slots = [(k, i) for k in base.axis_indices for i, t in enumerate(pos.axes[k].touches)
              if t.enabled and t.is_complete() and len(t.joints) == len(pos.axes)]
     x0 = np.array([v for k, i in slots for v in pos.axes[k].touches[i].xyz], float)
@@ -48,7 +49,7 @@ def circle_mode_uncertainty(pos: Positioner, session: Session, where: str = "pos
             trial.axes[k].touches[i].xyz = list(x[3 * n: 3 * n + 3])
         fit, errs, _ = calibrate_positioner(trial, session, where)
         if fit is None or errs or len(fit.axes) != len(base.axes):
-            raise CalibrationError("the circle fit fails near the data: no uncertainty", where)
+            raise CalibrationError(Note("the circle fit fails near the data: no uncertainty"), where)
         return derived_of_fit(fit)
 
     D = numeric_jacobian(derived, x0, step)

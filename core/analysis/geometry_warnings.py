@@ -25,6 +25,7 @@ from core.calibration.pairs import PairFit
 from core.calibration.positioner import PositionerFit
 from core.errors import CalibrationError
 from core.model.session import Positioner, Session
+from core.note import Note
 
 #: Geometry thresholds (angles in deg, lengths in mm).
 MIN_ARC_DEG = 60.0
@@ -131,17 +132,16 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
                 pred, current = predicted(with_touch(target), layout_mm, j, "direction"), current_of(j, "direction")
                 out.append(GeometryWarning(
                     "short_travel", where,
-                    f"axis '{a.name}': its touches span only {span / to_mm:.3g} {L} of its travel: touch at {target / to_mm:.3g} {L} "
-                    f"too (if the axis reaches it): the direction sigma drops from {_fmt(current)} to {_fmt(pred)} "
-                    f"{session.units.angle}", "direction", current, pred))
+                    Note("axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis "
+                         "reaches it): the direction sigma drops from {4} to {5} {6}", a.name, span / to_mm, L, target / to_mm, _fmt(current), _fmt(pred), session.units.angle), "direction", current, pred))
             continue
         if span < MIN_ARC_DEG:
             target = min(qs) + TARGET_ARC_DEG
             pred, current = predicted(with_touch(target), layout_mm, j), current_of(j)
             out.append(GeometryWarning(
                 "short_arc", where,
-                f"axis '{a.name}': its touches span only {ang(span)}: touch at {ang(target)} too (if the axis reaches it): "
-                f"the origin sigma across the axis drops from {_fmt(current)} to {_fmt(pred)} {L}", "origin_across", current, pred))
+                Note("axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma "
+                     "across the axis drops from {3} to {4} {5}", a.name, ang(span), ang(target), _fmt(current), _fmt(pred), L), "origin_across", current, pred))
         r_mm = a.radius * to_mm
         if r_mm < MIN_RADIUS_MM:
             # with known angles the centre does not depend on the radius; the direction does (its lever arm)
@@ -149,9 +149,8 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             current = current_of(j, "direction")
             out.append(GeometryWarning(
                 "small_radius", where,
-                f"axis '{a.name}': feature '{feat}' is only {a.radius:.3g} {L} from the axis: use a feature about "
-                f"{TARGET_RADIUS_MM / to_mm:.3g} {L} out: the direction sigma drops from {_fmt(current)} to {_fmt(pred)} "
-                f"{session.units.angle}", "direction", current, pred))
+                Note("axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: "
+                     "the direction sigma drops from {5} to {6} {7}", a.name, feat, a.radius, L, TARGET_RADIUS_MM / to_mm, _fmt(current), _fmt(pred), session.units.angle), "direction", current, pred))
         distinct = sorted(set(round(v, 9) for v in qs))
         close = [(u, v) for u, v in zip(distinct, distinct[1:]) if v - u < MIN_GAP_DEG]
         if close and span >= MIN_ARC_DEG:
@@ -167,15 +166,15 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             pred, current = predicted(moved, layout_mm, j), current_of(j)
             out.append(GeometryWarning(
                 "close_joint_values", where,
-                f"axis '{a.name}': touches at {ang(u)} and {ang(v)} are nearly the same joint value: move the one at "
-                f"{ang(v)} to {ang(target)}: the origin sigma across the axis goes from {_fmt(current)} to {_fmt(pred)} {L}",
+                Note("axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the "
+                     "origin sigma across the axis goes from {4} to {5} {6}", a.name, ang(u), ang(v), ang(target), _fmt(current), _fmt(pred), L),
                 "origin_across", current, pred))
     return out
 
 
 def _fmt(v: float | None) -> str:
     """A predicted sigma in a message: 2 significant digits below 1, else 3; "(not predictable)" when the plan cannot be solved."""
-    return "(not predictable)" if v is None else f"{v:.2g}" if v < 1 else f"{v:.3g}"
+    return Note("(not predictable)") if v is None else f"{v:.2g}" if v < 1 else f"{v:.3g}"
 
 
 def pair_warnings(pair: Any, fit: PairFit, session: Session) -> list[GeometryWarning]:
@@ -201,10 +200,8 @@ def pair_warnings(pair: Any, fit: PairFit, session: Session) -> list[GeometryWar
         pred = predict_pair(PairPlan("fix", np.vstack([pts, new_pt]), sig_mm, "least_squares")).rotation * math.pi / 180 * ang
     except CalibrationError:
         pred = None
-    what = "nearly on one line" if sv[1] < 0.2 * sv[0] else "badly spread"
+    what = Note("nearly on one line") if sv[1] < 0.2 * sv[0] else Note("badly spread")
     return [GeometryWarning(
         "collinear_points", f"pairs[{fit.index}]",
-        f"pair {fit.master}-{fit.slave}: the touched points are {what} (rotation condition number {cond:.3g}): "
-        f"touch a point about {extent / to_mm:.3g} {session.units.length} off the line, near "
-        f"({', '.join(f'{v / to_mm:.0f}' for v in new_pt)}) in {fit.master}'s base: the rotation sigma drops from "
-        f"{_fmt(current)} to {_fmt(pred)} {ang_unit}", "rotation", current, pred)]
+        Note("pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about "
+             "{4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}", fit.master, fit.slave, what, cond, extent / to_mm, session.units.length, ', '.join(f'{v / to_mm:.0f}' for v in new_pt), _fmt(current), _fmt(pred), ang_unit), "rotation", current, pred)]

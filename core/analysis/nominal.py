@@ -12,6 +12,8 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from core.note import Note
+
 #: The quantities a positioner's nominals and tolerances may name.
 NOMINAL_KEYS = ("link_length", "axis_angle", "common_normal")
 
@@ -112,13 +114,13 @@ def nominal_checks(results: Any) -> tuple[list[NominalCheck], list[str]]:
             actual, sigma = values.get(key, (None, None))
             tol = tols.get(key)
             if actual is None:
-                crit, ok = ("not computed", None)
+                crit, ok = (Note("not computed"), None)
             elif tol is not None:
-                crit, ok = (f"|deviation| <= {tol:g} (tolerance)", abs(actual - nominal) <= tol)
+                crit, ok = (Note("|deviation| <= {0:g} (tolerance)", tol), abs(actual - nominal) <= tol)
             elif sigma:
-                crit, ok = ("|deviation| <= 3 sigma (no tolerance given)", abs(actual - nominal) <= 3 * sigma)
+                crit, ok = (Note("|deviation| <= 3 sigma (no tolerance given)"), abs(actual - nominal) <= 3 * sigma)
             else:
-                crit, ok = ("no tolerance and no sigma", None)
+                crit, ok = (Note("no tolerance and no sigma"), None)
             checks.append(NominalCheck(p.name, key, float(nominal), actual, sigma, tol, crit, ok))
     return checks, warnings
 

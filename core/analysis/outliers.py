@@ -33,6 +33,7 @@ from core.calibration.positioner import DerivedLayout, PositionerFit, calibrate_
 from core.geometry.fitting import fit_rigid
 from core.geometry.transforms import make_transform, rotation_about_line, rotation_angle, skew, unit
 from core.model.session import Positioner, Session
+from core.note import Note
 
 Array = np.ndarray
 
@@ -83,7 +84,7 @@ def _refit_positioner(pos: Positioner, p_index: int, session: Session, left_out:
         trial.axes[k].touches[i].enabled = False
     new, errors, _ = calibrate_positioner(trial, session, f"positioners[{p_index}]")
     if new is None or errors:
-        return None, (errors[0].message if errors else "cannot be solved")
+        return None, (errors[0].message if errors else Note("cannot be solved"))
     return new, None
 
 
@@ -203,7 +204,7 @@ def _refit_pair(pair: Any, fit: PairFit, session: Session, left_out: Sequence[tu
         trial.touches[i].enabled = False
     new, errors, _ = calibrate_pair(trial, session, f"pairs[{fit.index}]", fit.index)
     if new is None:
-        return None, trial, (errors[0].message if errors else "cannot be solved")
+        return None, trial, (errors[0].message if errors else Note("cannot be solved"))
     return new, trial, None
 
 

@@ -23,6 +23,7 @@ from core.calibration import chi2 as chi2_dist
 from core.calibration.positioner import PositionerFit, collect_observations
 from core.geometry.transforms import angle_between, cross, rotation_angle
 from core.model.session import Positioner, Session
+from core.note import Note
 
 Array = NDArray[np.float64]
 
@@ -285,13 +286,14 @@ def positioner_consistency(pos: Positioner, p_index: int, fit: PositionerFit, se
 
 def consistency(where: str, name: str, chi2: float, dof: int, touch_sigma: float, sigma: dict[str, Any]) -> Consistency:
     if dof < 1:
-        return Consistency(where, name, chi2, dof, None, None, touch_sigma, None, "too few redundant touches", sigma, {})
+        return Consistency(where, name, chi2, dof, None, None, touch_sigma, None, Note("too few redundant touches"), sigma, {})
     pu, pl = float(chi2_dist.sf(chi2, dof)), float(chi2_dist.cdf(chi2, dof))
     scale = math.sqrt(chi2 / dof)
     enough = dof >= MIN_DOF
-    verdict = ("residuals too large" if pu < P_INCONSISTENT else "residuals too small" if pl < P_INCONSISTENT else "consistent")
+    verdict = (Note("residuals too large") if pu < P_INCONSISTENT else Note("residuals too small") if pl < P_INCONSISTENT
+               else Note("consistent"))
     if not enough:
-        verdict = f"too few redundant touches ({verdict} at dof {dof})"
+        verdict = Note("too few redundant touches ({0} at dof {1})", verdict, dof)
 
     def scaled(d: Any) -> Any:
         return {k: scaled(v) for k, v in d.items()} if isinstance(d, dict) else d * scale

@@ -25,6 +25,7 @@ from core.errors import Problem
 from core.geometry.covariance import Cov6, compose_with_cov, invert_with_cov
 from core.geometry.transforms import Transform, invert
 from core.model.session import Session
+from core.note import Note
 
 
 @dataclass(frozen=True)
@@ -136,14 +137,14 @@ def place_frames(session: Session, positioners: Sequence[tuple[int, PositionerFi
         walk = "-".join(lp.cycle + (lp.cycle[0],))
         sus = f"; suspect: {loops.links[lp.suspect].label}" if lp.suspect is not None else ""
         L = session.units.length
-        warnings.append(Problem("network", f"loop {walk} does not close: {lp.displacement:.3g} {L} at the working point, "
-                                f"{lp.expected_displacement:.3g} {L} expected (chi2 {lp.chi2:.1f}, {lp.dof} dof){sus}", "loop_inconsistent"))
+        warnings.append(Problem("network", Note("loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} "
+                                                "dof){6}", walk, lp.displacement, L, lp.expected_displacement, lp.chi2, lp.dof, sus), "loop_inconsistent"))
     return Placement(frames, covs, warnings, network=fit, loops=loops)
 
 
 def unconnected_warning(robot: str, world: str) -> Problem:
     """The warning for a robot that no solved pair connects to the world."""
-    return Problem("robots", f"robot '{robot}' is not connected to the world '{world}' by any solved pair: its base is unknown", "unconnected")
+    return Problem("robots", Note("robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown", robot, world), "unconnected")
 
 
 def reexpress(results: Results, new_world: str) -> Results:

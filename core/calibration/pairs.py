@@ -23,6 +23,7 @@ from core.errors import CalibrationError, Problem
 from core.geometry.covariance import point_sigma, rotation_sigma, xi_of
 from core.geometry.fitting import fit_rigid, fit_rigid_paper
 from core.geometry.transforms import Transform, Vector3, skew
+from core.note import Note
 
 
 @dataclass(frozen=True)
@@ -84,7 +85,7 @@ def usable_touches(pair: Any, where: str) -> tuple[list[int], list[Problem]]:
         if not t.enabled:
             continue
         if not t.is_complete():
-            warnings.append(Problem(f"{where}.touches[{i}]", "touch is incomplete and was left out of the fit", "incomplete_touch"))
+            warnings.append(Problem(f"{where}.touches[{i}]", Note("touch is incomplete and was left out of the fit"), "incomplete_touch"))
             continue
         used.append(i)
     return used, warnings
@@ -98,8 +99,8 @@ def calibrate_pair(pair, session, where: str, index: int = 0) -> tuple[PairFit |
     warnings += skipped
     need = 4 if pair.method == "paper" else 3
     if len(used) < need:
-        what = "the paper's method needs P1..P4" if pair.method == "paper" else "a rigid transform needs 3 non-collinear points"
-        errors.append(Problem(where, f"pair {pair.master}-{pair.slave} needs at least {need} enabled touches, got {len(used)} ({what})"))
+        what = Note("the paper's method needs P1..P4") if pair.method == "paper" else Note("a rigid transform needs 3 non-collinear points")
+        errors.append(Problem(where, Note("pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})", pair.master, pair.slave, need, len(used), what)))
         return None, errors, warnings
     m = np.array([pair.touches[i].master for i in used], dtype=float)
     s = np.array([pair.touches[i].slave for i in used], dtype=float)
@@ -112,8 +113,7 @@ def calibrate_pair(pair, session, where: str, index: int = 0) -> tuple[PairFit |
             fit = fit_rigid_paper(s, m)
             cov = paper_covariance(s, m, fit.transform, sig, sig)
             if len(used) > 4:
-                warnings.append(Problem(where, f"the paper's method uses only the first 4 touches ({', '.join(labels[:4])}); "
-                                        f"least_squares would use all {len(used)}", "paper_uses_four"))
+                warnings.append(Problem(where, Note("the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}", ', '.join(labels[:4]), len(used)), "paper_uses_four"))
         else:
             fit = fit_rigid(s, m, weights=1.0 / sigma2)
             fit, keep = robust_rigid(s, m, sigma2, fit)  # one gross error must not drag the frame

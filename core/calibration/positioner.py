@@ -59,6 +59,7 @@ from core.geometry.transforms import (
     unit,
 )
 from core.model.session import ALIGNMENTS, Touch
+from core.note import Note
 
 # The model's names used by the analysis modules, importable from here as before the split.
 __all__ = [
@@ -121,7 +122,7 @@ class PositionerFit:
             T = T @ joint_transform(line, q[k])
         missing = [k for k in range(len(q)) if k not in self.axis_indices and q[k] != 0]
         if missing:
-            raise CalibrationError(f"axis {missing[0] + 1} of {self.name} is not calibrated: its joint value must be 0")
+            raise CalibrationError(Note("axis {0} of {1} is not calibrated: its joint value must be 0", missing[0] + 1, self.name))
         return T @ (self.tcp if tcp is None else tcp)
 
     def frame(self, axis: int) -> Transform:
@@ -159,22 +160,21 @@ def check_block(name: str, obs: list[Observation], k: int, joint_name: str, angl
     needs 3 touches at 2 or more joint values; its touches are collinear by nature.
     """
     if len(obs) < 3:
-        raise CalibrationError(f"axis '{name}' needs at least 3 enabled touches, got {len(obs)}")
+        raise CalibrationError(Note("axis '{0}' needs at least 3 enabled touches, got {1}", name, len(obs)))
     qk = np.array([o.joints[k] for o in obs])
     distinct = np.unique(np.round(qk, 9))
     if linear:
         if len(distinct) == 1:
-            raise CalibrationError(f"all touches of linear axis '{name}' are at one {joint_name} value "
-                                   f"({distinct[0] * angle_to_unit:g} {angle_unit}): the axis must move between touches")
+            raise CalibrationError(Note("all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between "
+                                        "touches", name, joint_name, distinct[0] * angle_to_unit, angle_unit))
         return
     if len(distinct) == 1:
         raise CalibrationError(
-            f"all touches of axis '{name}' are at one {joint_name} value ({distinct[0] * angle_to_unit:g} {angle_unit}): "
-            f"the axis must turn between touches"
+            Note("all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches", name, joint_name, distinct[0] * angle_to_unit, angle_unit)
         )
     if len(distinct) < 3:
-        raise CalibrationError(f"axis '{name}' needs touches at 3 or more different {joint_name} values, got {len(distinct)}")
-    check_not_collinear(np.array([o.point for o in obs]), f"touches of axis '{name}'")
+        raise CalibrationError(Note("axis '{0}' needs touches at 3 or more different {1} values, got {2}", name, joint_name, len(distinct)))
+    check_not_collinear(np.array([o.point for o in obs]), Note("touches of axis '{0}'", name))
 
 
 def axis_frame(line: AxisModel, feature_home: Vector3) -> tuple[Vector3, Transform, float]:
@@ -256,7 +256,7 @@ def collect_observations(pos, session, where: str) -> tuple[dict[int, list[Obser
         good: list[tuple[int, tuple]] = []
         for i, f, usable in zip(enabled, rows, ok):
             if not usable:
-                warnings.append(Problem(f"{where}.axes[{k}].touches[{i}]", "touch is incomplete and was left out of the fit", "incomplete_touch"))
+                warnings.append(Problem(f"{where}.axes[{k}].touches[{i}]", Note("touch is incomplete and was left out of the fit"), "incomplete_touch"))
                 continue
             good.append((i, f))
         # one array per block (rows are the observations' joints and points): no small arrays per touch
@@ -292,8 +292,7 @@ def calibrate_positioner(pos, session, where: str) -> tuple[PositionerFit | None
             blocked = [j for j in range(links[o.feature] + 1) if j not in good and abs(o.joints[j]) > 1e-12]
             if blocked:
                 j = blocked[0]
-                errors.append(Problem(f"{where}.axes[{k}]", f"axis '{pos.axes[k].name}' cannot be placed at home: its touches are at "
-                                      f"{pos.axes[j].name} != 0 and axis '{pos.axes[j].name}' is not solved"))
+                errors.append(Problem(f"{where}.axes[{k}]", Note("axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved", pos.axes[k].name, pos.axes[j].name)))
                 good.remove(k)
                 break
     if not good:
@@ -303,13 +302,14 @@ def calibrate_positioner(pos, session, where: str) -> tuple[PositionerFit | None
     first = [by_block[k][0].feature for k in good]
     try:
         if pos.fit == "circle" and any(pos.axes[k].linear for k in good):
-            raise CalibrationError("fit 'circle' has no linear axes: use known_angles")
+            raise CalibrationError(Note("fit 'circle' has no linear axes: use known_angles"))
         if pos.fit == "circle":
             fit = _fit_circle_mode(pos, by_block, good, links, first)
         else:
             fit = _fit_known_angles(pos, by_block, obs, good, links, first)
     except (CalibrationError, np.linalg.LinAlgError, ValueError) as exc:
-        errors.append(Problem(where, f"positioner '{pos.name}' could not be fitted: {exc}"))
+        reason = exc.message if isinstance(exc, CalibrationError) and not exc.where else str(exc)  # a Note stays one
+        errors.append(Problem(where, Note("positioner '{0}' could not be fitted: {1}", pos.name, reason)))
         return None, errors, warnings
     tcp = fit.axes[-1].frame
     if pos.tcp is not None:
@@ -376,7 +376,7 @@ def _fit_circle_mode(pos, by_block, good, links, first) -> AxesSolution:
     for j, k in enumerate(good):
         sel = [o for o in by_block[k] if o.feature == first[j]]
         if len(sel) < 3:
-            raise CalibrationError(f"axis '{pos.axes[k].name}': fit 'circle' needs 3 touches of feature '{first[j]}', got {len(sel)}")
+            raise CalibrationError(Note("axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}", pos.axes[k].name, first[j], len(sel)))
         pts_a = np.array([undo_lower_axes(lines, good, j, o.joints, o.point) for o in sel])
         circ = fit_circle(pts_a)
         angles = [o.joints[k] for o in sel]

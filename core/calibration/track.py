@@ -33,6 +33,7 @@ from core.geometry.covariance import point_sigma, rotation_sigma, trace_sigma
 from core.geometry.fitting import fit_rigid
 from core.geometry.transforms import Transform, Vector3, make_transform, skew_many, unit
 from core.model.session import Pair, Session, Track
+from core.note import Note
 
 MIN_TRACK_TOUCHES = 3
 
@@ -111,7 +112,7 @@ def _track_rows(track: Track, session: Session, where: str) -> tuple[list[int], 
         if not t.enabled:
             continue
         if not t.is_complete():
-            warnings.append(Problem(f"{where}.touches[{i}]", "touch is incomplete and was left out of the fit", "incomplete_touch"))
+            warnings.append(Problem(f"{where}.touches[{i}]", Note("touch is incomplete and was left out of the fit"), "incomplete_touch"))
             continue
         used.append(i)
     return used, warnings
@@ -121,11 +122,11 @@ def fit_track(track: Track, session: Session, where: str) -> tuple[TrackFit | No
     """The travel of ``track`` from its touches of one fixed point; returns (fit or None, errors, warnings)."""
     used, warnings = _track_rows(track, session, where)
     if len(used) < MIN_TRACK_TOUCHES:
-        return None, [Problem(where, f"track of robot '{track.robot}' needs at least {MIN_TRACK_TOUCHES} enabled touches, got {len(used)}")], warnings
+        return None, [Problem(where, Note("track of robot '{0}' needs at least {1} enabled touches, got {2}", track.robot, MIN_TRACK_TOUCHES, len(used)))], warnings
     q = np.array([track.touches[i].track for i in used], float)
     if np.ptp(q) < 1e-9:
-        return None, [Problem(where, f"all touches of the track of robot '{track.robot}' are at one track value "
-                                     f"({q[0]:g} {session.units.length}): the track must move between touches")], warnings
+        return None, [Problem(where, Note("all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move "
+                                          "between touches", track.robot, q[0], session.units.length))], warnings
     x = np.array([track.touches[i].xyz for i in used], float)
     w = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in used])
     A = np.column_stack([np.ones(len(q)), -q]) * w[:, None]
@@ -154,11 +155,11 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     used, skipped = usable_touches(pair, where)
     warnings += skipped
     if len(used) < 3:
-        errors.append(Problem(where, f"pair {pair.master}-{pair.slave} needs at least 3 enabled touches, got {len(used)} "
-                                     f"(a rigid transform needs 3 non-collinear points)"))
+        errors.append(Problem(where, Note("pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear "
+                                          "points)", pair.master, pair.slave, len(used))))
         return None, None, errors, warnings
     if pair.method != "least_squares":
-        errors.append(Problem(f"{where}.method", f"pair {pair.master}-{pair.slave}: a slave on a track needs method least_squares"))
+        errors.append(Problem(f"{where}.method", Note("pair {0}-{1}: a slave on a track needs method least_squares", pair.master, pair.slave)))
         return None, None, errors, warnings
     m = np.array([pair.touches[i].master for i in used], float)
     s = np.array([pair.touches[i].slave for i in used], float)
@@ -174,8 +175,8 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     wk = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in trk_used]) if track else np.zeros(0)
     has_point = len(trk_used) >= 2 and np.ptp(tk) > 1e-9
     if not has_point and np.ptp(tq) < 1e-9:
-        errors.append(Problem(where, f"pair {pair.master}-{pair.slave}: the slave's track is not determined: touch at 2 or more "
-                                     f"track values, or add a 'tracks' entry for robot '{pair.slave}'"))
+        errors.append(Problem(where, Note("pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a "
+                                          "'tracks' entry for robot '{1}'", pair.master, pair.slave)))
         return None, None, errors, warnings
     # start: travel from the track touches (or 0), then a rigid fit of the corrected slave points
     d = np.zeros(3)
@@ -204,7 +205,7 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     col = np.linalg.norm(J, axis=0)
     sv = np.linalg.svd(J / np.where(col > 0, col, 1.0), compute_uv=False)
     if np.min(col) == 0 or sv[-1] < 1e-8 * sv[0]:
-        errors.append(Problem(where, f"pair {pair.master}-{pair.slave}: the touches do not determine the slave's base and its track"))
+        errors.append(Problem(where, Note("pair {0}-{1}: the touches do not determine the slave's base and its track", pair.master, pair.slave)))
         return None, None, errors, warnings
     cov = np.linalg.inv(N)
     chi2 = float(r @ r)

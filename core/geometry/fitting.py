@@ -14,6 +14,7 @@ from scipy.optimize import least_squares
 
 from core.errors import CalibrationError
 from core.geometry.transforms import Matrix3, Transform, Vector3, check_points, cross, make_transform, perpendicular_basis, unit
+from core.note import Note
 
 #: Points whose spread across their best line is below this fraction of their
 #: extent (or below 1e-9 absolute) are treated as collinear.
@@ -48,7 +49,8 @@ def check_not_collinear(points: ArrayLike, what: str = "points") -> None:
     """Raise :class:`CalibrationError` if points are (nearly) on one line."""
     across, along = line_spread(points)
     if along <= 1e-12 or across <= max(1e-9, COLLINEAR_RATIO * along):
-        raise CalibrationError(f"{what} are collinear (spread {across:.3g} across a line {2 * along:.3g} long): a circle or frame needs points off the line")
+        raise CalibrationError(Note("{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off "
+                                    "the line", what, across, 2 * along))
 
 
 def fit_plane(points: ArrayLike) -> PlaneFit:
@@ -75,7 +77,7 @@ def fit_circle(points: ArrayLike, refine: bool = True) -> CircleFit:
     algebraic (Kasa) circle, enough as a starting point.
     """
     p = check_points(points, 3)
-    check_not_collinear(p, "touches")
+    check_not_collinear(p, Note("touches"))
     plane = fit_plane(p)
     e1, e2 = perpendicular_basis(plane.normal)
     d = p - plane.centroid
@@ -125,7 +127,7 @@ def circle_three_points(p1: ArrayLike, p2: ArrayLike, p3: ArrayLike) -> CircleFi
     The normal is ``(B - A) x (C - B)``, as the paper's plane normal.
     """
     a, b, c = (np.asarray(p, dtype=np.float64) for p in (p1, p2, p3))
-    check_not_collinear(np.array([a, b, c]), "the three touches")
+    check_not_collinear(np.array([a, b, c]), Note("the three touches"))
     n = unit(cross(b - a, c - b))
     # Centre x: on the plane, equidistant from A, B and C.
     M = np.array([b - a, c - b, n])
@@ -153,9 +155,9 @@ def fit_rigid(slave: ArrayLike, master: ArrayLike, weights: ArrayLike | None = N
     s = check_points(slave, 3, "slave points")
     m = check_points(master, 3, "master points")
     if len(s) != len(m):
-        raise CalibrationError(f"master and slave point counts differ ({len(m)} vs {len(s)})")
-    check_not_collinear(s, "the touches")
-    check_not_collinear(m, "the touches")
+        raise CalibrationError(Note("master and slave point counts differ ({0} vs {1})", len(m), len(s)))
+    check_not_collinear(s, Note("the touches"))
+    check_not_collinear(m, Note("the touches"))
     w = np.ones(len(s)) if weights is None else np.asarray(weights, dtype=np.float64)
     w = w / w.sum()
     cs, cm = w @ s, w @ m
@@ -176,7 +178,7 @@ def paper_pair_frame(points: ArrayLike) -> Transform:
     x = p[3] - circ.center
     x = x - (x @ circ.normal) * circ.normal
     if np.linalg.norm(x) < 1e-9:
-        raise CalibrationError("P4 lies on the normal through the centre of P1..P3: X is undefined")
+        raise CalibrationError(Note("P4 lies on the normal through the centre of P1..P3: X is undefined"))
     x = unit(x)
     return make_transform(np.column_stack([x, cross(circ.normal, x), circ.normal]), circ.center)
 

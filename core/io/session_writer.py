@@ -16,6 +16,7 @@ import yaml
 
 from core.io.atomic import write_atomic
 from core.model.session import PairTouch, Session, Touch, TrackTouch
+from core.note import Note
 
 FORMAT = "basecal-session"
 VERSION = 1
@@ -44,6 +45,7 @@ def _represent_float(dumper: yaml.SafeDumper, value: float) -> yaml.ScalarNode:
 _Dumper.add_representer(float, _represent_float)
 _Dumper.add_representer(_Flow, lambda d, v: d.represent_mapping("tag:yaml.org,2002:map", v.items(), flow_style=True))
 _Dumper.add_representer(_FlowList, lambda d, v: d.represent_sequence("tag:yaml.org,2002:seq", v, flow_style=True))
+_Dumper.add_representer(Note, lambda d, v: d.represent_str(str(v)))  # a message written into an export: its English text
 _Dumper.ignore_aliases = lambda self, data: True  # type: ignore[method-assign]
 
 

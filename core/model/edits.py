@@ -23,6 +23,8 @@ from collections.abc import Callable, Sequence
 from functools import wraps
 from typing import Concatenate, ParamSpec
 
+from core.note import Note
+
 from .session import MAX_AXES, PAIR_METHODS, POSITIONER_FITS, Axis, Pair, Positioner, Session
 
 P = ParamSpec("P")
@@ -54,9 +56,9 @@ def unique_name(prefix: str, taken: Sequence[str], start: int = 1) -> str:
 def check_name(name: str, taken: Sequence[str], what: str) -> None:
     """Refuse an empty name or one in ``taken`` (EditError)."""
     if not name:
-        raise EditError(f"the {what} name must not be empty")
+        raise EditError(Note("the {0} name must not be empty", what))
     if name in taken:
-        raise EditError(f"there is already a {what} (or robot) named '{name}'")
+        raise EditError(Note("there is already a {0} (or robot) named '{1}'", what, name))
 
 
 # ---------------------------------------------------------------- session
@@ -71,7 +73,7 @@ def set_name(s: Session, name: str) -> None:
 def add_robot(s: Session, name: str) -> None:
     """Append robot ``name``."""
     name = name.strip()
-    check_name(name, s.robots, "robot")
+    check_name(name, s.robots, Note("robot"))
     s.robots.append(name)
 
 
@@ -80,8 +82,8 @@ def rename_robot(s: Session, old: str, new: str) -> None:
     """Rename robot ``old`` to ``new`` everywhere it is used: positioners, pairs and the world."""
     new = new.strip()
     if old not in s.robots:
-        raise EditError(f"unknown robot '{old}'")
-    check_name(new, [r for r in s.robots if r != old], "robot")
+        raise EditError(Note("unknown robot '{0}'", old))
+    check_name(new, [r for r in s.robots if r != old], Note("robot"))
     s.robots[s.robots.index(old)] = new
     for p in s.positioners:
         if p.measured_by == old:
@@ -97,11 +99,11 @@ def rename_robot(s: Session, old: str, new: str) -> None:
 def remove_robot(s: Session, name: str) -> None:
     """Remove robot ``name`` (refused while a positioner or a pair uses it); the world falls back to the first robot."""
     if name not in s.robots:
-        raise EditError(f"unknown robot '{name}'")
+        raise EditError(Note("unknown robot '{0}'", name))
     users = [f"positioner {p.name}" for p in s.positioners if p.measured_by == name]
     users += [f"pair {q.master}-{q.slave}" for q in s.pairs if name in (q.master, q.slave)]
     if users:
-        raise EditError(f"robot '{name}' is used by {', '.join(users)}: change or remove that first")
+        raise EditError(Note("robot '{0}' is used by {1}: change or remove that first", name, ', '.join(users)))
     s.robots.remove(name)
     if s.world == name:
         s.world = None
@@ -112,7 +114,7 @@ def set_world(s: Session, robot: str | None) -> None:
     """Make ``robot``'s base the world (None or "": the first robot)."""
     robot = robot or None
     if robot is not None and robot not in s.robots:
-        raise EditError(f"unknown robot '{robot}'")
+        raise EditError(Note("unknown robot '{0}'", robot))
     s.world = robot
 
 
@@ -121,7 +123,7 @@ def set_world(s: Session, robot: str | None) -> None:
 def add_positioner(s: Session, name: str = "", measured_by: str | None = None, axes: Sequence[str] = DEFAULT_AXES) -> None:
     """Append a positioner (default name ``P1``, ``P2``...; measured by the first robot, added as ``A`` if there is none)."""
     n = name.strip() or unique_name("P", [p.name for p in s.positioners])
-    check_name(n, [p.name for p in s.positioners] + s.robots, "positioner")
+    check_name(n, [p.name for p in s.positioners] + s.robots, Note("positioner"))
     if not s.robots:
         s.robots.append("A")
     by = measured_by or s.robots[0]
@@ -139,7 +141,7 @@ def rename_positioner(s: Session, index: int, name: str) -> None:
     """Rename positioner ``index`` (unique among positioners and robots)."""
     name = name.strip()
     others = [p.name for i, p in enumerate(s.positioners) if i != index] + s.robots
-    check_name(name, others, "positioner")
+    check_name(name, others, Note("positioner"))
     s.positioners[index].name = name
 
 
@@ -147,7 +149,7 @@ def rename_positioner(s: Session, index: int, name: str) -> None:
 def set_measured_by(s: Session, index: int, robot: str) -> None:
     """The robot that measures positioner ``index``."""
     if robot not in s.robots:
-        raise EditError(f"unknown robot '{robot}'")
+        raise EditError(Note("unknown robot '{0}'", robot))
     s.positioners[index].measured_by = robot
 
 
@@ -155,7 +157,7 @@ def set_measured_by(s: Session, index: int, robot: str) -> None:
 def set_fit(s: Session, index: int, fit: str) -> None:
     """The fit of positioner ``index`` (one of :data:`~core.model.session.POSITIONER_FITS`)."""
     if fit not in POSITIONER_FITS:
-        raise EditError(f"unknown fit '{fit}'")
+        raise EditError(Note("unknown fit '{0}'", fit))
     s.positioners[index].fit = fit
 
 
@@ -173,7 +175,7 @@ def set_nominal(s: Session, index: int, key: str, value: float | None) -> None:
 def set_tolerance(s: Session, index: int, key: str, value: float | None) -> None:
     """Tolerance of nominal check ``key`` (``positioners[i].tolerance.<key>``, kept in ``extra``); None removes it."""
     if value is not None and not (math.isfinite(value) and value > 0):
-        raise EditError(f"Tolerance {key}: must be a positive number, got {value:g}")
+        raise EditError(Note("Tolerance {0}: must be a positive number, got {1:g}", key, value))
     pos = s.positioners[index]
     old = pos.extra.get("tolerance")
     tol = dict(old) if isinstance(old, dict) else {}
@@ -193,9 +195,9 @@ def add_axis(s: Session, index: int, name: str = "") -> None:
     """Append an axis to positioner ``index``; every existing touch and check gets joint value 0 for it."""
     pos = s.positioners[index]
     if len(pos.axes) >= MAX_AXES:
-        raise EditError(f"a positioner has at most {MAX_AXES} axes")
+        raise EditError(Note("a positioner has at most {0} axes", MAX_AXES))
     n = name.strip() or unique_name("axis ", [a.name for a in pos.axes], start=len(pos.axes) + 1)
-    check_name(n, [a.name for a in pos.axes], "axis")
+    check_name(n, [a.name for a in pos.axes], Note("axis"))
     for t in [t for a in pos.axes for t in a.touches] + pos.checks:
         t.joints.append(0.0)
     pos.axes.append(Axis(n))
@@ -206,7 +208,7 @@ def remove_axis(s: Session, index: int, axis: int) -> None:
     """Remove axis ``axis`` of positioner ``index`` and its joint value from every remaining touch and check."""
     pos = s.positioners[index]
     if len(pos.axes) <= 1:
-        raise EditError("a positioner needs at least one axis")
+        raise EditError(Note("a positioner needs at least one axis"))
     pos.axes.pop(axis)
     for t in [t for a in pos.axes for t in a.touches] + pos.checks:
         if axis < len(t.joints):
@@ -218,7 +220,7 @@ def rename_axis(s: Session, index: int, axis: int, name: str) -> None:
     """Rename axis ``axis`` of positioner ``index`` (unique within the positioner)."""
     name = name.strip()
     pos = s.positioners[index]
-    check_name(name, [a.name for i, a in enumerate(pos.axes) if i != axis], "axis")
+    check_name(name, [a.name for i, a in enumerate(pos.axes) if i != axis], Note("axis"))
     pos.axes[axis].name = name
 
 
@@ -227,14 +229,14 @@ def rename_axis(s: Session, index: int, axis: int, name: str) -> None:
 def add_pair(s: Session, master: str | None = None, slave: str | None = None) -> None:
     """Append a pair (default: the first robot and the first robot not yet paired with it)."""
     if len(s.robots) < 2:
-        raise EditError("a pair needs two robots: add a robot first")
+        raise EditError(Note("a pair needs two robots: add a robot first"))
     m = master or s.robots[0]
     taken = {(q.master, q.slave) for q in s.pairs}
     sl = slave or next((r for r in s.robots if r != m and (m, r) not in taken), None)
     if sl is None:
-        raise EditError(f"every robot is already paired with {m}")
+        raise EditError(Note("every robot is already paired with {0}", m))
     if m == sl:
-        raise EditError("master and slave must be different robots")
+        raise EditError(Note("master and slave must be different robots"))
     s.pairs.append(Pair(m, sl))
 
 
@@ -248,7 +250,7 @@ def remove_pair(s: Session, index: int) -> None:
 def set_pair_robots(s: Session, index: int, master: str, slave: str) -> None:
     """Master and slave of pair ``index`` (two different robots)."""
     if master == slave:
-        raise EditError("master and slave must be different robots")
+        raise EditError(Note("master and slave must be different robots"))
     s.pairs[index].master, s.pairs[index].slave = master, slave
 
 
@@ -256,7 +258,7 @@ def set_pair_robots(s: Session, index: int, master: str, slave: str) -> None:
 def set_pair_method(s: Session, index: int, method: str) -> None:
     """Method of pair ``index`` (one of :data:`~core.model.session.PAIR_METHODS`)."""
     if method not in PAIR_METHODS:
-        raise EditError(f"unknown method '{method}'")
+        raise EditError(Note("unknown method '{0}'", method))
     s.pairs[index].method = method
 
 

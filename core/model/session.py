@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from core.errors import Problem
+from core.note import Note
 
 LENGTH_UNITS = {"mm": 1.0, "m": 1000.0}  # factor to mm
 ANGLE_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}  # factor to rad
@@ -211,26 +212,26 @@ def validate_session(session: Session) -> list[Problem]:
 
     def check_name(path: str, name: str) -> None:
         if not name.strip() or not name.isprintable():
-            problems.append(Problem(path, f"a name must be one line of visible text, got {name!r}"))
+            problems.append(Problem(path, Note("a name must be one line of visible text, got {0!r}", name)))
 
     for i, r in enumerate(robots):
         check_name(f"robots[{i}]", r)
         if r in seen:
-            problems.append(Problem(f"robots[{i}]", f"duplicate robot name '{r}'"))
+            problems.append(Problem(f"robots[{i}]", Note("duplicate robot name '{0}'", r)))
         seen.add(r)
     if session.units.length not in LENGTH_UNITS:
-        problems.append(Problem("units.length", f"unknown length unit '{session.units.length}' (use mm or m)"))
+        problems.append(Problem("units.length", Note("unknown length unit '{0}' (use mm or m)", session.units.length)))
     if session.units.angle not in ANGLE_UNITS:
-        problems.append(Problem("units.angle", f"unknown angle unit '{session.units.angle}' (use deg or rad)"))
+        problems.append(Problem("units.angle", Note("unknown angle unit '{0}' (use deg or rad)", session.units.angle)))
     for key, value in session.touch_sigma.items():
         if key not in ALIGNMENTS:
-            problems.append(Problem(f"touch_sigma.{key}", f"unknown alignment method '{key}' (use laser or visual)"))
+            problems.append(Problem(f"touch_sigma.{key}", Note("unknown alignment method '{0}' (use laser or visual)", key)))
         elif not (_is_number(value) and value > 0):
-            problems.append(Problem(f"touch_sigma.{key}", f"must be a positive number, got {value!r}"))
+            problems.append(Problem(f"touch_sigma.{key}", Note("must be a positive number, got {0!r}", value)))
 
     def check_robot(path: str, name: str, what: str) -> None:
         if name not in seen:
-            problems.append(Problem(path, f"unknown robot '{name}' ({what}; robots are: {', '.join(robots) or 'none'})"))
+            problems.append(Problem(path, Note("unknown robot '{0}' ({1}; robots are: {2})", name, what, ', '.join(robots) or Note("none"))))
 
     if session.world is not None:
         check_robot("world", session.world, "world")
@@ -240,46 +241,45 @@ def validate_session(session: Session) -> list[Problem]:
         check_name(f"{base}.name", pos.name)
         check_robot(f"{base}.measured_by", pos.measured_by, "measured_by")
         if (pos.name, pos.measured_by) in names:
-            problems.append(Problem(f"{base}.name", f"duplicate positioner '{pos.name}' measured by '{pos.measured_by}'"))
+            problems.append(Problem(f"{base}.name", Note("duplicate positioner '{0}' measured by '{1}'", pos.name, pos.measured_by)))
         if pos.name in seen:
-            problems.append(Problem(f"{base}.name", f"positioner name '{pos.name}' is also a robot name"))
+            problems.append(Problem(f"{base}.name", Note("positioner name '{0}' is also a robot name", pos.name)))
         names.add((pos.name, pos.measured_by))
         if not 1 <= len(pos.axes) <= MAX_AXES:
-            problems.append(Problem(f"{base}.axes", f"a positioner has 1 to {MAX_AXES} axes, got {len(pos.axes)}"))
+            problems.append(Problem(f"{base}.axes", Note("a positioner has 1 to {0} axes, got {1}", MAX_AXES, len(pos.axes))))
         if pos.fit not in POSITIONER_FITS:
-            problems.append(Problem(f"{base}.fit", f"unknown fit '{pos.fit}' (use {' or '.join(POSITIONER_FITS)})"))
+            problems.append(Problem(f"{base}.fit", Note("unknown fit '{0}' (use {1})", pos.fit, ' or '.join(POSITIONER_FITS))))
         axis_names: set[str] = set()
         for a, axis in enumerate(pos.axes):
             check_name(f"{base}.axes[{a}].name", axis.name)
             if axis.type not in AXIS_TYPES:
-                problems.append(Problem(f"{base}.axes[{a}].type", f"unknown axis type '{axis.type}' (use rotary or linear)"))
+                problems.append(Problem(f"{base}.axes[{a}].type", Note("unknown axis type '{0}' (use rotary or linear)", axis.type)))
             if axis.name in axis_names:
-                problems.append(Problem(f"{base}.axes[{a}].name", f"duplicate axis name '{axis.name}'"))
+                problems.append(Problem(f"{base}.axes[{a}].name", Note("duplicate axis name '{0}'", axis.name)))
             axis_names.add(axis.name)
             for t, touch in enumerate(axis.touches):
                 if len(touch.joints) != len(pos.axes):
                     problems.append(Problem(
                         f"{base}.axes[{a}].touches[{t}].joints",
-                        f"expected {len(pos.axes)} joint values (one per axis), got {len(touch.joints)}",
+                        Note("expected {0} joint values (one per axis), got {1}", len(pos.axes), len(touch.joints)),
                     ))
         for c, touch in enumerate(pos.checks):
             if len(touch.joints) != len(pos.axes):
-                problems.append(Problem(f"{base}.checks[{c}].joints", f"expected {len(pos.axes)} joint values, got {len(touch.joints)}"))
+                problems.append(Problem(f"{base}.checks[{c}].joints", Note("expected {0} joint values, got {1}", len(pos.axes), len(touch.joints))))
     carried: set[str] = set()
     for i, track in enumerate(session.tracks):
         check_robot(f"tracks[{i}].robot", track.robot, "robot on the track")
         if track.robot in carried:
-            problems.append(Problem(f"tracks[{i}].robot", f"robot '{track.robot}' is on two tracks"))
+            problems.append(Problem(f"tracks[{i}].robot", Note("robot '{0}' is on two tracks", track.robot)))
         carried.add(track.robot)
     for q, pair in enumerate(session.pairs):
         base = f"pairs[{q}]"
         check_robot(f"{base}.master", pair.master, "master")
         check_robot(f"{base}.slave", pair.slave, "slave")
         if pair.master == pair.slave:
-            problems.append(Problem(f"{base}.slave", f"master and slave are the same robot '{pair.master}'"))
+            problems.append(Problem(f"{base}.slave", Note("master and slave are the same robot '{0}'", pair.master)))
         if pair.master in carried:
-            problems.append(Problem(f"{base}.master", f"robot '{pair.master}' rides a track: make it the slave of the pair "
-                                                      f"(track values are recorded for the slave)"))
+            problems.append(Problem(f"{base}.master", Note("robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)", pair.master)))
         if pair.method not in PAIR_METHODS:
-            problems.append(Problem(f"{base}.method", f"unknown method '{pair.method}' (use {' or '.join(PAIR_METHODS)})"))
+            problems.append(Problem(f"{base}.method", Note("unknown method '{0}' (use {1})", pair.method, ' or '.join(PAIR_METHODS))))
     return problems

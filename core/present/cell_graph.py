@@ -8,10 +8,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from core.calibration.results import Results
-from core.present.note import Note
+from core.note import Note
 
 _LOOP = "{1:.2f} {2} at the working point (expected {3:.2f}), {4:.3f} {5} (expected {6:.3f})"
-#: The loop lines' templates (a :class:`~core.present.note.Note` each), by consistency: (no suspect, with a suspect).
+#: The loop lines' templates (a :class:`~core.note.Note` each), by consistency: (no suspect, with a suspect).
 LOOP_TEXTS = {
     True: ("{0}: consistent: " + _LOOP, "{0}: consistent: " + _LOOP + "; suspect: {7}"),
     False: ("{0}: INCONSISTENT: " + _LOOP, "{0}: INCONSISTENT: " + _LOOP + "; suspect: {7}"),

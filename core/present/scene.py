@@ -25,7 +25,7 @@ import numpy as np
 from core.calibration.positioner_model import joint_transform
 from core.geometry.transforms import Transform, Vector3, apply
 from core.model.session import Session
-from core.present.note import Note
+from core.note import Note
 from core.present.scene_items import AXIS_RGBA as AXIS_RGBA  # the items and colours, re-exported: importers use core.present.scene
 from core.present.scene_items import CIRCLE_RGBA as CIRCLE_RGBA
 from core.present.scene_items import CONE_RGBA as CONE_RGBA

@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
+from core.note import Note
 
 from .base import (
     BadRobotURLError,
@@ -103,7 +104,7 @@ class ABBRobot(ThreadedRobot):
         super().__init__(url, **kwargs)
         parsed = parse_robot_url(url)
         if parsed.scheme != "abb":
-            raise BadRobotURLError(url, "expected an abb:// URL", self.CONTROLLER)
+            raise BadRobotURLError(url, Note("expected an abb:// URL"), self.CONTROLLER)
         parsed.check_options({"mechunit", "tool", "wobj", "coordinate", "user", "password"})
         self.host, self.port = parsed.host, int(parsed.port or 80)
         self.mechunit = parsed.option("mechunit", "ROB_1")
@@ -111,7 +112,7 @@ class ABBRobot(ThreadedRobot):
         self.wobj = parsed.option("wobj", "wobj0")
         self.coordinate = parsed.option("coordinate", "Base")
         if self.coordinate not in ("Base", "World", "Wobj", "Tool"):
-            raise BadRobotURLError(url, f"option 'coordinate': use Base, World, Wobj or Tool, got {self.coordinate!r}",
+            raise BadRobotURLError(url, Note("option 'coordinate': use Base, World, Wobj or Tool, got {0!r}", self.coordinate),
                                    self.CONTROLLER)
         self._user = parsed.option("user", "Default User")
         self._password = parsed.option("password", "robotics")
@@ -126,7 +127,7 @@ class ABBRobot(ThreadedRobot):
         return f"http://{self.host}:{self.port}"
 
     def _open(self) -> None:
-        probe_port(self, self.host, self.port, self.io_timeout, "is Robot Web Services reachable (WAN port)?")
+        probe_port(self, self.host, self.port, self.io_timeout, Note("is Robot Web Services reachable (WAN port)?"))
         client = self._rws.RWS(self.base_url, self._user, self._password)
         # abb-robot-client sends its requests without a timeout; give its
         # session one, so a silent controller cannot block the driver thread.
@@ -162,21 +163,21 @@ class ABBRobot(ThreadedRobot):
         except req.exceptions.Timeout:
             return None
         except req.exceptions.ConnectionError as exc:
-            raise self.error(RobotLostError, f"RWS connection lost ({type(exc).__name__})") from None
+            raise self.error(RobotLostError, Note("RWS connection lost ({0})", type(exc).__name__)) from None
         except self._rws.ABBException as exc:
-            raise self.error(RobotError, f"RWS error {exc.code}: {exc}") from None
+            raise self.error(RobotError, Note("RWS error {0}: {1}", exc.code, exc)) from None
         except (ValueError, KeyError, IndexError, TypeError) as exc:
-            raise self.error(MalformedAnswerError, f"malformed robtarget answer: {exc}") from None
+            raise self.error(MalformedAnswerError, Note("malformed robtarget answer: {0}", exc)) from None
         except Exception as exc:  # noqa: BLE001 - abb-robot-client raises bare Exception for HTTP errors
             text = str(exc)
             if "401" in text:
-                raise self.error(RobotConnectError, "RWS refused the login (user/password?)") from None
-            raise self.error(RobotError, f"RWS: {text}") from None
+                raise self.error(RobotConnectError, Note("RWS refused the login (user/password?)")) from None
+            raise self.error(RobotError, Note("RWS: {0}", text)) from None
         try:
             T = abb_robtarget_to_transform(np.asarray(trans, dtype=float), np.asarray(rot, dtype=float))
             axes = abb_external_axes(np.asarray(eax, dtype=float))
         except ValueError as exc:
-            raise self.error(MalformedAnswerError, f"malformed robtarget: {exc}") from None
+            raise self.error(MalformedAnswerError, Note("malformed robtarget: {0}", exc)) from None
         return self.reading(T, axes)
 
     def _close(self) -> None:

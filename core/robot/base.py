@@ -36,6 +36,8 @@ from typing import TYPE_CHECKING, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
+from core.note import Note
+
 from .errors import (
     BadRobotURLError,
     MalformedAnswerError,
@@ -105,7 +107,7 @@ class ThreadedRobot:
         io_timeout: float = 0.5,
     ) -> None:
         if not url or not url.strip():
-            raise BadRobotURLError("<empty>", "robot URL must not be empty", self.CONTROLLER)
+            raise BadRobotURLError("<empty>", Note("robot URL must not be empty"), self.CONTROLLER)
         self._url = url.strip()
         try:
             timings = LinkTimings(poll_interval, stale_after, dead_after, reconnect_interval, io_timeout)
@@ -268,7 +270,7 @@ class ThreadedRobot:
                     if self._state is RobotState.FAULT and self._error is not None:
                         raise self._error
                     raise self.error(
-                        RobotTimeoutError, f"no reading within {timeout:g} s (state {self._state.value})"
+                        RobotTimeoutError, Note("no reading within {0:g} s (state {1})", timeout, self._state.value)
                     )
                 self._cond.wait(left)
             assert self._latest is not None
@@ -313,7 +315,7 @@ class ThreadedRobot:
                         self._set_state(RobotState.FAULT, exc)
                 except Exception as exc:  # noqa: BLE001 - never die silently
                     _log.exception("robot %s: unexpected error", self._url)
-                    self._set_state(RobotState.FAULT, self.error(RobotError, f"internal error: {exc}"))
+                    self._set_state(RobotState.FAULT, self.error(RobotError, Note("internal error: {0}", exc)))
                 finally:
                     self._safe_close()
                 if self._stop_event.wait(self.reconnect_interval):
@@ -345,7 +347,7 @@ class ThreadedRobot:
             else:
                 quiet = now - last_rx
                 if quiet >= self.dead_after:
-                    raise self.error(RobotSilentError, f"no answer for {self.dead_after:g} s (controller hung?)")
+                    raise self.error(RobotSilentError, Note("no answer for {0:g} s (controller hung?)", self.dead_after))
                 if quiet >= self.stale_after and self.state is RobotState.CONNECTED:
                     self._set_state(RobotState.STALE)
             self._stop_event.wait(self.poll_interval)

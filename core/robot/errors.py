@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from core.errors import BaseCalError
+from core.note import Note
 
 __all__ = [
     "BadRobotURLError",
@@ -33,7 +34,8 @@ class RobotError(BaseCalError):
     def __init__(self, url: str, reason: str, controller: str = "") -> None:
         self.url = url
         self.controller = controller
-        self.reason = " ".join(str(reason).split())
+        one_line = " ".join(str(reason).split())
+        self.reason = reason if isinstance(reason, Note) and reason == one_line else one_line  # a Note stays one (translatable)
         super().__init__(str(self))
 
     def __str__(self) -> str:
@@ -82,7 +84,6 @@ def require_extra(module: str, extra: str, url: str, controller: str) -> object:
     except ImportError as exc:
         raise MissingExtraError(
             url,
-            f"the {controller} client library is not installed ({exc.name or module}); "
-            f"install it with: pip install 'basecal[{extra}]'",
+            Note("the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'", controller, exc.name or module, extra),
             controller,
         ) from None

@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
+from core.note import Note
 
 from .base import (
     BadRobotURLError,
@@ -114,12 +115,12 @@ class KukaRobot(ThreadedRobot):
         super().__init__(url, **kwargs)
         parsed = parse_robot_url(url)
         if parsed.scheme != "kuka":
-            raise BadRobotURLError(url, "expected a kuka:// URL", self.CONTROLLER)
+            raise BadRobotURLError(url, Note("expected a kuka:// URL"), self.CONTROLLER)
         parsed.check_options({"var"})
         self.host, self.port = parsed.host, int(parsed.port or 7000)
         self.variable = parsed.option("var", "$POS_ACT")
         if not re.fullmatch(r"\$?[A-Za-z_][A-Za-z0-9_]*", self.variable):
-            raise BadRobotURLError(url, f"option 'var': not a KRL variable name: {self.variable!r}", self.CONTROLLER)
+            raise BadRobotURLError(url, Note("option 'var': not a KRL variable name: {0!r}", self.variable), self.CONTROLLER)
         # Imported here, not at module level: py-openshowvar is the optional
         # extra ``basecal[kuka]``; the base install stays light.
         self._osv: Any = require_extra("py_openshowvar", "kuka", url, self.CONTROLLER)
@@ -129,14 +130,14 @@ class KukaRobot(ThreadedRobot):
         # py-openshowvar connects in its constructor without a timeout and hides
         # a refused connection: probe first so the reason is clear and quick.
         probe_port(self, self.host, self.port, self.io_timeout,
-                   "is KUKAVARPROXY running on the controller, port 7000 open?")
+                   Note("is KUKAVARPROXY running on the controller, port 7000 open?"))
         client = self._osv.openshowvar(self.host, self.port)
         client.sock.settimeout(self.io_timeout)
         try:
             client.sock.getpeername()
         except OSError:
             client.close()
-            raise self.error(RobotLostError, "KUKAVARPROXY closed the connection at once") from None
+            raise self.error(RobotLostError, Note("KUKAVARPROXY closed the connection at once")) from None
         self._client = client
 
     def _poll(self) -> RobotReading | None:
@@ -145,17 +146,16 @@ class KukaRobot(ThreadedRobot):
         except TimeoutError:
             return None
         except OSError as exc:
-            raise self.error(RobotLostError, f"KUKAVARPROXY connection lost ({exc.strerror or exc})") from None
+            raise self.error(RobotLostError, Note("KUKAVARPROXY connection lost ({0})", exc.strerror or exc)) from None
         except Exception as exc:  # noqa: BLE001 - py-openshowvar lets struct.error through on a short answer
             if getattr(self._client, "rsp", None) == b"":
-                raise self.error(RobotLostError, "KUKAVARPROXY closed the connection") from None
-            raise self.error(MalformedAnswerError, f"cannot decode the KUKAVARPROXY answer ({exc})") from None
+                raise self.error(RobotLostError, Note("KUKAVARPROXY closed the connection")) from None
+            raise self.error(MalformedAnswerError, Note("cannot decode the KUKAVARPROXY answer ({0})", exc)) from None
         if value is None:
             rsp = getattr(self._client, "rsp", None)
             if rsp == b"":
-                raise self.error(RobotLostError, "KUKAVARPROXY closed the connection")
-            raise self.error(MalformedAnswerError, f"KUKAVARPROXY did not confirm reading {self.variable} "
-                                                   "(unknown variable or answer to another request)")
+                raise self.error(RobotLostError, Note("KUKAVARPROXY closed the connection"))
+            raise self.error(MalformedAnswerError, Note("KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)", self.variable))
         try:
             type_name, fields = parse_kuka_struct(value)
             if type_name in ("E6AXIS", "AXIS") or (not {"X", "Y", "Z"} & set(fields) and "A1" in fields):
@@ -163,7 +163,7 @@ class KukaRobot(ThreadedRobot):
                                  "read $POS_ACT")
             T = kuka_pose_to_transform(fields)
         except ValueError as exc:
-            raise self.error(MalformedAnswerError, f"{self.variable}: {exc}") from None
+            raise self.error(MalformedAnswerError, Note("{0}: {1}", self.variable, exc)) from None
         return self.reading(T, kuka_external_axes(fields))
 
     def _close(self) -> None:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import errno
 import socket
 
+from core.note import Note
+
 from .base import RobotConnectError, ThreadedRobot
 
 __all__ = ["connect_socket", "describe_socket_error", "probe_port"]
@@ -13,12 +15,12 @@ __all__ = ["connect_socket", "describe_socket_error", "probe_port"]
 def describe_socket_error(exc: BaseException, port: int) -> str:
     """A short reason for a failed connect: refused, timed out, unknown host..."""
     if isinstance(exc, ConnectionRefusedError) or getattr(exc, "errno", None) == errno.ECONNREFUSED:
-        return f"connection refused on port {port}"
+        return Note("connection refused on port {0}", port)
     if isinstance(exc, socket.timeout):
-        return f"no answer on port {port} (timed out; wrong address or firewall?)"
+        return Note("no answer on port {0} (timed out; wrong address or firewall?)", port)
     if isinstance(exc, socket.gaierror):
-        return "unknown host name"
-    return f"cannot connect to port {port} ({exc.strerror or exc})" if isinstance(exc, OSError) else str(exc)
+        return Note("unknown host name")
+    return Note("cannot connect to port {0} ({1})", port, exc.strerror or exc) if isinstance(exc, OSError) else str(exc)
 
 
 def connect_socket(robot: ThreadedRobot, host: str, port: int, timeout: float, hint: str = "") -> socket.socket:
@@ -33,7 +35,7 @@ def connect_socket(robot: ThreadedRobot, host: str, port: int, timeout: float, h
         sock = socket.create_connection((host, port), timeout=timeout)
     except OSError as exc:
         reason = describe_socket_error(exc, port)
-        raise robot.error(RobotConnectError, f"{reason}{' - ' + hint if hint else ''}") from None
+        raise robot.error(RobotConnectError, Note("{0} - {1}", reason, hint) if hint else reason) from None
     sock.settimeout(timeout)
     return sock
 

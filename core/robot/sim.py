@@ -36,6 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.transforms import invert, perpendicular_basis, rotation_about_line, unit
+from core.note import Note
 from core.sensor.simulator import board_for_url
 
 from .base import (
@@ -300,13 +301,13 @@ def cell_for_url(url: str) -> SimCell:
     """
     parsed = parse_robot_url(url)
     if parsed.scheme != "sim":
-        raise BadRobotURLError(url, "expected a sim:// URL", "sim")
+        raise BadRobotURLError(url, Note("expected a sim:// URL"), "sim")
     parsed.check_options({"robot", "seed", "noise", "tol"})
     given = {k: parsed.float_option(k, _DEFAULTS[k]) for k in _DEFAULTS if k in parsed.options}
     if "tol" in given and given["tol"] <= 0:
-        raise BadRobotURLError(url, "option 'tol': must be > 0", "sim")
+        raise BadRobotURLError(url, Note("option 'tol': must be > 0"), "sim")
     if "seed" in given and given["seed"] != int(given["seed"]):
-        raise BadRobotURLError(url, "option 'seed': must be a whole number", "sim")
+        raise BadRobotURLError(url, Note("option 'seed': must be a whole number"), "sim")
     with _CELLS_LOCK:
         cell = _CELLS.get(parsed.host)
         if cell is None:
@@ -317,7 +318,7 @@ def cell_for_url(url: str) -> SimCell:
     have = {"seed": float(cell.truth.seed), "noise": cell.truth.noise, "tol": cell.truth.tolerance}
     for key, value in given.items():
         if value != have[key]:
-            raise BadRobotURLError(url, f"cell '{parsed.host}' already exists with {key}={have[key]:g}", "sim")
+            raise BadRobotURLError(url, Note("cell '{0}' already exists with {1}={2:g}", parsed.host, key, have[key]), "sim")
     return cell
 
 
@@ -338,12 +339,11 @@ class SimRobot(ThreadedRobot):
         self.cell = cell_for_url(url)
         self.robot = parsed.option("robot", "A")
         if self.robot not in self.cell.robots:
-            raise BadRobotURLError(url, f"option 'robot': cell '{self.cell.name}' has robots "
-                                        f"{', '.join(self.cell.robots)}, not {self.robot!r}", self.CONTROLLER)
+            raise BadRobotURLError(url, Note("option 'robot': cell '{0}' has robots {1}, not {2!r}", self.cell.name, ', '.join(self.cell.robots), self.robot), self.CONTROLLER)
 
     def _open(self) -> None:
         if self.cell.fault(self.robot) == "refuse":
-            raise self.error(RobotConnectError, "connection refused (simulated)")
+            raise self.error(RobotConnectError, Note("connection refused (simulated)"))
 
     def _poll(self) -> RobotReading | None:
         fault = self.cell.fault(self.robot)
@@ -351,7 +351,7 @@ class SimRobot(ThreadedRobot):
             return None
         if fault == "drop":
             self.cell.set_fault(self.robot, None)
-            raise self.error(RobotLostError, "connection lost (simulated)")
+            raise self.error(RobotLostError, Note("connection lost (simulated)"))
         try:
             T, axes = self.cell.read(self.robot)
         except KeyError as exc:

@@ -6,6 +6,8 @@ import datetime as _dt
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from core.note import Note
+
 from .base import RobotError, RobotReading
 
 __all__ = ["record_touch"]
@@ -74,7 +76,7 @@ def record_touch(
                 name = match[0]
         value = axes[name]
         if value is None:
-            raise RobotError(robot_reading.url, f"external axis {name} is not in use on this controller",
+            raise RobotError(robot_reading.url, Note("external axis {0} is not in use on this controller", name),
                              robot_reading.controller)
         used.append(name)
         joints.append(float(value))

@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
+from core.note import Note
 
 from .base import (
     BadRobotURLError,
@@ -74,10 +75,10 @@ class URRobot(ThreadedRobot):
         super().__init__(url, **kwargs)
         parsed = parse_robot_url(url)
         if parsed.scheme != "ur":
-            raise BadRobotURLError(url, "expected a ur:// URL", self.CONTROLLER)
+            raise BadRobotURLError(url, Note("expected a ur:// URL"), self.CONTROLLER)
         parsed.check_options({"freq"})
         if parsed.port != RTDE_PORT:
-            raise BadRobotURLError(url, f"ur-rtde always connects to port {RTDE_PORT}; remove ':{parsed.port}'",
+            raise BadRobotURLError(url, Note("ur-rtde always connects to port {0}; remove ':{1}'", RTDE_PORT, parsed.port),
                                    self.CONTROLLER)
         self.host = parsed.host
         self.frequency = parsed.float_option("freq", 25.0, minimum=1.0)
@@ -92,32 +93,32 @@ class URRobot(ThreadedRobot):
         # ur-rtde's constructor holds the GIL while it connects and shakes hands,
         # so a dead address would freeze the whole program: probe the port first
         # with a timeout (fast, clear errors for refused / unreachable).
-        probe_port(self, self.host, RTDE_PORT, self.io_timeout, "is the controller on and RTDE reachable?")
+        probe_port(self, self.host, RTDE_PORT, self.io_timeout, Note("is the controller on and RTDE reachable?"))
         try:
             self._client = self._rtde.RTDEReceiveInterface(self.host, self.frequency, list(RTDE_VARIABLES))
         except RuntimeError as exc:
             text = " ".join(str(exc).split())
             if "refused" in text.lower():
-                raise self.error(RobotConnectError, f"connection refused on port {RTDE_PORT}") from None
-            raise self.error(RobotConnectError, f"cannot connect to RTDE port {RTDE_PORT} ({text})") from None
+                raise self.error(RobotConnectError, Note("connection refused on port {0}", RTDE_PORT)) from None
+            raise self.error(RobotConnectError, Note("cannot connect to RTDE port {0} ({1})", RTDE_PORT, text)) from None
 
     def _poll(self) -> RobotReading | None:
         client = self._client
         try:
             if not client.isConnected():
-                raise self.error(RobotLostError, "RTDE connection lost")
+                raise self.error(RobotLostError, Note("RTDE connection lost"))
             stamp = float(client.getTimestamp())
             pose = list(client.getActualTCPPose())
             q = list(client.getActualQ())
         except RuntimeError as exc:
-            raise self.error(RobotLostError, f"RTDE read failed ({exc})") from None
+            raise self.error(RobotLostError, Note("RTDE read failed ({0})", exc)) from None
         if self._last_stamp is not None and stamp == self._last_stamp:
             return None
         self._last_stamp = stamp
         try:
             T = ur_pose_to_transform(pose)
         except ValueError as exc:
-            raise self.error(MalformedAnswerError, f"actual_TCP_pose: {exc}") from None
+            raise self.error(MalformedAnswerError, Note("actual_TCP_pose: {0}", exc)) from None
         joints = tuple(float(np.degrees(v)) for v in q) if len(q) == 6 else ()
         return self.reading(T, {}, joints=joints, controller_time=stamp)
 

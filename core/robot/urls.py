@@ -10,6 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from urllib.parse import parse_qs, urlsplit
 
+from core.note import Note
+
 from .base import BadRobotURLError
 
 __all__ = ["SCHEMES", "RobotURL", "parse_robot_url"]
@@ -52,9 +54,9 @@ class RobotURL:
         try:
             value = float(text)
         except ValueError:
-            raise BadRobotURLError(self.url, f"option '{name}': expected a number, got {text!r}", self.controller) from None
+            raise BadRobotURLError(self.url, Note("option '{0}': expected a number, got {1!r}", name, text), self.controller) from None
         if not value >= minimum:
-            raise BadRobotURLError(self.url, f"option '{name}': must be >= {minimum:g}, got {text}", self.controller)
+            raise BadRobotURLError(self.url, Note("option '{0}': must be >= {1:g}, got {2}", name, minimum, text), self.controller)
         return value
 
     def check_options(self, allowed: set[str]) -> None:
@@ -62,7 +64,7 @@ class RobotURL:
         if unknown:
             raise BadRobotURLError(
                 self.url,
-                f"unknown option '{unknown[0]}' (allowed: {', '.join(sorted(allowed)) or 'none'})",
+                Note("unknown option '{0}' (allowed: {1})", unknown[0], ', '.join(sorted(allowed)) or 'none'),
                 self.controller,
             )
 
@@ -71,32 +73,31 @@ def parse_robot_url(url: str) -> RobotURL:
     """Split a robot URL; raise :class:`BadRobotURLError` naming what is wrong."""
     text = (url or "").strip()
     if not text:
-        raise BadRobotURLError("<empty>", "robot URL must not be empty")
+        raise BadRobotURLError("<empty>", Note("robot URL must not be empty"))
     parts = urlsplit(text)
     scheme = parts.scheme.lower()
     if scheme not in SCHEMES:
         raise BadRobotURLError(
-            text, f"unknown controller scheme '{parts.scheme or '(none)'}' (use {', '.join(s + '://' for s in SCHEMES)})"
+            text, Note("unknown controller scheme '{0}' (use {1})", parts.scheme or '(none)', ', '.join(s + '://' for s in SCHEMES))
         )
     controller, default_port = SCHEMES[scheme]
     try:
         port = parts.port
     except ValueError:
-        raise BadRobotURLError(text, "port must be a number 0-65535", controller) from None
+        raise BadRobotURLError(text, Note("port must be a number 0-65535"), controller) from None
     host = parts.hostname or ""
     if scheme == "sim":
         host = (parts.netloc + parts.path).strip("/")
         port = None
     if not host:
-        raise BadRobotURLError(text, "missing host name", controller)
+        raise BadRobotURLError(text, Note("missing host name"), controller)
     if not host.isprintable() or any(c.isspace() for c in host):
-        raise BadRobotURLError(repr(text)[1:-1], f"host name {host!r}: expected one word of visible characters", controller)
+        raise BadRobotURLError(repr(text)[1:-1], Note("host name {0!r}: expected one word of visible characters", host), controller)
     options: dict[str, str] = {}
     for key, values in parse_qs(parts.query, keep_blank_values=True).items():
         value = values[-1]
         if not (key + value).isprintable() or len(value) > MAX_OPTION_CHARS:
             shown = value if len(value) <= 40 else value[:40] + "..."
-            raise BadRobotURLError(repr(text[:120])[1:-1], f"option '{key}': expected at most {MAX_OPTION_CHARS} visible "
-                                                           f"characters, got {shown!r}", controller)
+            raise BadRobotURLError(repr(text[:120])[1:-1], Note("option '{0}': expected at most {1} visible characters, got {2!r}", key, MAX_OPTION_CHARS, shown), controller)
         options[key] = value
     return RobotURL(text, scheme, host, port if port is not None else default_port, options)

@@ -41,6 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
+from core.note import Note
 
 from .base import (
     BadRobotURLError,
@@ -124,7 +125,7 @@ class YaskawaRobot(ThreadedRobot):
         super().__init__(url, **kwargs)
         parsed = parse_robot_url(url)
         if parsed.scheme != "yaskawa":
-            raise BadRobotURLError(url, "expected a yaskawa:// URL", self.CONTROLLER)
+            raise BadRobotURLError(url, Note("expected a yaskawa:// URL"), self.CONTROLLER)
         parsed.check_options({"robot", "station", "ppu"})
         self.host, self.port = parsed.host, int(parsed.port or HSES_PORT)
         self.robot_group = self._int_option(parsed.option("robot", "1"), "robot", 1, 8)
@@ -134,15 +135,14 @@ class YaskawaRobot(ThreadedRobot):
         if self.station is not None:
             text = parsed.options.get("ppu")
             if not text:
-                raise BadRobotURLError(url, "option 'ppu' (pulses per deg or mm of each station axis) is "
-                                            "required with 'station'", self.CONTROLLER)
+                raise BadRobotURLError(url, Note("option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'"), self.CONTROLLER)
             try:
                 self.ppu = [float(p) for p in text.split(",")]
             except ValueError:
-                raise BadRobotURLError(url, f"option 'ppu': expected numbers separated by commas, got {text!r}",
+                raise BadRobotURLError(url, Note("option 'ppu': expected numbers separated by commas, got {0!r}", text),
                                        self.CONTROLLER) from None
             if not 1 <= len(self.ppu) <= 8 or not all(p > 0 for p in self.ppu):
-                raise BadRobotURLError(url, "option 'ppu': 1 to 8 positive numbers", self.CONTROLLER)
+                raise BadRobotURLError(url, Note("option 'ppu': 1 to 8 positive numbers"), self.CONTROLLER)
         self._sock: socket.socket | None = None
         self._ids = itertools.count(1)
 
@@ -152,7 +152,7 @@ class YaskawaRobot(ThreadedRobot):
         except ValueError:
             value = -1
         if not low <= value <= high:
-            raise BadRobotURLError(self.url, f"option '{name}': expected {low}..{high}, got {text!r}", self.CONTROLLER)
+            raise BadRobotURLError(self.url, Note("option '{0}': expected {1}..{2}, got {3!r}", name, low, high, text), self.CONTROLLER)
         return value
 
     def _open(self) -> None:
@@ -161,7 +161,7 @@ class YaskawaRobot(ThreadedRobot):
             sock.connect((self.host, self.port))  # connected UDP: a closed port shows as "refused"
         except OSError as exc:
             sock.close()
-            raise self.error(RobotConnectError, f"cannot reach UDP port {self.port} ({exc.strerror or exc})") from None
+            raise self.error(RobotConnectError, Note("cannot reach UDP port {0} ({1})", self.port, exc.strerror or exc)) from None
         sock.settimeout(self.io_timeout)
         self._sock = sock
 
@@ -178,18 +178,16 @@ class YaskawaRobot(ThreadedRobot):
                 except ValueError as exc:
                     if "answer to request" in str(exc):
                         continue  # a late answer to an earlier request
-                    raise self.error(MalformedAnswerError, f"HSES 0x75 instance {instance}: {exc}") from None
+                    raise self.error(MalformedAnswerError, Note("HSES 0x75 instance {0}: {1}", instance, exc)) from None
                 break
             else:
                 return None
         except TimeoutError:
             return None
         except ConnectionRefusedError:
-            raise self.error(RobotConnectError, f"no HSES server on UDP port {self.port} (is the High-Speed "
-                                                "Ethernet Server function enabled?)") from None
+            raise self.error(RobotConnectError, Note("no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)", self.port)) from None
         if len(data) != 52:
-            raise self.error(MalformedAnswerError, f"HSES 0x75 instance {instance}: expected 52 data bytes, "
-                                                   f"got {len(data)}")
+            raise self.error(MalformedAnswerError, Note("HSES 0x75 instance {0}: expected 52 data bytes, got {1}", instance, len(data)))
         return list(struct.unpack("<13i", data))
 
     def _poll(self) -> RobotReading | None:
@@ -197,16 +195,14 @@ class YaskawaRobot(ThreadedRobot):
         if robot is None:
             return None
         if robot[0] != 16:
-            raise self.error(MalformedAnswerError, f"robot R{self.robot_group}: data type {robot[0]}, "
-                                                   "expected 16 (base coordinates)")
+            raise self.error(MalformedAnswerError, Note("robot R{0}: data type {1}, expected 16 (base coordinates)", self.robot_group, robot[0]))
         axes: dict[str, float | None] = {}
         if self.station is not None:
             station = self._ask(20 + self.station)
             if station is None:
                 return None
             if station[0] != 0:
-                raise self.error(MalformedAnswerError, f"station S{self.station}: data type {station[0]}, "
-                                                       "expected 0 (pulses)")
+                raise self.error(MalformedAnswerError, Note("station S{0}: data type {1}, expected 0 (pulses)", self.station, station[0]))
             axes = {f"S{i + 1}": station[5 + i] / ppu for i, ppu in enumerate(self.ppu)}
         return self.reading(yaskawa_position_to_transform(robot[5:13]), axes)
 

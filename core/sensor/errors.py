@@ -10,6 +10,8 @@ from __future__ import annotations
 import errno as _errno
 import sys
 
+from core.note import Note
+
 __all__ = [
     "SensorError",
     "PortOpenError",
@@ -26,9 +28,9 @@ __all__ = [
 def silence_message(seconds: float, received: int, tail: bytes) -> str:
     """Why the board counts as dead: nothing at all, or bytes that were no valid line (shown)."""
     if received == 0:
-        return f"no reply for {seconds:g} s (board hung?)"
-    return (f"no valid line for {seconds:g} s: received {received} bytes that are not the LaserBuzz protocol, "
-            f"ending {tail!r} (wrong baud rate or another device?)")
+        return Note("no reply for {0:g} s (board hung?)", seconds)
+    return Note("no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} "
+                "(wrong baud rate or another device?)", seconds, received, tail)
 
 
 class SensorError(ConnectionError):
@@ -111,17 +113,17 @@ def describe_open_error(port: str, exc: BaseException, platform: str | None = No
         elif "PermissionError" in text or "Access is denied" in text:
             code = _errno.EACCES
     if code == _errno.ENOENT or code == _errno.ENODEV or code == _errno.ENXIO:
-        return PortOpenError(port, "no such port", code)
+        return PortOpenError(port, Note("no such port"), code)
     if code == _errno.EACCES or code == _errno.EPERM:
         if platform == "win32":
-            return PortOpenError(port, "port busy (another program has it open?)", code)
-        return PortOpenError(port, "permission denied (add yourself to the dialout group)", code)
+            return PortOpenError(port, Note("port busy (another program has it open?)"), code)
+        return PortOpenError(port, Note("permission denied (add yourself to the dialout group)"), code)
     if code in (_errno.EBUSY, _errno.EAGAIN, _errno.EWOULDBLOCK) or "exclusively lock" in text:
-        return PortOpenError(port, "port busy (another program has it open?)", code)
+        return PortOpenError(port, Note("port busy (another program has it open?)"), code)
     detail = text
     lowered = detail.lower()
     prefix = f"could not open port {port}: ".lower()
     if lowered.startswith(prefix):
         detail = detail[len(prefix):]
-    return PortOpenError(port, f"cannot open ({detail})", code)
+    return PortOpenError(port, Note("cannot open ({0})", detail), code)
 

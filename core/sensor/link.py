@@ -21,6 +21,8 @@ from typing import Any
 
 import serial
 
+from core.note import Note
+
 from .errors import (
     DeviceLostError,
     DeviceSilentError,
@@ -158,7 +160,7 @@ class BoardLink:
                 except Exception as exc:  # noqa: BLE001 - never die silently
                     _log.exception("alignment sensor %s: unexpected error", self.port_name)
                     self._status.set_state(
-                        SensorState.FAULT, SensorError(self.port_name, f"internal error: {exc}")
+                        SensorState.FAULT, SensorError(self.port_name, Note("internal error: {0}", exc))
                     )
                 if stop.wait(self.timings.reconnect_interval):
                     break
@@ -194,7 +196,7 @@ class BoardLink:
         try:
             self._port.write(data)
         except (serial.SerialException, OSError) as exc:
-            raise DeviceLostError(self.port_name, "device lost (unplugged?)") from exc
+            raise DeviceLostError(self.port_name, Note("device lost (unplugged?)")) from exc
 
     def _read(self) -> bytes:
         port = self._port
@@ -204,7 +206,7 @@ class BoardLink:
         except (serial.SerialException, OSError) as exc:
             if self.stop_requested.is_set():
                 return b""
-            raise DeviceLostError(self.port_name, "device lost (unplugged?)") from exc
+            raise DeviceLostError(self.port_name, Note("device lost (unplugged?)")) from exc
         return bytes(data or b"")
 
     # ------------------------------------------------------------ dialogue
@@ -212,8 +214,7 @@ class BoardLink:
         if hello.version != PROTOCOL_VERSION:
             raise WrongDeviceError(
                 self.port_name,
-                f"unsupported LaserBuzz protocol version {hello.version} "
-                f"(this program speaks {PROTOCOL_VERSION})",
+                Note("unsupported LaserBuzz protocol version {0} (this program speaks {1})", hello.version, PROTOCOL_VERSION),
             )
         # keep the last beam report: a firmware reset does not move the pin;
         # the BEAM? below corrects it if it changed
@@ -298,7 +299,7 @@ class BoardLink:
                 if now - opened >= t.hello_timeout:
                     raise HelloTimeoutError(
                         self.port_name,
-                        f"no HELLO within {t.hello_timeout:g} s - wrong device or baud rate?",
+                        Note("no HELLO within {0:g} s - wrong device or baud rate?", t.hello_timeout),
                     )
                 continue
             if lines and status.state is SensorState.STALE:

@@ -203,33 +203,33 @@
         <translation>About BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="29" />
+        <location filename="../../calib_gui/window/files.py" line="30" />
         <source>BaseCal sessions (*.yaml *.yml);;All files (*)</source>
         <translation>BaseCal sessions (*.yaml *.yml);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="30" />
+        <location filename="../../calib_gui/window/files.py" line="31" />
         <source>Point files (*.csv *.txt);;All files (*)</source>
         <translation>Point files (*.csv *.txt);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="31" />
+        <location filename="../../calib_gui/window/files.py" line="32" />
         <source>BaseCal sessions (*.yaml *.yml);;Point files (*.csv *.txt);;All files (*)</source>
         <translation>BaseCal sessions (*.yaml *.yml);;Point files (*.csv *.txt);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="155" />
+        <location filename="../../calib_gui/main_window.py" line="156" />
         <source>&amp;Positioner</source>
         <extracomment>First start: this share of the screen's available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>&amp;Positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="156" />
+        <location filename="../../calib_gui/main_window.py" line="157" />
         <source>M&amp;ulti-robot</source>
         <translation>M&amp;ulti-robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="157" />
+        <location filename="../../calib_gui/main_window.py" line="158" />
         <source>&amp;Cell</source>
         <translation>&amp;Cell</translation>
     </message>
@@ -449,12 +449,12 @@
         <translation> Op&amp;erator </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="236" />
+        <location filename="../../calib_gui/main_window.py" line="237" />
         <source>Untitled</source>
         <translation>Untitled</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="237" />
+        <location filename="../../calib_gui/main_window.py" line="238" />
         <source>{0}[*] — BaseCal</source>
         <translation>{0}[*] — BaseCal</translation>
     </message>
@@ -465,52 +465,52 @@
         <translation>3D view not updated: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="245" />
+        <location filename="../../calib_gui/main_window.py" line="246" />
         <source>Language: {0}. It applies when BaseCal is started again.</source>
         <translation>Language: {0}. It applies when BaseCal is started again.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="55" />
+        <location filename="../../calib_gui/window/files.py" line="56" />
         <source>the new session</source>
         <translation>the new session</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="57" />
+        <location filename="../../calib_gui/window/files.py" line="58" />
         <source>Unsaved changes</source>
         <translation>Unsaved changes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="57" />
+        <location filename="../../calib_gui/window/files.py" line="58" />
         <source>Save the changes to {0}?</source>
         <translation>Save the changes to {0}?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="69" />
+        <location filename="../../calib_gui/window/files.py" line="70" />
         <source>Open session</source>
         <translation>Open session</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="85" />
+        <location filename="../../calib_gui/window/files.py" line="86" />
         <source>Cannot open</source>
         <translation>Cannot open</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="98" />
+        <location filename="../../calib_gui/window/files.py" line="99" />
         <source>Save session as</source>
         <translation>Save session as</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="111" />
+        <location filename="../../calib_gui/window/files.py" line="112" />
         <source>Save failed: {0}</source>
         <translation>Save failed: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="112" />
+        <location filename="../../calib_gui/window/files.py" line="113" />
         <source>Save failed</source>
         <translation>Save failed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="112" />
+        <location filename="../../calib_gui/window/files.py" line="113" />
         <source>{0}
 
 Nothing was lost: the session is still open, and the old file is unchanged.</source>
@@ -519,17 +519,17 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
 Nothing was lost: the session is still open, and the old file is unchanged.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="119" />
+        <location filename="../../calib_gui/window/files.py" line="120" />
         <source>Import points</source>
         <translation>Import points</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="131" />
+        <location filename="../../calib_gui/window/files.py" line="132" />
         <source>Add a positioner first: points are imported into an axis table</source>
         <translation>Add a positioner first: points are imported into an axis table</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="137" />
+        <location filename="../../calib_gui/window/files.py" line="138" />
         <source>Cannot import points</source>
         <translation>Cannot import points</translation>
     </message>
@@ -567,7 +567,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
     </message>
     <message>
         <location filename="../../calib_gui/panels/cell_results.py" line="88" />
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="127" />
         <source>Frame</source>
         <translation>Frame</translation>
     </message>
@@ -624,7 +624,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
         <translation>SUSPECT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="256" />
+        <location filename="../../calib_gui/panels/results.py" line="258" />
         <location filename="../../calib_gui/views/cell_graph.py" line="33" />
         <source>not solved</source>
         <translation>not solved</translation>
@@ -753,7 +753,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="17" />
         <source>positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'</source>
-        <extracomment>The templates of the notes the core's scene builder writes (:class:`core.present.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
+        <extracomment>The templates of the notes the core's scene builder writes (:class:`core.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
         <translation>positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'</translation>
     </message>
     <message>
@@ -802,24 +802,24 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Points: green = residual 0, red = {0:g} sigma or more; hollow grey = disabled</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="75" />
+        <location filename="../../calib_gui/session/files.py" line="76" />
         <source>New session</source>
         <extracomment>How long after a file read in the background appears its solve starts (ms): the window paints it first.</extracomment>
         <translation>New session</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="89" />
+        <location filename="../../calib_gui/session/files.py" line="90" />
         <source>Opening {0}…</source>
         <translation>Opening {0}…</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="93" />
-        <location filename="../../calib_gui/session/files.py" line="112" />
+        <location filename="../../calib_gui/session/files.py" line="94" />
+        <location filename="../../calib_gui/session/files.py" line="113" />
         <source>Opened {0}</source>
         <translation>Opened {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="135" />
+        <location filename="../../calib_gui/session/files.py" line="136" />
         <source>Saved {0}</source>
         <translation>Saved {0}</translation>
     </message>
@@ -845,8 +845,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="54" />
-        <location filename="../../calib_gui/panels/results.py" line="142" />
+        <location filename="../../calib_gui/panels/results.py" line="55" />
+        <location filename="../../calib_gui/panels/results.py" line="143" />
         <source>Link length</source>
         <translation>Link length</translation>
     </message>
@@ -954,6 +954,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="42" />
         <location filename="../../calib_gui/models/touch_tables.py" line="106" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
         <source>Label</source>
         <translation>Label</translation>
     </message>
@@ -972,6 +974,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="46" />
         <location filename="../../calib_gui/models/touch_tables.py" line="110" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <source>Residual</source>
         <translation>Residual</translation>
     </message>
@@ -981,7 +984,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>P1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="95" />
+        <location filename="../../calib_gui/panels/alignment.py" line="96" />
         <source>Alignment sensor</source>
         <extracomment>Sensor state (other than ready) -&gt; key of :data:`INDICATOR_LOOKS`.</extracomment>
         <translation>Alignment sensor</translation>
@@ -1007,22 +1010,23 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Refresh the list of ports</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="71" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="72" />
         <source>Connect</source>
         <translation>Connect</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="73" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="74" />
         <source>Disconnect</source>
         <translation>Disconnect</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="149" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="152" />
         <source>Not connected</source>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="151" />
+        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
     </message>
@@ -1053,99 +1057,311 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>pin {0}, {1}, {2} mm - {3} mm off axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="118" />
+        <location filename="../../calib_gui/panels/alignment.py" line="119" />
         <source>The touch row a laser confirmation (ALIGNED) is recorded into</source>
         <translation>The touch row a laser confirmation (ALIGNED) is recorded into</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="126" />
+        <location filename="../../calib_gui/panels/alignment.py" line="127" />
         <source>Mute buzzer</source>
         <translation>Mute buzzer</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="127" />
+        <location filename="../../calib_gui/panels/alignment.py" line="128" />
         <source>Silence the board's buzzer (BUZ 0) and the app's sound</source>
         <translation>Silence the board's buzzer (BUZ 0) and the app's sound</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="190" />
+        <location filename="../../calib_gui/panels/alignment.py" line="191" />
         <source>ALIGNED goes to: {0}</source>
         <translation>ALIGNED goes to: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="191" />
+        <location filename="../../calib_gui/panels/alignment.py" line="192" />
         <source>ALIGNED goes to: no touch row selected</source>
         <translation>ALIGNED goes to: no touch row selected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="209" />
+        <location filename="../../calib_gui/panels/alignment.py" line="210" />
         <source>(no port): {0}</source>
         <translation>(no port): {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="251" />
+        <location filename="../../calib_gui/panels/alignment.py" line="252" />
         <source>The board answered an error: {0}</source>
         <translation>The board answered an error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="281" />
+        <location filename="../../calib_gui/panels/alignment.py" line="282" />
         <source>{0}: beam received - the pin is on the hole axis</source>
         <translation>{0}: beam received - the pin is on the hole axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="282" />
+        <location filename="../../calib_gui/panels/alignment.py" line="283" />
         <source>{0}: beam interrupted - the pin is off the hole axis</source>
         <translation>{0}: beam interrupted - the pin is off the hole axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="283" />
+        <location filename="../../calib_gui/panels/alignment.py" line="284" />
         <source>No sensor connected; the rest of BaseCal works without one</source>
         <translation>No sensor connected; the rest of BaseCal works without one</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="284" />
+        <location filename="../../calib_gui/panels/alignment.py" line="285" />
         <source>{0}: waiting for the board's HELLO</source>
         <translation>{0}: waiting for the board's HELLO</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="285" />
+        <location filename="../../calib_gui/panels/alignment.py" line="286" />
         <source>{0}: no data from the board recently (checking)</source>
         <translation>{0}: no data from the board recently (checking)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="42" />
+        <location filename="../../calib_gui/panels/common.py" line="35" />
+        <source>KUKA A,B,C (deg)</source>
+        <extracomment>The rotation conventions' names as the GUI shows them (the keys of :data:`core.geometry.poses.CONVENTIONS`).</extracomment>
+        <translation>KUKA A,B,C (deg)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="36" />
+        <source>FANUC W,P,R (deg)</source>
+        <translation>FANUC W,P,R (deg)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="37" />
+        <source>Yaskawa Rx,Ry,Rz (deg)</source>
+        <translation>Yaskawa Rx,Ry,Rz (deg)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="38" />
+        <source>ABB quaternion q1..q4</source>
+        <translation>ABB quaternion q1..q4</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="39" />
+        <source>UR rotation vector (rad)</source>
+        <translation>UR rotation vector (rad)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="40" />
+        <source>3x3 matrix</source>
+        <translation>3x3 matrix</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="58" />
         <source>Rotation convention for poses and copy buttons</source>
         <translation>Rotation convention for poses and copy buttons</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="123" />
+        <location filename="../../calib_gui/panels/common.py" line="135" />
+        <source>✖ error: {0}{1}</source>
+        <translation>✖ error: {0}{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="217" />
+        <source>Copied to the clipboard ({0})</source>
+        <translation>Copied to the clipboard ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="219" />
+        <source>Nothing to copy: not solved yet</source>
+        <translation>Nothing to copy: not solved yet</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <source>Touch</source>
+        <translation>Touch</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <source>Normalised</source>
+        <translation>Normalised</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <source>Flag</source>
+        <translation>Flag</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="49" />
+        <source>LOO shift</source>
+        <translation>LOO shift</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="49" />
+        <source>LOO rotation</source>
+        <translation>LOO rotation</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="49" />
+        <source>Fit without it</source>
+        <translation>Fit without it</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <source>Axis</source>
+        <translation>Axis</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <source>Touches</source>
+        <translation>Touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <source>Off fitted axis</source>
+        <translation>Off fitted axis</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Check</source>
+        <translation>Check</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Measured</source>
+        <translation>Measured</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Predicted</source>
+        <translation>Predicted</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Distance</source>
+        <translation>Distance</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="52" />
+        <source>Expected (RMS)</source>
+        <translation>Expected (RMS)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="52" />
+        <source>Sigmas</source>
+        <translation>Sigmas</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="126" />
         <source>No diagnostics yet: solve the session first.</source>
         <translation>No diagnostics yet: solve the session first.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="126" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="129" />
         <source>Geometry warnings</source>
         <translation>Geometry warnings</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="134" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="137" />
         <source>Consistency with the touch sigma</source>
         <translation>Consistency with the touch sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="142" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="145" />
         <source>Touches: residuals, outliers, leave-one-out</source>
         <translation>Touches: residuals, outliers, leave-one-out</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="158" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="161" />
         <source>The paper's 3-touch solutions (Tables I-III)</source>
         <translation>The paper's 3-touch solutions (Tables I-III)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="167" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="170" />
         <source>Validation checks (not used in the fit)</source>
         <translation>Validation checks (not used in the fit)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="243" />
+        <source>None: the touch geometry is sound.</source>
+        <translation>None: the touch geometry is sound.</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="255" />
+        <source>{0}: chi-square {1:.2f} for {2} dof, p = {3:.3g}: {4}</source>
+        <translation>{0}: chi-square {1:.2f} for {2} dof, p = {3:.3g}: {4}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="257" />
+        <source>; touches scatter like {0:.3f} {1} (touch_sigma {2:.3f} {1})</source>
+        <translation>; touches scatter like {0:.3f} {1} (touch_sigma {2:.3f} {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="270" />
+        <source>normalised {0} sigma (chi-square {1}, {2} dof, p {3})</source>
+        <translation>normalised {0} sigma (chi-square {1}, {2} dof, p {3})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="271" />
+        <source>; {0} sigma once the outliers are left out</source>
+        <translation>; {0} sigma once the outliers are left out</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="273" />
+        <source> (approximate: equal leverage)</source>
+        <translation> (approximate: equal leverage)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="277" />
+        <source>cannot solve: {0}</source>
+        <translation>cannot solve: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="279" />
+        <source>chi-square {0:.1f}, p {1:.2g}</source>
+        <translation>chi-square {0:.1f}, p {1:.2g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="291" />
+        <source>Outliers: {0} — disable them or touch them again.</source>
+        <translation>Outliers: {0} — disable them or touch them again.</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="292" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="295" />
+        <source>{0} ({1} sigma)</source>
+        <translation>{0} ({1} sigma)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="294" />
+        <source>Suspect: {0} (the fit is still consistent; about 1 touch in 370 is this far by chance).</source>
+        <translation>Suspect: {0} (the fit is still consistent; about 1 touch in 370 is this far by chance).</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="298" />
+        <source>No outliers.</source>
+        <translation>No outliers.</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="304" />
+        <source>{0}: leaving out {1} moves the result most ({2} {3}, {4} {5}).</source>
+        <translation>{0}: leaving out {1} moves the result most ({2} {3}, {4} {5}).</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="322" />
+        <source>spread of {0}'s solutions: {1} {2}</source>
+        <translation>spread of {0}'s solutions: {1} {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="331" />
+        <source>{0} first link length per solution pair: {1}; average {2} {3}</source>
+        <translation>{0} first link length per solution pair: {1}; average {2} {3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="334" />
+        <source> (nominal {0:g})</source>
+        <translation> (nominal {0:g})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="348" />
+        <source>predicted from {0}</source>
+        <translation>predicted from {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="348" />
+        <source>predicted from the fitted model</source>
+        <translation>predicted from the fitted model</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="65" />
@@ -1307,7 +1523,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="85" />
-        <location filename="../../calib_gui/panels/results.py" line="242" />
+        <location filename="../../calib_gui/panels/results.py" line="244" />
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1327,271 +1543,327 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>{0} (at the touch centroid)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="54" />
-        <location filename="../../calib_gui/panels/results.py" line="142" />
+        <location filename="../../calib_gui/panels/results.py" line="55" />
+        <location filename="../../calib_gui/panels/results.py" line="143" />
         <source>Axis angle</source>
         <translation>Axis angle</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="55" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="56" />
+        <location filename="../../calib_gui/panels/results.py" line="144" />
         <source>Common normal</source>
         <translation>Common normal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/results.py" line="218" />
         <source>Nominal</source>
         <extracomment>The actual values are in "Link geometry" just above (and in each row's tooltip).</extracomment>
         <translation>Nominal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/results.py" line="206" />
         <source>Tolerance</source>
         <translation>Tolerance</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
         <source>Deviation</source>
         <translation>Deviation</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
         <source>Result</source>
         <translation>Result</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="124" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <location filename="../../calib_gui/panels/results.py" line="125" />
         <source>Origin</source>
         <translation>Origin</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="124" />
+        <location filename="../../calib_gui/panels/results.py" line="125" />
         <source>Origin sigma</source>
         <translation>Origin sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="124" />
+        <location filename="../../calib_gui/panels/results.py" line="125" />
         <source>Direction</source>
         <translation>Direction</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <location filename="../../calib_gui/panels/results.py" line="126" />
         <source>Radius</source>
         <translation>Radius</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="126" />
         <source>Residual RMS / max</source>
         <translation>Residual RMS / max</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="126" />
         <source>Touches used</source>
         <translation>Touches used</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="139" />
+        <location filename="../../calib_gui/panels/results.py" line="140" />
         <source>Link geometry</source>
         <extracomment>per axis: {row key: value label}</extracomment>
         <translation>Link geometry</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="144" />
         <source>chi² / dof</source>
         <translation>chi² / dof</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="148" />
+        <location filename="../../calib_gui/panels/results.py" line="149" />
         <source>Deviation from nominal</source>
         <translation>Deviation from nominal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="150" />
+        <location filename="../../calib_gui/panels/results.py" line="151" />
         <source>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</source>
         <translation>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="166" />
+        <location filename="../../calib_gui/core_notes.py" line="147" />
+        <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="167" />
+        <location filename="../../calib_gui/panels/results.py" line="168" />
         <source>Nominal {0} from the drawing; empty for none</source>
         <translation>Nominal {0} from the drawing; empty for none</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="173" />
+        <location filename="../../calib_gui/panels/results.py" line="174" />
         <source>3 sigma</source>
         <translation>3 sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="174" />
+        <location filename="../../calib_gui/panels/results.py" line="175" />
         <source>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="181" />
+        <location filename="../../calib_gui/panels/results.py" line="182" />
         <source>Copy axes</source>
         <translation>Copy axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="181" />
+        <location filename="../../calib_gui/panels/results.py" line="182" />
         <source>Axis origins, directions and frames (in the chosen convention)</source>
         <translation>Axis origins, directions and frames (in the chosen convention)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="182" />
+        <location filename="../../calib_gui/panels/results.py" line="183" />
         <source>Copy link geometry</source>
         <translation>Copy link geometry</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="182" />
+        <location filename="../../calib_gui/panels/results.py" line="183" />
         <source>Link length, axis angle and common normal with sigma</source>
         <translation>Link length, axis angle and common normal with sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="239" />
+        <location filename="../../calib_gui/panels/results.py" line="210" />
+        <source>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</source>
+        <translation>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="241" />
         <source>No positioner: add one with 'Add positioner'</source>
         <translation>No positioner: add one with 'Add positioner'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="248" />
+        <location filename="../../calib_gui/panels/results.py" line="250" />
         <source>{0}: axes in {1}'s base ({2} fit)</source>
         <translation>{0}: axes in {1}'s base ({2} fit)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="251" />
+        <location filename="../../calib_gui/panels/results.py" line="253" />
         <source>Axis {0}: {1}</source>
         <translation>Axis {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="260" />
+        <location filename="../../calib_gui/panels/results.py" line="262" />
         <source>{0} {1} across / {2} along {3}</source>
         <translation>{0} {1} across / {2} along {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="265" />
+        <location filename="../../calib_gui/panels/results.py" line="267" />
         <source>{0} of {1}</source>
         <translation>{0} of {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="57" />
+        <location filename="../../calib_gui/panels/results.py" line="287" />
+        <source>Centre of the first feature's circle, on the axis line</source>
+        <translation>Centre of the first feature's circle, on the axis line</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="288" />
+        <source>1-sigma of the origin across the axis (what matters) / along it</source>
+        <translation>1-sigma of the origin across the axis (what matters) / along it</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="289" />
+        <source>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</source>
+        <translation>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="334" />
+        <source>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</source>
+        <translation>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="338" />
+        <source>— no rule</source>
+        <translation>— no rule</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="338" />
+        <source>No sigma for this quantity: give a tolerance</source>
+        <translation>No sigma for this quantity: give a tolerance</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="342" />
+        <source>✔ PASS (≤ {0})</source>
+        <translation>✔ PASS (≤ {0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="342" />
+        <source>✖ FAIL (&gt; {0})</source>
+        <translation>✖ FAIL (&gt; {0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/where.py" line="58" />
         <source>'plate': the point in the positioner's TCP frame; a robot: as read in its base at home</source>
         <translation>'plate': the point in the positioner's TCP frame; a robot: as read in its base at home</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="67" />
+        <location filename="../../calib_gui/panels/where.py" line="68" />
         <source>Positioner:</source>
         <translation>Positioner:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="68" />
+        <location filename="../../calib_gui/panels/where.py" line="69" />
         <source>Joints:</source>
         <translation>Joints:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="69" />
+        <location filename="../../calib_gui/panels/where.py" line="70" />
         <source>Point (X Y Z):</source>
         <translation>Point (X Y Z):</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="70" />
+        <location filename="../../calib_gui/panels/where.py" line="71" />
         <source>Point given in:</source>
         <translation>Point given in:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="72" />
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="73" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>X</source>
         <translation>X</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="72" />
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="73" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>Y</source>
         <translation>Y</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="72" />
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="73" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>Z</source>
         <translation>Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="80" />
+        <location filename="../../calib_gui/panels/where.py" line="81" />
         <source>Track values:</source>
         <translation>Track values:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>1-sigma</source>
         <translation>1-sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="85" />
+        <location filename="../../calib_gui/panels/where.py" line="86" />
         <source>Origin of each robot's base in the world at its track value; its 1-sigma includes the track's travel, growing away from track zero</source>
         <translation>Origin of each robot's base in the world at its track value; its 1-sigma includes the track's travel, growing away from track zero</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="91" />
+        <location filename="../../calib_gui/panels/where.py" line="92" />
         <source>Bases on tracks (origin in the world):</source>
         <translation>Bases on tracks (origin in the world):</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="145" />
+        <location filename="../../calib_gui/panels/where.py" line="146" />
         <source>track value of robot {0} (calibrated from {1:g} to {2:g} {3})</source>
         <translation>track value of robot {0} (calibrated from {1:g} to {2:g} {3})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="147" />
+        <location filename="../../calib_gui/panels/where.py" line="148" />
         <source>track value of robot {0}</source>
         <translation>track value of robot {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="214" />
+        <location filename="../../calib_gui/panels/where.py" line="215" />
         <source>joint {0} ({1})</source>
         <translation>joint {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="240" />
+        <location filename="../../calib_gui/panels/where.py" line="241" />
         <source>No positioner in this session.</source>
         <translation>No positioner in this session.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="256" />
+        <location filename="../../calib_gui/panels/where.py" line="257" />
         <source>{0} (world)</source>
         <translation>{0} (world)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="259" />
+        <location filename="../../calib_gui/panels/where.py" line="260" />
         <source>Kinematics of {0} as measured by {1}; {2} in each robot's base</source>
         <translation>Kinematics of {0} as measured by {1}; {2} in each robot's base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="261" />
+        <location filename="../../calib_gui/panels/where.py" line="262" />
         <source>{0} at track {1} {2}</source>
         <translation>{0} at track {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="264" />
+        <location filename="../../calib_gui/panels/where.py" line="265" />
         <source> With {0}'s measurement: {1} {2} away.</source>
         <translation> With {0}'s measurement: {1} {2} away.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="32" />
+        <location filename="../../calib_gui/tabs/guided.py" line="33" />
         <source>&amp;Guided mode</source>
         <translation>&amp;Guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="35" />
+        <location filename="../../calib_gui/tabs/guided.py" line="36" />
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>Show the next touch to make, in large type ({0}: skip, {1}: back)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="71" />
+        <source>Plan not used: {0}</source>
+        <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
+        <translation>Plan not used: {0}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />
@@ -1691,13 +1963,13 @@ paper: circle P1..P3 + direction P4</translation>
         <translation>Predict and compare the uncertainty of touch plans for this positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="63" />
+        <location filename="../../calib_gui/panels/results.py" line="64" />
         <source>known angles</source>
         <extracomment>How a positioner fit is shown (session key -&gt; text marked for translation, shown with tr()).</extracomment>
         <translation>known angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="63" />
+        <location filename="../../calib_gui/panels/results.py" line="64" />
         <source>circle</source>
         <translation>circle</translation>
     </message>
@@ -1788,112 +2060,112 @@ frame the touches' X Y Z are in</translation>
         <translation>Copy</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="39" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="41" />
         <source>Invalid robot address</source>
         <extracomment>Robot error class -&gt; heading (the most specific class in the error's MRO wins).</extracomment>
         <translation>Invalid robot address</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="40" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="42" />
         <source>The controller's client library is not installed</source>
         <translation>The controller's client library is not installed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="41" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="43" />
         <source>Cannot reach the controller</source>
         <translation>Cannot reach the controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="42" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="44" />
         <source>Connection to the controller lost</source>
         <translation>Connection to the controller lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="43" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="45" />
         <source>The controller stopped answering</source>
         <translation>The controller stopped answering</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="44" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="46" />
         <source>No fresh reading from the controller</source>
         <translation>No fresh reading from the controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="45" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="47" />
         <source>The controller's answer cannot be understood</source>
         <translation>The controller's answer cannot be understood</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="46" />
-        <location filename="../../calib_gui/panels/device_texts.py" line="47" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="48" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="49" />
         <source>Robot controller fault</source>
         <translation>Robot controller fault</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="51" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="53" />
         <source>Cannot open the port</source>
         <extracomment>Sensor error class -&gt; heading; a ValueError is the factory refusing the port or URL.</extracomment>
         <translation>Cannot open the port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="52" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="54" />
         <source>No greeting from the board</source>
         <translation>No greeting from the board</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="53" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="55" />
         <source>Not a supported LaserBuzz board</source>
         <translation>Not a supported LaserBuzz board</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="54" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="56" />
         <source>Sensor lost</source>
         <translation>Sensor lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="55" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="57" />
         <source>The sensor stopped answering</source>
         <translation>The sensor stopped answering</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="56" />
         <location filename="../../calib_gui/panels/device_texts.py" line="58" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="60" />
         <source>Sensor fault</source>
         <translation>Sensor fault</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="57" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="59" />
         <source>Invalid port or URL</source>
         <translation>Invalid port or URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="62" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="64" />
         <source>disconnected</source>
         <extracomment>State value (robot and sensor) -&gt; its word in the status line.</extracomment>
         <translation>disconnected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="63" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="65" />
         <source>connecting</source>
         <translation>connecting</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="64" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="66" />
         <source>connected</source>
         <translation>connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="65" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="67" />
         <source>ready</source>
         <translation>ready</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="66" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="68" />
         <source>no fresh data</source>
         <translation>no fresh data</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="67" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="69" />
         <source>fault</source>
         <translation>fault</translation>
     </message>
@@ -1953,74 +2225,74 @@ frame the touches' X Y Z are in</translation>
         <translation>Step</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="85" />
+        <location filename="../../calib_gui/panels/robot.py" line="86" />
         <location filename="../../calib_gui/robot_wiring.py" line="66" />
         <source>Robot</source>
         <extracomment>Seconds a Record waits for a reading taken after the key press. Robot state -&gt; key of :data:`ROBOT_LOOKS`.</extracomment>
         <translation>Robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="111" />
+        <location filename="../../calib_gui/panels/robot.py" line="112" />
         <source>Record touch (F9)</source>
         <translation>Record touch (F9)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="113" />
+        <location filename="../../calib_gui/panels/robot.py" line="114" />
         <source>Read the TCP and the positioner's joints from the controller into the selected row, then go to the next row (one undo step)</source>
         <translation>Read the TCP and the positioner's joints from the controller into the selected row, then go to the next row (one undo step)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="117" />
+        <location filename="../../calib_gui/panels/robot.py" line="118" />
         <source>Auto-record on ALIGNED</source>
         <translation>Auto-record on ALIGNED</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="119" />
+        <location filename="../../calib_gui/panels/robot.py" line="120" />
         <source>Record the touch whenever the laser sensor reports ALIGNED</source>
         <translation>Record the touch whenever the laser sensor reports ALIGNED</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="182" />
+        <location filename="../../calib_gui/panels/robot.py" line="183" />
         <source>Record goes to: {0}</source>
         <translation>Record goes to: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="183" />
+        <location filename="../../calib_gui/panels/robot.py" line="184" />
         <source>Record goes to: no touch row selected</source>
         <translation>Record goes to: no touch row selected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="193" />
+        <location filename="../../calib_gui/panels/robot.py" line="194" />
         <source>(no address): {0}</source>
         <translation>(no address): {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="232" />
+        <location filename="../../calib_gui/panels/robot.py" line="233" />
         <source>not connected: press Connect in the Robot dock first</source>
         <translation>not connected: press Connect in the Robot dock first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="272" />
+        <location filename="../../calib_gui/panels/robot.py" line="273" />
         <source>{0}: reading the controller</source>
         <translation>{0}: reading the controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="273" />
+        <location filename="../../calib_gui/panels/robot.py" line="274" />
         <source>No robot connected; type the touches, or choose a driver and Connect</source>
         <translation>No robot connected; type the touches, or choose a driver and Connect</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="274" />
+        <location filename="../../calib_gui/panels/robot.py" line="275" />
         <source>{0}: connecting</source>
         <translation>{0}: connecting</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="275" />
+        <location filename="../../calib_gui/panels/robot.py" line="276" />
         <source>{0}: no fresh reading for a while (controller silent?)</source>
         <translation>{0}: no fresh reading for a while (controller silent?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="282" />
+        <location filename="../../calib_gui/panels/robot.py" line="283" />
         <source>TCP {0}, {1}, {2} mm</source>
         <translation>TCP {0}, {1}, {2} mm</translation>
     </message>
@@ -2166,6 +2438,1010 @@ frame the touches' X Y Z are in</translation>
         <location filename="../../calib_gui/session/recording.py" line="167" />
         <source> - laser aligned</source>
         <translation> - laser aligned</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="277" />
+        <source>World frame: {0}</source>
+        <extracomment>Whether the last world change re-expressed the results (True) or needed a solve.</extracomment>
+        <translation>World frame: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="277" />
+        <source>first robot</source>
+        <translation>first robot</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="278" />
+        <source>World frame: {0}'s base</source>
+        <translation>World frame: {0}'s base</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="279" />
+        <source> (frames re-expressed, no refit)</source>
+        <translation> (frames re-expressed, no refit)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="294" />
+        <source>Cannot apply the suggestion: {0} is not a touch</source>
+        <translation>Cannot apply the suggestion: {0} is not a touch</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="299" />
+        <source>Cannot apply the suggestion: {0} is gone</source>
+        <translation>Cannot apply the suggestion: {0} is gone</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="303" />
+        <source>{0} changed since the suggestion: not applied</source>
+        <translation>{0} changed since the suggestion: not applied</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="306" />
+        <source>Did you mean: {0} ({1})</source>
+        <translation>Did you mean: {0} ({1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="307" />
+        <source>Applied: {0} (Undo takes it back)</source>
+        <translation>Applied: {0} (Undo takes it back)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="42" />
+        <source>Apply: {0}{1} {2} {3} → {4} ({5})</source>
+        <translation>Apply: {0}{1} {2} {3} → {4} ({5})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="84" />
+        <source>One click changes this value (Undo takes it back)</source>
+        <translation>One click changes this value (Undo takes it back)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="109" />
+        <source>: suspect {0}</source>
+        <translation>: suspect {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="110" />
+        <source> (+{0} more)</source>
+        <translation> (+{0} more)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="111" />
+        <source>✖ {0} {1}{2}{3}</source>
+        <translation>✖ {0} {1}{2}{3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="32" />
+        <source>outlier</source>
+        <extracomment>Code words of the core shown as they are in English (a touch's flag, a verdict's state, a slip kind), by value.</extracomment>
+        <translation>outlier</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="33" />
+        <source>one of</source>
+        <translation>one of</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="34" />
+        <source>suspect</source>
+        <translation>suspect</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="35" />
+        <source>unchecked</source>
+        <translation>unchecked</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="68" />
+        <location filename="../../calib_gui/core_text.py" line="36" />
+        <source>consistent</source>
+        <translation>consistent</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="37" />
+        <source>inconsistent</source>
+        <translation>inconsistent</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="38" />
+        <source>failed</source>
+        <translation>failed</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="39" />
+        <source>laser</source>
+        <translation>laser</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="40" />
+        <source>visual</source>
+        <translation>visual</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="41" />
+        <source>master</source>
+        <translation>master</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="42" />
+        <source>slave</source>
+        <translation>slave</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="44" />
+        <source>sign</source>
+        <translation>sign</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="45" />
+        <source>swap</source>
+        <translation>swap</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="46" />
+        <source>digit</source>
+        <translation>digit</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="47" />
+        <source>decimal</source>
+        <translation>decimal</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="48" />
+        <source>columns</source>
+        <translation>columns</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="18" />
+        <source>axis '{0}' is not solved</source>
+        <extracomment>Source file of the core -&gt; the templates of the Notes it makes.</extracomment>
+        <translation>axis '{0}' is not solved</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="21" />
+        <location filename="../../calib_gui/core_notes.py" line="41" />
+        <location filename="../../calib_gui/core_notes.py" line="44" />
+        <location filename="../../calib_gui/core_notes.py" line="50" />
+        <source>cannot be solved</source>
+        <translation>cannot be solved</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="22" />
+        <source>the circle fit fails near the data: no uncertainty</source>
+        <translation>the circle fit fails near the data: no uncertainty</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="25" />
+        <source>(not predictable)</source>
+        <translation>(not predictable)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="26" />
+        <source>axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</source>
+        <translation>axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="27" />
+        <source>axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</source>
+        <translation>axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="28" />
+        <source>axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</source>
+        <translation>axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="29" />
+        <source>axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</source>
+        <translation>axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="30" />
+        <source>badly spread</source>
+        <translation>badly spread</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="31" />
+        <source>nearly on one line</source>
+        <translation>nearly on one line</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="32" />
+        <source>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}</source>
+        <translation>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="35" />
+        <source>no tolerance and no sigma</source>
+        <translation>no tolerance and no sigma</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="36" />
+        <source>not computed</source>
+        <translation>not computed</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="37" />
+        <source>|deviation| &lt;= 3 sigma (no tolerance given)</source>
+        <translation>|deviation| &lt;= 3 sigma (no tolerance given)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="38" />
+        <source>|deviation| &lt;= {0:g} (tolerance)</source>
+        <translation>|deviation| &lt;= {0:g} (tolerance)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="45" />
+        <location filename="../../calib_gui/core_notes.py" line="55" />
+        <source>plan '{0}': touch sigma must be positive, got {1:g}</source>
+        <translation>plan '{0}': touch sigma must be positive, got {1:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="46" />
+        <location filename="../../calib_gui/core_notes.py" line="56" />
+        <source>plan '{0}': {1}</source>
+        <translation>plan '{0}': {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="47" />
+        <source>unknown point pattern '{0}' (use paper, box, plane or line)</source>
+        <translation>unknown point pattern '{0}' (use paper, box, plane or line)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="51" />
+        <source>plan '{0}' has {1} axis entries, the layout has {2} axes</source>
+        <translation>plan '{0}' has {1} axis entries, the layout has {2} axes</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="52" />
+        <source>plan '{0}': axis '{1}' feature radius must be positive, got {2:g}</source>
+        <translation>plan '{0}': axis '{1}' feature radius must be positive, got {2:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="53" />
+        <source>plan '{0}': fit '{1}' reports no uncertainty</source>
+        <translation>plan '{0}': fit '{1}' reports no uncertainty</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="54" />
+        <source>plan '{0}': only {1} of {2} axes can be solved</source>
+        <translation>plan '{0}': only {1} of {2} axes can be solved</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="59" />
+        <source>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'</source>
+        <translation>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="60" />
+        <source>plan '{0}': expected {1} angle lists separated by '/', got {2}</source>
+        <translation>plan '{0}': expected {1} angle lists separated by '/', got {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="61" />
+        <source>plan '{0}': radius after '@' must be a number, got '{1}'</source>
+        <translation>plan '{0}': radius after '@' must be a number, got '{1}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="64" />
+        <source>track plan '{0}': touch sigma must be positive, got {1:g}</source>
+        <translation>track plan '{0}': touch sigma must be positive, got {1:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="65" />
+        <source>track plan '{0}': {1}</source>
+        <translation>track plan '{0}': {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="69" />
+        <source>residuals too large</source>
+        <translation>residuals too large</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="70" />
+        <source>residuals too small</source>
+        <translation>residuals too small</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="71" />
+        <source>too few redundant touches</source>
+        <translation>too few redundant touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="72" />
+        <source>too few redundant touches ({0} at dof {1})</source>
+        <translation>too few redundant touches ({0} at dof {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="75" />
+        <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
+        <translation>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <source>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</source>
+        <translation>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <source>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</source>
+        <translation>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <source>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</source>
+        <translation>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <source>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
+        <translation>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <source>a rigid transform needs 3 non-collinear points</source>
+        <translation>a rigid transform needs 3 non-collinear points</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
+        <translation>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <source>the paper's method needs P1..P4</source>
+        <translation>the paper's method needs P1..P4</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <source>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
+        <translation>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <location filename="../../calib_gui/core_notes.py" line="100" />
+        <location filename="../../calib_gui/core_notes.py" line="109" />
+        <source>touch is incomplete and was left out of the fit</source>
+        <translation>touch is incomplete and was left out of the fit</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <source>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
+        <translation>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <source>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</source>
+        <translation>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="93" />
+        <source>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</source>
+        <translation>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="94" />
+        <source>axis '{0}' needs at least 3 enabled touches, got {1}</source>
+        <translation>axis '{0}' needs at least 3 enabled touches, got {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <source>axis '{0}' needs touches at 3 or more different {1} values, got {2}</source>
+        <translation>axis '{0}' needs touches at 3 or more different {1} values, got {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="96" />
+        <source>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</source>
+        <translation>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="97" />
+        <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
+        <translation>axis {0} of {1} is not calibrated: its joint value must be 0</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="98" />
+        <source>fit 'circle' has no linear axes: use known_angles</source>
+        <translation>fit 'circle' has no linear axes: use known_angles</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="99" />
+        <source>positioner '{0}' could not be fitted: {1}</source>
+        <translation>positioner '{0}' could not be fitted: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <source>touches of axis '{0}'</source>
+        <translation>touches of axis '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <source>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</source>
+        <translation>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="105" />
+        <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
+        <translation>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="106" />
+        <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
+        <translation>pair {0}-{1}: a slave on a track needs method least_squares</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <source>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</source>
+        <translation>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="108" />
+        <source>pair {0}-{1}: the touches do not determine the slave's base and its track</source>
+        <translation>pair {0}-{1}: the touches do not determine the slave's base and its track</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="110" />
+        <source>track of robot '{0}' needs at least {1} enabled touches, got {2}</source>
+        <translation>track of robot '{0}' needs at least {1} enabled touches, got {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="113" />
+        <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
+        <translation>P4 lies on the normal through the centre of P1..P3: X is undefined</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="114" />
+        <source>master and slave point counts differ ({0} vs {1})</source>
+        <translation>master and slave point counts differ ({0} vs {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="115" />
+        <source>the three touches</source>
+        <translation>the three touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="116" />
+        <source>the touches</source>
+        <translation>the touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="117" />
+        <source>touches</source>
+        <translation>touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="118" />
+        <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
+        <translation>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="121" />
+        <source>Tolerance {0}: must be a positive number, got {1:g}</source>
+        <translation>Tolerance {0}: must be a positive number, got {1:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="122" />
+        <source>a pair needs two robots: add a robot first</source>
+        <translation>a pair needs two robots: add a robot first</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="123" />
+        <source>a positioner has at most {0} axes</source>
+        <translation>a positioner has at most {0} axes</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="124" />
+        <source>a positioner needs at least one axis</source>
+        <translation>a positioner needs at least one axis</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="125" />
+        <source>axis</source>
+        <translation>axis</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="126" />
+        <source>every robot is already paired with {0}</source>
+        <translation>every robot is already paired with {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="127" />
+        <source>master and slave must be different robots</source>
+        <translation>master and slave must be different robots</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="128" />
+        <source>positioner</source>
+        <translation>positioner</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="129" />
+        <source>robot</source>
+        <translation>robot</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="130" />
+        <source>robot '{0}' is used by {1}: change or remove that first</source>
+        <translation>robot '{0}' is used by {1}: change or remove that first</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="131" />
+        <source>the {0} name must not be empty</source>
+        <translation>the {0} name must not be empty</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="132" />
+        <source>there is already a {0} (or robot) named '{1}'</source>
+        <translation>there is already a {0} (or robot) named '{1}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="133" />
+        <source>unknown fit '{0}'</source>
+        <translation>unknown fit '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="134" />
+        <source>unknown method '{0}'</source>
+        <translation>unknown method '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="135" />
+        <source>unknown robot '{0}'</source>
+        <translation>unknown robot '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="138" />
+        <source>a name must be one line of visible text, got {0!r}</source>
+        <translation>a name must be one line of visible text, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="139" />
+        <source>a positioner has 1 to {0} axes, got {1}</source>
+        <translation>a positioner has 1 to {0} axes, got {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="140" />
+        <source>duplicate axis name '{0}'</source>
+        <translation>duplicate axis name '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="141" />
+        <source>duplicate positioner '{0}' measured by '{1}'</source>
+        <translation>duplicate positioner '{0}' measured by '{1}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="142" />
+        <source>duplicate robot name '{0}'</source>
+        <translation>duplicate robot name '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="143" />
+        <source>expected {0} joint values (one per axis), got {1}</source>
+        <translation>expected {0} joint values (one per axis), got {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="144" />
+        <source>expected {0} joint values, got {1}</source>
+        <translation>expected {0} joint values, got {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="145" />
+        <source>master and slave are the same robot '{0}'</source>
+        <translation>master and slave are the same robot '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="146" />
+        <source>must be a positive number, got {0!r}</source>
+        <translation>must be a positive number, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <source>positioner name '{0}' is also a robot name</source>
+        <translation>positioner name '{0}' is also a robot name</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="149" />
+        <source>robot '{0}' is on two tracks</source>
+        <translation>robot '{0}' is on two tracks</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="150" />
+        <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
+        <translation>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="151" />
+        <source>unknown alignment method '{0}' (use laser or visual)</source>
+        <translation>unknown alignment method '{0}' (use laser or visual)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <source>unknown angle unit '{0}' (use deg or rad)</source>
+        <translation>unknown angle unit '{0}' (use deg or rad)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="153" />
+        <source>unknown axis type '{0}' (use rotary or linear)</source>
+        <translation>unknown axis type '{0}' (use rotary or linear)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="154" />
+        <source>unknown fit '{0}' (use {1})</source>
+        <translation>unknown fit '{0}' (use {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <source>unknown length unit '{0}' (use mm or m)</source>
+        <translation>unknown length unit '{0}' (use mm or m)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="156" />
+        <source>unknown method '{0}' (use {1})</source>
+        <translation>unknown method '{0}' (use {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="157" />
+        <source>unknown robot '{0}' ({1}; robots are: {2})</source>
+        <translation>unknown robot '{0}' ({1}; robots are: {2})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="160" />
+        <source>RWS connection lost ({0})</source>
+        <translation>RWS connection lost ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="161" />
+        <source>RWS error {0}: {1}</source>
+        <translation>RWS error {0}: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="162" />
+        <source>RWS refused the login (user/password?)</source>
+        <translation>RWS refused the login (user/password?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="163" />
+        <source>RWS: {0}</source>
+        <translation>RWS: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="164" />
+        <source>expected an abb:// URL</source>
+        <translation>expected an abb:// URL</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="165" />
+        <source>is Robot Web Services reachable (WAN port)?</source>
+        <translation>is Robot Web Services reachable (WAN port)?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="166" />
+        <source>malformed robtarget answer: {0}</source>
+        <translation>malformed robtarget answer: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="167" />
+        <source>malformed robtarget: {0}</source>
+        <translation>malformed robtarget: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="168" />
+        <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
+        <translation>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="171" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <source>internal error: {0}</source>
+        <translation>internal error: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="172" />
+        <source>no answer for {0:g} s (controller hung?)</source>
+        <translation>no answer for {0:g} s (controller hung?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="173" />
+        <source>no reading within {0:g} s (state {1})</source>
+        <translation>no reading within {0:g} s (state {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="174" />
+        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <source>robot URL must not be empty</source>
+        <translation>robot URL must not be empty</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="177" />
+        <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
+        <translation>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="180" />
+        <source>KUKAVARPROXY closed the connection</source>
+        <translation>KUKAVARPROXY closed the connection</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="181" />
+        <source>KUKAVARPROXY closed the connection at once</source>
+        <translation>KUKAVARPROXY closed the connection at once</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="182" />
+        <source>KUKAVARPROXY connection lost ({0})</source>
+        <translation>KUKAVARPROXY connection lost ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
+        <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <source>cannot decode the KUKAVARPROXY answer ({0})</source>
+        <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <source>expected a kuka:// URL</source>
+        <translation>expected a kuka:// URL</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
+        <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <source>option 'var': not a KRL variable name: {0!r}</source>
+        <translation>option 'var': not a KRL variable name: {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <source>{0}: {1}</source>
+        <translation>{0}: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="191" />
+        <source>cannot connect to port {0} ({1})</source>
+        <translation>cannot connect to port {0} ({1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="192" />
+        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <source>connection refused on port {0}</source>
+        <translation>connection refused on port {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="193" />
+        <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
+        <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <source>unknown host name</source>
+        <translation>unknown host name</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <source>cell '{0}' already exists with {1}={2:g}</source>
+        <translation>cell '{0}' already exists with {1}={2:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="199" />
+        <source>connection lost (simulated)</source>
+        <translation>connection lost (simulated)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <source>connection refused (simulated)</source>
+        <translation>connection refused (simulated)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <source>expected a sim:// URL</source>
+        <translation>expected a sim:// URL</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
+        <translation>option 'robot': cell '{0}' has robots {1}, not {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <source>option 'seed': must be a whole number</source>
+        <translation>option 'seed': must be a whole number</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <source>option 'tol': must be &gt; 0</source>
+        <translation>option 'tol': must be &gt; 0</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <source>external axis {0} is not in use on this controller</source>
+        <translation>external axis {0} is not in use on this controller</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <source>RTDE connection lost</source>
+        <translation>RTDE connection lost</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <source>RTDE read failed ({0})</source>
+        <translation>RTDE read failed ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <source>actual_TCP_pose: {0}</source>
+        <translation>actual_TCP_pose: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <source>cannot connect to RTDE port {0} ({1})</source>
+        <translation>cannot connect to RTDE port {0} ({1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <source>expected a ur:// URL</source>
+        <translation>expected a ur:// URL</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <source>is the controller on and RTDE reachable?</source>
+        <translation>is the controller on and RTDE reachable?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
+        <translation>ur-rtde always connects to port {0}; remove ':{1}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <source>host name {0!r}: expected one word of visible characters</source>
+        <translation>host name {0!r}: expected one word of visible characters</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <source>missing host name</source>
+        <translation>missing host name</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <source>option '{0}': expected a number, got {1!r}</source>
+        <translation>option '{0}': expected a number, got {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
+        <translation>option '{0}': expected at most {1} visible characters, got {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
+        <translation>option '{0}': must be &gt;= {1:g}, got {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <source>port must be a number 0-65535</source>
+        <translation>port must be a number 0-65535</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <source>unknown controller scheme '{0}' (use {1})</source>
+        <translation>unknown controller scheme '{0}' (use {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <source>unknown option '{0}' (allowed: {1})</source>
+        <translation>unknown option '{0}' (allowed: {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
+        <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <source>HSES 0x75 instance {0}: {1}</source>
+        <translation>HSES 0x75 instance {0}: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <source>cannot reach UDP port {0} ({1})</source>
+        <translation>cannot reach UDP port {0} ({1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <source>expected a yaskawa:// URL</source>
+        <translation>expected a yaskawa:// URL</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
+        <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
+        <translation>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <source>option 'ppu': 1 to 8 positive numbers</source>
+        <translation>option 'ppu': 1 to 8 positive numbers</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
+        <translation>option 'ppu': expected numbers separated by commas, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <source>option '{0}': expected {1}..{2}, got {3!r}</source>
+        <translation>option '{0}': expected {1}..{2}, got {3!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
+        <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <source>station S{0}: data type {1}, expected 0 (pulses)</source>
+        <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <source>cannot open ({0})</source>
+        <translation>cannot open ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <source>no reply for {0:g} s (board hung?)</source>
+        <translation>no reply for {0:g} s (board hung?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <source>no such port</source>
+        <translation>no such port</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
+        <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="248" />
+        <source>permission denied (add yourself to the dialout group)</source>
+        <translation>permission denied (add yourself to the dialout group)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="249" />
+        <source>port busy (another program has it open?)</source>
+        <translation>port busy (another program has it open?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <source>device lost (unplugged?)</source>
+        <translation>device lost (unplugged?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
+        <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
+        <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <source>no uncertainty for the circle fit: {0}</source>
+        <translation>no uncertainty for the circle fit: {0}</translation>
     </message>
 </context>
 </TS>

@@ -203,33 +203,33 @@
         <translation>关于 BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="29" />
+        <location filename="../../calib_gui/window/files.py" line="30" />
         <source>BaseCal sessions (*.yaml *.yml);;All files (*)</source>
         <translation>BaseCal 会话 (*.yaml *.yml);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="30" />
+        <location filename="../../calib_gui/window/files.py" line="31" />
         <source>Point files (*.csv *.txt);;All files (*)</source>
         <translation>点文件 (*.csv *.txt);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="31" />
+        <location filename="../../calib_gui/window/files.py" line="32" />
         <source>BaseCal sessions (*.yaml *.yml);;Point files (*.csv *.txt);;All files (*)</source>
         <translation>BaseCal 会话 (*.yaml *.yml);;点文件 (*.csv *.txt);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="155" />
+        <location filename="../../calib_gui/main_window.py" line="156" />
         <source>&amp;Positioner</source>
         <extracomment>First start: this share of the screen's available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>变位机(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="156" />
+        <location filename="../../calib_gui/main_window.py" line="157" />
         <source>M&amp;ulti-robot</source>
         <translation>多机器人(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="157" />
+        <location filename="../../calib_gui/main_window.py" line="158" />
         <source>&amp;Cell</source>
         <translation>工作站(&amp;C)</translation>
     </message>
@@ -449,12 +449,12 @@
         <translation> 操作员(&amp;E) </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="236" />
+        <location filename="../../calib_gui/main_window.py" line="237" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="237" />
+        <location filename="../../calib_gui/main_window.py" line="238" />
         <source>{0}[*] — BaseCal</source>
         <translation>{0}[*] — BaseCal</translation>
     </message>
@@ -465,52 +465,52 @@
         <translation>三维视图未更新：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="245" />
+        <location filename="../../calib_gui/main_window.py" line="246" />
         <source>Language: {0}. It applies when BaseCal is started again.</source>
         <translation>语言：{0}。重新启动 BaseCal 后生效。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="55" />
+        <location filename="../../calib_gui/window/files.py" line="56" />
         <source>the new session</source>
         <translation>新会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="57" />
+        <location filename="../../calib_gui/window/files.py" line="58" />
         <source>Unsaved changes</source>
         <translation>未保存的更改</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="57" />
+        <location filename="../../calib_gui/window/files.py" line="58" />
         <source>Save the changes to {0}?</source>
         <translation>保存对 {0} 的更改吗？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="69" />
+        <location filename="../../calib_gui/window/files.py" line="70" />
         <source>Open session</source>
         <translation>打开会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="85" />
+        <location filename="../../calib_gui/window/files.py" line="86" />
         <source>Cannot open</source>
         <translation>无法打开</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="98" />
+        <location filename="../../calib_gui/window/files.py" line="99" />
         <source>Save session as</source>
         <translation>会话另存为</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="111" />
+        <location filename="../../calib_gui/window/files.py" line="112" />
         <source>Save failed: {0}</source>
         <translation>保存失败：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="112" />
+        <location filename="../../calib_gui/window/files.py" line="113" />
         <source>Save failed</source>
         <translation>保存失败</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="112" />
+        <location filename="../../calib_gui/window/files.py" line="113" />
         <source>{0}
 
 Nothing was lost: the session is still open, and the old file is unchanged.</source>
@@ -519,17 +519,17 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
 没有丢失任何内容：会话仍然打开，旧文件未被改动。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="119" />
+        <location filename="../../calib_gui/window/files.py" line="120" />
         <source>Import points</source>
         <translation>导入点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="131" />
+        <location filename="../../calib_gui/window/files.py" line="132" />
         <source>Add a positioner first: points are imported into an axis table</source>
         <translation>请先添加变位机：点会导入到某个轴的表格中</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/files.py" line="137" />
+        <location filename="../../calib_gui/window/files.py" line="138" />
         <source>Cannot import points</source>
         <translation>无法导入点</translation>
     </message>
@@ -567,7 +567,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
     </message>
     <message>
         <location filename="../../calib_gui/panels/cell_results.py" line="88" />
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="127" />
         <source>Frame</source>
         <translation>坐标系</translation>
     </message>
@@ -624,7 +624,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
         <translation>可疑</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="256" />
+        <location filename="../../calib_gui/panels/results.py" line="258" />
         <location filename="../../calib_gui/views/cell_graph.py" line="33" />
         <source>not solved</source>
         <translation>未求解</translation>
@@ -753,7 +753,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="17" />
         <source>positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'</source>
-        <extracomment>The templates of the notes the core's scene builder writes (:class:`core.present.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
+        <extracomment>The templates of the notes the core's scene builder writes (:class:`core.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
         <translation>变位机“{0}”画在机器人“{1}”的基坐标中：“{1}”未放入世界坐标系“{2}”</translation>
     </message>
     <message>
@@ -802,24 +802,24 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>点：绿色 = 残差 0，红色 = {0:g}σ 或更大；空心灰色 = 已禁用</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="75" />
+        <location filename="../../calib_gui/session/files.py" line="76" />
         <source>New session</source>
         <extracomment>How long after a file read in the background appears its solve starts (ms): the window paints it first.</extracomment>
         <translation>新会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="89" />
+        <location filename="../../calib_gui/session/files.py" line="90" />
         <source>Opening {0}…</source>
         <translation>正在打开 {0}…</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="93" />
-        <location filename="../../calib_gui/session/files.py" line="112" />
+        <location filename="../../calib_gui/session/files.py" line="94" />
+        <location filename="../../calib_gui/session/files.py" line="113" />
         <source>Opened {0}</source>
         <translation>已打开 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/files.py" line="135" />
+        <location filename="../../calib_gui/session/files.py" line="136" />
         <source>Saved {0}</source>
         <translation>已保存 {0}</translation>
     </message>
@@ -845,8 +845,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="54" />
-        <location filename="../../calib_gui/panels/results.py" line="142" />
+        <location filename="../../calib_gui/panels/results.py" line="55" />
+        <location filename="../../calib_gui/panels/results.py" line="143" />
         <source>Link length</source>
         <translation>连杆长度</translation>
     </message>
@@ -954,6 +954,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="42" />
         <location filename="../../calib_gui/models/touch_tables.py" line="106" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
         <source>Label</source>
         <translation>标签</translation>
     </message>
@@ -972,6 +974,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="46" />
         <location filename="../../calib_gui/models/touch_tables.py" line="110" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <source>Residual</source>
         <translation>残差</translation>
     </message>
@@ -981,7 +984,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>P1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="95" />
+        <location filename="../../calib_gui/panels/alignment.py" line="96" />
         <source>Alignment sensor</source>
         <extracomment>Sensor state (other than ready) -&gt; key of :data:`INDICATOR_LOOKS`.</extracomment>
         <translation>对准传感器</translation>
@@ -1007,22 +1010,23 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>刷新端口列表</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="71" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="72" />
         <source>Connect</source>
         <translation>连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="73" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="74" />
         <source>Disconnect</source>
         <translation>断开</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="149" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="152" />
         <source>Not connected</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_dock.py" line="151" />
+        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
     </message>
@@ -1053,99 +1057,311 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>针尖 {0}, {1}, {2} mm - 偏离轴线 {3} mm</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="118" />
+        <location filename="../../calib_gui/panels/alignment.py" line="119" />
         <source>The touch row a laser confirmation (ALIGNED) is recorded into</source>
         <translation>激光确认（已对准）将记录到的触点行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="126" />
+        <location filename="../../calib_gui/panels/alignment.py" line="127" />
         <source>Mute buzzer</source>
         <translation>关闭蜂鸣器</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="127" />
+        <location filename="../../calib_gui/panels/alignment.py" line="128" />
         <source>Silence the board's buzzer (BUZ 0) and the app's sound</source>
         <translation>关闭板上蜂鸣器（BUZ 0）和程序的声音</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="190" />
+        <location filename="../../calib_gui/panels/alignment.py" line="191" />
         <source>ALIGNED goes to: {0}</source>
         <translation>已对准时记录到：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="191" />
+        <location filename="../../calib_gui/panels/alignment.py" line="192" />
         <source>ALIGNED goes to: no touch row selected</source>
         <translation>已对准时记录到：未选择触点行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="209" />
+        <location filename="../../calib_gui/panels/alignment.py" line="210" />
         <source>(no port): {0}</source>
         <translation>（无端口）：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="251" />
+        <location filename="../../calib_gui/panels/alignment.py" line="252" />
         <source>The board answered an error: {0}</source>
         <translation>传感板报告错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="281" />
+        <location filename="../../calib_gui/panels/alignment.py" line="282" />
         <source>{0}: beam received - the pin is on the hole axis</source>
         <translation>{0}：收到光束 - 针尖位于孔轴线上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="282" />
+        <location filename="../../calib_gui/panels/alignment.py" line="283" />
         <source>{0}: beam interrupted - the pin is off the hole axis</source>
         <translation>{0}：光束被遮断 - 针尖偏离孔轴线</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="283" />
+        <location filename="../../calib_gui/panels/alignment.py" line="284" />
         <source>No sensor connected; the rest of BaseCal works without one</source>
         <translation>未连接传感器；BaseCal 的其他功能无需传感器即可使用</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="284" />
+        <location filename="../../calib_gui/panels/alignment.py" line="285" />
         <source>{0}: waiting for the board's HELLO</source>
         <translation>{0}：正在等待传感板的 HELLO</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/alignment.py" line="285" />
+        <location filename="../../calib_gui/panels/alignment.py" line="286" />
         <source>{0}: no data from the board recently (checking)</source>
         <translation>{0}：传感板近期无数据（正在检查）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="42" />
+        <location filename="../../calib_gui/panels/common.py" line="35" />
+        <source>KUKA A,B,C (deg)</source>
+        <extracomment>The rotation conventions' names as the GUI shows them (the keys of :data:`core.geometry.poses.CONVENTIONS`).</extracomment>
+        <translation>KUKA A,B,C (deg)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="36" />
+        <source>FANUC W,P,R (deg)</source>
+        <translation>FANUC W,P,R (deg)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="37" />
+        <source>Yaskawa Rx,Ry,Rz (deg)</source>
+        <translation>安川 Rx,Ry,Rz (deg)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="38" />
+        <source>ABB quaternion q1..q4</source>
+        <translation>ABB 四元数 q1..q4</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="39" />
+        <source>UR rotation vector (rad)</source>
+        <translation>UR 旋转矢量 (rad)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="40" />
+        <source>3x3 matrix</source>
+        <translation>3x3 矩阵</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="58" />
         <source>Rotation convention for poses and copy buttons</source>
         <translation>位姿与复制按钮所用的旋转约定</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="123" />
+        <location filename="../../calib_gui/panels/common.py" line="135" />
+        <source>✖ error: {0}{1}</source>
+        <translation>✖ 错误：{0}{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="217" />
+        <source>Copied to the clipboard ({0})</source>
+        <translation>已复制到剪贴板（{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/common.py" line="219" />
+        <source>Nothing to copy: not solved yet</source>
+        <translation>无可复制内容：尚未求解</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <source>Touch</source>
+        <translation>触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <source>Normalised</source>
+        <translation>标准化残差</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
+        <source>Flag</source>
+        <translation>标记</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="49" />
+        <source>LOO shift</source>
+        <translation>留一平移</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="49" />
+        <source>LOO rotation</source>
+        <translation>留一旋转</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="49" />
+        <source>Fit without it</source>
+        <translation>去掉后的拟合</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <source>Axis</source>
+        <translation>轴</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <source>Touches</source>
+        <translation>触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <source>Off fitted axis</source>
+        <translation>偏离拟合轴</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Check</source>
+        <translation>校验</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Measured</source>
+        <translation>实测</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Predicted</source>
+        <translation>预测</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
+        <source>Distance</source>
+        <translation>距离</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="52" />
+        <source>Expected (RMS)</source>
+        <translation>预期 (RMS)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="52" />
+        <source>Sigmas</source>
+        <translation>σ 倍数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="126" />
         <source>No diagnostics yet: solve the session first.</source>
         <translation>尚无诊断：请先求解会话。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="126" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="129" />
         <source>Geometry warnings</source>
         <translation>几何警告</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="134" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="137" />
         <source>Consistency with the touch sigma</source>
         <translation>与触碰 σ 的一致性</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="142" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="145" />
         <source>Touches: residuals, outliers, leave-one-out</source>
         <translation>触碰点：残差、离群点、留一法</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="158" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="161" />
         <source>The paper's 3-touch solutions (Tables I-III)</source>
         <translation>论文中的三点解（表 I–III）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/diagnostics.py" line="167" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="170" />
         <source>Validation checks (not used in the fit)</source>
         <translation>验证检查（不参与拟合）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="243" />
+        <source>None: the touch geometry is sound.</source>
+        <translation>无：触点几何良好。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="255" />
+        <source>{0}: chi-square {1:.2f} for {2} dof, p = {3:.3g}: {4}</source>
+        <translation>{0}：卡方 {1:.2f}，自由度 {2}，p = {3:.3g}：{4}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="257" />
+        <source>; touches scatter like {0:.3f} {1} (touch_sigma {2:.3f} {1})</source>
+        <translation>；触点离散相当于 {0:.3f} {1}（touch_sigma {2:.3f} {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="270" />
+        <source>normalised {0} sigma (chi-square {1}, {2} dof, p {3})</source>
+        <translation>标准化残差 {0}σ（卡方 {1}，自由度 {2}，p {3}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="271" />
+        <source>; {0} sigma once the outliers are left out</source>
+        <translation>；去掉离群点后为 {0}σ</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="273" />
+        <source> (approximate: equal leverage)</source>
+        <translation>（近似：按等杠杆计算）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="277" />
+        <source>cannot solve: {0}</source>
+        <translation>无法求解：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="279" />
+        <source>chi-square {0:.1f}, p {1:.2g}</source>
+        <translation>卡方 {0:.1f}，p {1:.2g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="291" />
+        <source>Outliers: {0} — disable them or touch them again.</source>
+        <translation>离群点：{0} — 请禁用或重新触碰。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="292" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="295" />
+        <source>{0} ({1} sigma)</source>
+        <translation>{0}（{1}σ）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="294" />
+        <source>Suspect: {0} (the fit is still consistent; about 1 touch in 370 is this far by chance).</source>
+        <translation>可疑：{0}（拟合仍一致；约每 370 个触点中有 1 个会偶然偏离这么远）。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="298" />
+        <source>No outliers.</source>
+        <translation>无离群点。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="304" />
+        <source>{0}: leaving out {1} moves the result most ({2} {3}, {4} {5}).</source>
+        <translation>{0}：去掉 {1} 对结果影响最大（{2} {3}，{4} {5}）。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="322" />
+        <source>spread of {0}'s solutions: {1} {2}</source>
+        <translation>{0} 各解的离散：{1} {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="331" />
+        <source>{0} first link length per solution pair: {1}; average {2} {3}</source>
+        <translation>{0} 各解对的第一连杆长度：{1}；平均 {2} {3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="334" />
+        <source> (nominal {0:g})</source>
+        <translation>（名义值 {0:g}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="348" />
+        <source>predicted from {0}</source>
+        <translation>由 {0} 预测</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/diagnostics.py" line="348" />
+        <source>predicted from the fitted model</source>
+        <translation>由拟合模型预测</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="65" />
@@ -1307,7 +1523,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="85" />
-        <location filename="../../calib_gui/panels/results.py" line="242" />
+        <location filename="../../calib_gui/panels/results.py" line="244" />
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1327,271 +1543,327 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>{0}（在触碰点质心处）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="54" />
-        <location filename="../../calib_gui/panels/results.py" line="142" />
+        <location filename="../../calib_gui/panels/results.py" line="55" />
+        <location filename="../../calib_gui/panels/results.py" line="143" />
         <source>Axis angle</source>
         <translation>轴夹角</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="55" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="56" />
+        <location filename="../../calib_gui/panels/results.py" line="144" />
         <source>Common normal</source>
         <translation>公垂线</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/results.py" line="218" />
         <source>Nominal</source>
         <extracomment>The actual values are in "Link geometry" just above (and in each row's tooltip).</extracomment>
         <translation>名义值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/results.py" line="206" />
         <source>Tolerance</source>
         <translation>公差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
         <source>Deviation</source>
         <translation>偏差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="59" />
+        <location filename="../../calib_gui/panels/results.py" line="60" />
         <source>Result</source>
         <translation>结论</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="124" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <location filename="../../calib_gui/panels/results.py" line="125" />
         <source>Origin</source>
         <translation>原点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="124" />
+        <location filename="../../calib_gui/panels/results.py" line="125" />
         <source>Origin sigma</source>
         <translation>原点 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="124" />
+        <location filename="../../calib_gui/panels/results.py" line="125" />
         <source>Direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
+        <location filename="../../calib_gui/panels/results.py" line="126" />
         <source>Radius</source>
         <translation>半径</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="126" />
         <source>Residual RMS / max</source>
         <translation>残差 RMS / 最大值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="126" />
         <source>Touches used</source>
         <translation>使用的触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="139" />
+        <location filename="../../calib_gui/panels/results.py" line="140" />
         <source>Link geometry</source>
         <extracomment>per axis: {row key: value label}</extracomment>
         <translation>连杆几何</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="144" />
         <source>chi² / dof</source>
         <translation>χ² / 自由度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="148" />
+        <location filename="../../calib_gui/panels/results.py" line="149" />
         <source>Deviation from nominal</source>
         <translation>与名义值的偏差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="150" />
+        <location filename="../../calib_gui/panels/results.py" line="151" />
         <source>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</source>
         <translation>名义值与公差保存在会话中；导出给出相同的判定。无公差时：|偏差| ≤ 3σ。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="166" />
+        <location filename="../../calib_gui/core_notes.py" line="147" />
+        <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="167" />
+        <location filename="../../calib_gui/panels/results.py" line="168" />
         <source>Nominal {0} from the drawing; empty for none</source>
         <translation>图纸上的名义{0}；留空表示无</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="173" />
+        <location filename="../../calib_gui/panels/results.py" line="174" />
         <source>3 sigma</source>
         <translation>3σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="174" />
+        <location filename="../../calib_gui/panels/results.py" line="175" />
         <source>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>{0}允许的 |偏差|（保存在会话中）；
 留空：规则为 |偏差| &lt;= 3σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="181" />
+        <location filename="../../calib_gui/panels/results.py" line="182" />
         <source>Copy axes</source>
         <translation>复制轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="181" />
+        <location filename="../../calib_gui/panels/results.py" line="182" />
         <source>Axis origins, directions and frames (in the chosen convention)</source>
         <translation>轴的原点、方向和坐标系（所选约定）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="182" />
+        <location filename="../../calib_gui/panels/results.py" line="183" />
         <source>Copy link geometry</source>
         <translation>复制连杆几何</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="182" />
+        <location filename="../../calib_gui/panels/results.py" line="183" />
         <source>Link length, axis angle and common normal with sigma</source>
         <translation>连杆长度、轴夹角和公垂线，含 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="239" />
+        <location filename="../../calib_gui/panels/results.py" line="210" />
+        <source>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</source>
+        <translation>公差 {0}：必须为正数（留空则按 3σ 规则），输入为 {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="241" />
         <source>No positioner: add one with 'Add positioner'</source>
         <translation>没有变位机：请用“添加变位机”添加</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="248" />
+        <location filename="../../calib_gui/panels/results.py" line="250" />
         <source>{0}: axes in {1}'s base ({2} fit)</source>
         <translation>{0}：{1} 基座中的轴（{2} 拟合）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="251" />
+        <location filename="../../calib_gui/panels/results.py" line="253" />
         <source>Axis {0}: {1}</source>
         <translation>轴 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="260" />
+        <location filename="../../calib_gui/panels/results.py" line="262" />
         <source>{0} {1} across / {2} along {3}</source>
         <translation>{0} 横向 {1} / 沿轴 {2} {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="265" />
+        <location filename="../../calib_gui/panels/results.py" line="267" />
         <source>{0} of {1}</source>
         <translation>{0} / {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="57" />
+        <location filename="../../calib_gui/panels/results.py" line="287" />
+        <source>Centre of the first feature's circle, on the axis line</source>
+        <translation>第一个特征圆的圆心，位于轴线上</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="288" />
+        <source>1-sigma of the origin across the axis (what matters) / along it</source>
+        <translation>原点的 1σ：垂直于轴（关键）/ 沿轴</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="289" />
+        <source>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</source>
+        <translation>按所选姿态约定的轴坐标系：Z 沿轴线，X 指向零位时的特征</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="334" />
+        <source>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</source>
+        <translation>实际 {0}，名义 {1:g} {2}：|偏差| {3:.3f} {2}；判定规则：{4}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="338" />
+        <source>— no rule</source>
+        <translation>— 无判定规则</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="338" />
+        <source>No sigma for this quantity: give a tolerance</source>
+        <translation>该量没有 σ：请给出公差</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="342" />
+        <source>✔ PASS (≤ {0})</source>
+        <translation>✔ 合格（≤ {0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="342" />
+        <source>✖ FAIL (&gt; {0})</source>
+        <translation>✖ 不合格（&gt; {0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/where.py" line="58" />
         <source>'plate': the point in the positioner's TCP frame; a robot: as read in its base at home</source>
         <translation>“plate”：该点在变位机 TCP 坐标系中；机器人：在原位时于其基座中读取的坐标</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="67" />
+        <location filename="../../calib_gui/panels/where.py" line="68" />
         <source>Positioner:</source>
         <translation>变位机：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="68" />
+        <location filename="../../calib_gui/panels/where.py" line="69" />
         <source>Joints:</source>
         <translation>关节：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="69" />
+        <location filename="../../calib_gui/panels/where.py" line="70" />
         <source>Point (X Y Z):</source>
         <translation>点（X Y Z）：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="70" />
+        <location filename="../../calib_gui/panels/where.py" line="71" />
         <source>Point given in:</source>
         <translation>点所在坐标系：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="72" />
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="73" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>X</source>
         <translation>X</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="72" />
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="73" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>Y</source>
         <translation>Y</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="72" />
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="73" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>Z</source>
         <translation>Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="80" />
+        <location filename="../../calib_gui/panels/where.py" line="81" />
         <source>Track values:</source>
         <translation>导轨位置：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="84" />
+        <location filename="../../calib_gui/panels/where.py" line="85" />
         <source>1-sigma</source>
         <translation>1σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="85" />
+        <location filename="../../calib_gui/panels/where.py" line="86" />
         <source>Origin of each robot's base in the world at its track value; its 1-sigma includes the track's travel, growing away from track zero</source>
         <translation>各机器人基坐标原点在世界坐标系中（按其导轨位置）；1σ 包含导轨行程的不确定度，离导轨零点越远越大</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="91" />
+        <location filename="../../calib_gui/panels/where.py" line="92" />
         <source>Bases on tracks (origin in the world):</source>
         <translation>导轨上的基坐标（世界坐标系中的原点）：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="145" />
+        <location filename="../../calib_gui/panels/where.py" line="146" />
         <source>track value of robot {0} (calibrated from {1:g} to {2:g} {3})</source>
         <translation>机器人 {0} 的导轨位置（标定范围 {1:g} 至 {2:g} {3}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="147" />
+        <location filename="../../calib_gui/panels/where.py" line="148" />
         <source>track value of robot {0}</source>
         <translation>机器人 {0} 的导轨位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="214" />
+        <location filename="../../calib_gui/panels/where.py" line="215" />
         <source>joint {0} ({1})</source>
         <translation>关节 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="240" />
+        <location filename="../../calib_gui/panels/where.py" line="241" />
         <source>No positioner in this session.</source>
         <translation>本会话中没有变位机。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="256" />
+        <location filename="../../calib_gui/panels/where.py" line="257" />
         <source>{0} (world)</source>
         <translation>{0}（世界）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="259" />
+        <location filename="../../calib_gui/panels/where.py" line="260" />
         <source>Kinematics of {0} as measured by {1}; {2} in each robot's base</source>
         <translation>{0} 的运动学（由 {1} 测得）；各机器人基坐标中，单位 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="261" />
+        <location filename="../../calib_gui/panels/where.py" line="262" />
         <source>{0} at track {1} {2}</source>
         <translation>{0} 位于导轨 {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="264" />
+        <location filename="../../calib_gui/panels/where.py" line="265" />
         <source> With {0}'s measurement: {1} {2} away.</source>
         <translation> 按 {0} 的测量：相差 {1} {2}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="32" />
+        <location filename="../../calib_gui/tabs/guided.py" line="33" />
         <source>&amp;Guided mode</source>
         <translation>引导模式(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="35" />
+        <location filename="../../calib_gui/tabs/guided.py" line="36" />
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>以大字显示下一个要做的触碰点（{0}：跳过，{1}：返回）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="71" />
+        <source>Plan not used: {0}</source>
+        <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
+        <translation>未采用规划：{0}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />
@@ -1691,13 +1963,13 @@ paper：圆 P1..P3 + 方向 P4</translation>
         <translation>预测并比较此变位机各触碰计划的不确定度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="63" />
+        <location filename="../../calib_gui/panels/results.py" line="64" />
         <source>known angles</source>
         <extracomment>How a positioner fit is shown (session key -&gt; text marked for translation, shown with tr()).</extracomment>
         <translation>已知角度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="63" />
+        <location filename="../../calib_gui/panels/results.py" line="64" />
         <source>circle</source>
         <translation>圆</translation>
     </message>
@@ -1788,112 +2060,112 @@ frame the touches' X Y Z are in</source>
         <translation>复制</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="39" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="41" />
         <source>Invalid robot address</source>
         <extracomment>Robot error class -&gt; heading (the most specific class in the error's MRO wins).</extracomment>
         <translation>机器人地址无效</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="40" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="42" />
         <source>The controller's client library is not installed</source>
         <translation>未安装该控制器的客户端库</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="41" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="43" />
         <source>Cannot reach the controller</source>
         <translation>无法连接到控制器</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="42" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="44" />
         <source>Connection to the controller lost</source>
         <translation>与控制器的连接已断开</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="43" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="45" />
         <source>The controller stopped answering</source>
         <translation>控制器已停止响应</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="44" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="46" />
         <source>No fresh reading from the controller</source>
         <translation>控制器没有新的读数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="45" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="47" />
         <source>The controller's answer cannot be understood</source>
         <translation>无法识别控制器的应答</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="46" />
-        <location filename="../../calib_gui/panels/device_texts.py" line="47" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="48" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="49" />
         <source>Robot controller fault</source>
         <translation>机器人控制器故障</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="51" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="53" />
         <source>Cannot open the port</source>
         <extracomment>Sensor error class -&gt; heading; a ValueError is the factory refusing the port or URL.</extracomment>
         <translation>无法打开端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="52" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="54" />
         <source>No greeting from the board</source>
         <translation>传感板没有应答握手</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="53" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="55" />
         <source>Not a supported LaserBuzz board</source>
         <translation>不是受支持的 LaserBuzz 传感板</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="54" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="56" />
         <source>Sensor lost</source>
         <translation>传感器已断开</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="55" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="57" />
         <source>The sensor stopped answering</source>
         <translation>传感器已停止响应</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="56" />
         <location filename="../../calib_gui/panels/device_texts.py" line="58" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="60" />
         <source>Sensor fault</source>
         <translation>传感器故障</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="57" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="59" />
         <source>Invalid port or URL</source>
         <translation>端口或 URL 无效</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="62" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="64" />
         <source>disconnected</source>
         <extracomment>State value (robot and sensor) -&gt; its word in the status line.</extracomment>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="63" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="65" />
         <source>connecting</source>
         <translation>正在连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="64" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="66" />
         <source>connected</source>
         <translation>已连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="65" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="67" />
         <source>ready</source>
         <translation>就绪</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="66" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="68" />
         <source>no fresh data</source>
         <translation>无新数据</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/device_texts.py" line="67" />
+        <location filename="../../calib_gui/panels/device_texts.py" line="69" />
         <source>fault</source>
         <translation>故障</translation>
     </message>
@@ -1953,74 +2225,74 @@ frame the touches' X Y Z are in</source>
         <translation>步长</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="85" />
+        <location filename="../../calib_gui/panels/robot.py" line="86" />
         <location filename="../../calib_gui/robot_wiring.py" line="66" />
         <source>Robot</source>
         <extracomment>Seconds a Record waits for a reading taken after the key press. Robot state -&gt; key of :data:`ROBOT_LOOKS`.</extracomment>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="111" />
+        <location filename="../../calib_gui/panels/robot.py" line="112" />
         <source>Record touch (F9)</source>
         <translation>记录触点（F9）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="113" />
+        <location filename="../../calib_gui/panels/robot.py" line="114" />
         <source>Read the TCP and the positioner's joints from the controller into the selected row, then go to the next row (one undo step)</source>
         <translation>从控制器读取 TCP 和变位机关节值到所选行，然后转到下一行（一步撤销）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="117" />
+        <location filename="../../calib_gui/panels/robot.py" line="118" />
         <source>Auto-record on ALIGNED</source>
         <translation>已对准时自动记录</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="119" />
+        <location filename="../../calib_gui/panels/robot.py" line="120" />
         <source>Record the touch whenever the laser sensor reports ALIGNED</source>
         <translation>激光传感器每次报告已对准时记录触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="182" />
+        <location filename="../../calib_gui/panels/robot.py" line="183" />
         <source>Record goes to: {0}</source>
         <translation>记录到：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="183" />
+        <location filename="../../calib_gui/panels/robot.py" line="184" />
         <source>Record goes to: no touch row selected</source>
         <translation>记录到：未选择触点行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="193" />
+        <location filename="../../calib_gui/panels/robot.py" line="194" />
         <source>(no address): {0}</source>
         <translation>（无地址）：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="232" />
+        <location filename="../../calib_gui/panels/robot.py" line="233" />
         <source>not connected: press Connect in the Robot dock first</source>
         <translation>未连接：请先在机器人面板中点击“连接”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="272" />
+        <location filename="../../calib_gui/panels/robot.py" line="273" />
         <source>{0}: reading the controller</source>
         <translation>{0}：正在读取控制器</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="273" />
+        <location filename="../../calib_gui/panels/robot.py" line="274" />
         <source>No robot connected; type the touches, or choose a driver and Connect</source>
         <translation>未连接机器人；请手动输入触点，或选择驱动后点击“连接”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="274" />
+        <location filename="../../calib_gui/panels/robot.py" line="275" />
         <source>{0}: connecting</source>
         <translation>{0}：正在连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="275" />
+        <location filename="../../calib_gui/panels/robot.py" line="276" />
         <source>{0}: no fresh reading for a while (controller silent?)</source>
         <translation>{0}：较长时间没有新读数（控制器无响应？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="282" />
+        <location filename="../../calib_gui/panels/robot.py" line="283" />
         <source>TCP {0}, {1}, {2} mm</source>
         <translation>TCP {0}, {1}, {2} mm</translation>
     </message>
@@ -2166,6 +2438,1010 @@ frame the touches' X Y Z are in</source>
         <location filename="../../calib_gui/session/recording.py" line="167" />
         <source> - laser aligned</source>
         <translation> - 激光已对准</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="277" />
+        <source>World frame: {0}</source>
+        <extracomment>Whether the last world change re-expressed the results (True) or needed a solve.</extracomment>
+        <translation>世界坐标系：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="277" />
+        <source>first robot</source>
+        <translation>第一台机器人</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="278" />
+        <source>World frame: {0}'s base</source>
+        <translation>世界坐标系：{0} 的基坐标</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="279" />
+        <source> (frames re-expressed, no refit)</source>
+        <translation>（坐标系已换算，未重新拟合）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="294" />
+        <source>Cannot apply the suggestion: {0} is not a touch</source>
+        <translation>无法应用建议：{0} 不是触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="299" />
+        <source>Cannot apply the suggestion: {0} is gone</source>
+        <translation>无法应用建议：{0} 已不存在</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="303" />
+        <source>{0} changed since the suggestion: not applied</source>
+        <translation>{0} 在建议后已被修改：未应用</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="306" />
+        <source>Did you mean: {0} ({1})</source>
+        <translation>是否应为：{0}（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/controller.py" line="307" />
+        <source>Applied: {0} (Undo takes it back)</source>
+        <translation>已应用：{0}（可撤销）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="42" />
+        <source>Apply: {0}{1} {2} {3} → {4} ({5})</source>
+        <translation>应用：{0}{1} {2} {3} → {4}（{5}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="84" />
+        <source>One click changes this value (Undo takes it back)</source>
+        <translation>单击即修改此值（可撤销）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="109" />
+        <source>: suspect {0}</source>
+        <translation>：可疑 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="110" />
+        <source> (+{0} more)</source>
+        <translation>（另有 {0} 项）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="111" />
+        <source>✖ {0} {1}{2}{3}</source>
+        <translation>✖ {0} {1}{2}{3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="32" />
+        <source>outlier</source>
+        <extracomment>Code words of the core shown as they are in English (a touch's flag, a verdict's state, a slip kind), by value.</extracomment>
+        <translation>离群点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="33" />
+        <source>one of</source>
+        <translation>候选之一</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="34" />
+        <source>suspect</source>
+        <translation>可疑</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="35" />
+        <source>unchecked</source>
+        <translation>无法检验</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="68" />
+        <location filename="../../calib_gui/core_text.py" line="36" />
+        <source>consistent</source>
+        <translation>一致</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="37" />
+        <source>inconsistent</source>
+        <translation>不一致</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="38" />
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="39" />
+        <source>laser</source>
+        <translation>激光</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="40" />
+        <source>visual</source>
+        <translation>目视</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="41" />
+        <source>master</source>
+        <translation>主机器人</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="42" />
+        <source>slave</source>
+        <translation>从机器人</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="44" />
+        <source>sign</source>
+        <translation>符号</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="45" />
+        <source>swap</source>
+        <translation>数字对调</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="46" />
+        <source>digit</source>
+        <translation>错一位数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="47" />
+        <source>decimal</source>
+        <translation>小数点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="48" />
+        <source>columns</source>
+        <translation>列对调</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="18" />
+        <source>axis '{0}' is not solved</source>
+        <extracomment>Source file of the core -&gt; the templates of the Notes it makes.</extracomment>
+        <translation>轴“{0}”未求解</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="21" />
+        <location filename="../../calib_gui/core_notes.py" line="41" />
+        <location filename="../../calib_gui/core_notes.py" line="44" />
+        <location filename="../../calib_gui/core_notes.py" line="50" />
+        <source>cannot be solved</source>
+        <translation>无法求解</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="22" />
+        <source>the circle fit fails near the data: no uncertainty</source>
+        <translation>在数据附近圆拟合失败：无法给出不确定度</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="25" />
+        <source>(not predictable)</source>
+        <translation>（无法预测）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="26" />
+        <source>axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</source>
+        <translation>轴“{0}”：特征“{1}”距轴仅 {2:.3g} {3}：请用距轴约 {4:.3g} {3} 的特征：方向 σ 由 {5} 降至 {6} {7}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="27" />
+        <source>axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</source>
+        <translation>轴“{0}”：触点只覆盖行程的 {1:.3g} {2}：请再在 {3:.3g} {2} 处触碰（若轴能到达）：方向 σ 由 {4} 降至 {5} {6}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="28" />
+        <source>axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</source>
+        <translation>轴“{0}”：触点只覆盖 {1}：请再在 {2} 处触碰（若轴能到达）：原点垂直于轴的 σ 由 {3} 降至 {4} {5}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="29" />
+        <source>axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</source>
+        <translation>轴“{0}”：{1} 与 {2} 处的触点关节值几乎相同：把 {2} 处的移到 {3}：原点垂直于轴的 σ 由 {4} 变为 {5} {6}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="30" />
+        <source>badly spread</source>
+        <translation>分布不佳</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="31" />
+        <source>nearly on one line</source>
+        <translation>几乎共线</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="32" />
+        <source>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}</source>
+        <translation>机器人对 {0}-{1}：触碰点{2}（旋转条件数 {3:.3g}）：请在偏离该直线约 {4:.3g} {5} 处再触碰一点，靠近 {0} 基坐标中的 ({6})：旋转 σ 由 {7} 降至 {8} {9}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="35" />
+        <source>no tolerance and no sigma</source>
+        <translation>无公差且无 σ</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="36" />
+        <source>not computed</source>
+        <translation>未计算</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="37" />
+        <source>|deviation| &lt;= 3 sigma (no tolerance given)</source>
+        <translation>|偏差| &lt;= 3σ（未给公差）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="38" />
+        <source>|deviation| &lt;= {0:g} (tolerance)</source>
+        <translation>|偏差| &lt;= {0:g}（公差）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="45" />
+        <location filename="../../calib_gui/core_notes.py" line="55" />
+        <source>plan '{0}': touch sigma must be positive, got {1:g}</source>
+        <translation>规划“{0}”：触点 σ 必须为正，输入为 {1:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="46" />
+        <location filename="../../calib_gui/core_notes.py" line="56" />
+        <source>plan '{0}': {1}</source>
+        <translation>规划“{0}”：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="47" />
+        <source>unknown point pattern '{0}' (use paper, box, plane or line)</source>
+        <translation>未知点位样式“{0}”（可用 paper、box、plane 或 line）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="51" />
+        <source>plan '{0}' has {1} axis entries, the layout has {2} axes</source>
+        <translation>规划“{0}”有 {1} 个轴条目，而布局有 {2} 个轴</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="52" />
+        <source>plan '{0}': axis '{1}' feature radius must be positive, got {2:g}</source>
+        <translation>规划“{0}”：轴“{1}”的特征半径必须为正，输入为 {2:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="53" />
+        <source>plan '{0}': fit '{1}' reports no uncertainty</source>
+        <translation>规划“{0}”：拟合“{1}”不给出不确定度</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="54" />
+        <source>plan '{0}': only {1} of {2} axes can be solved</source>
+        <translation>规划“{0}”：{2} 个轴中只有 {1} 个可求解</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="59" />
+        <source>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'</source>
+        <translation>角度：应为 -30,0,30,60 这样的数值或 -30..60:4 这样的范围，输入为“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="60" />
+        <source>plan '{0}': expected {1} angle lists separated by '/', got {2}</source>
+        <translation>规划“{0}”：应有 {1} 组用“/”分隔的角度，实际 {2} 组</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="61" />
+        <source>plan '{0}': radius after '@' must be a number, got '{1}'</source>
+        <translation>规划“{0}”：“@”后的半径必须是数字，输入为“{1}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="64" />
+        <source>track plan '{0}': touch sigma must be positive, got {1:g}</source>
+        <translation>导轨规划“{0}”：触点 σ 必须为正，输入为 {1:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="65" />
+        <source>track plan '{0}': {1}</source>
+        <translation>导轨规划“{0}”：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="69" />
+        <source>residuals too large</source>
+        <translation>残差过大</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="70" />
+        <source>residuals too small</source>
+        <translation>残差过小</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="71" />
+        <source>too few redundant touches</source>
+        <translation>冗余触点太少</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="72" />
+        <source>too few redundant touches ({0} at dof {1})</source>
+        <translation>冗余触点太少（自由度 {1} 时{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="75" />
+        <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
+        <translation>闭环 {0} 不闭合：工作点处 {1:.3g} {2}，预期 {3:.3g} {2}（卡方 {4:.1f}，自由度 {5}）{6}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <source>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</source>
+        <translation>机器人“{0}”未通过任何已求解的机器人对与世界坐标系“{1}”相连：其基坐标未知</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <source>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</source>
+        <translation>由 {1} 测量的变位机“{0}”没有协方差（拟合“{2}”）：不参与网络拟合（请用 known_angles 拟合）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <source>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</source>
+        <translation>由 {1} 测量的变位机“{0}”：轴“{2}”基于特征“{3}”，而 {4} 的测量基于“{5}”：两者的轴 1 坐标系不同，因此不参与网络拟合</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <source>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
+        <translation>由 {1} 测量的变位机“{0}”：其第一个已求解轴与 {2} 的测量不同：不参与网络拟合</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <source>a rigid transform needs 3 non-collinear points</source>
+        <translation>刚体变换需要 3 个不共线的点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
+        <translation>机器人对 {0}-{1} 至少需要 {2} 个启用的触点，实际 {3} 个（{4}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <source>the paper's method needs P1..P4</source>
+        <translation>论文方法需要 P1..P4</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <source>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
+        <translation>论文方法只用前 4 个触点（{0}）；least_squares 会用全部 {1} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <location filename="../../calib_gui/core_notes.py" line="100" />
+        <location filename="../../calib_gui/core_notes.py" line="109" />
+        <source>touch is incomplete and was left out of the fit</source>
+        <translation>触点不完整，未参与拟合</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <source>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
+        <translation>轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须转动</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <source>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</source>
+        <translation>直线轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须移动</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="93" />
+        <source>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</source>
+        <translation>轴“{0}”无法放到零位：其触点在 {1} != 0 处，而轴“{1}”未求解</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="94" />
+        <source>axis '{0}' needs at least 3 enabled touches, got {1}</source>
+        <translation>轴“{0}”至少需要 3 个启用的触点，实际 {1} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <source>axis '{0}' needs touches at 3 or more different {1} values, got {2}</source>
+        <translation>轴“{0}”需要在 3 个或更多不同的 {1} 值处触碰，实际 {2} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="96" />
+        <source>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</source>
+        <translation>轴“{0}”：circle 拟合需要特征“{1}”的 3 个触点，实际 {2} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="97" />
+        <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
+        <translation>{1} 的轴 {0} 未标定：其关节值必须为 0</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="98" />
+        <source>fit 'circle' has no linear axes: use known_angles</source>
+        <translation>circle 拟合不支持直线轴：请用 known_angles</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="99" />
+        <source>positioner '{0}' could not be fitted: {1}</source>
+        <translation>变位机“{0}”无法拟合：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <source>touches of axis '{0}'</source>
+        <translation>轴“{0}”的触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <source>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</source>
+        <translation>机器人“{0}”导轨的所有触点都在同一导轨位置（{1:g} {2}）：两次触碰之间导轨必须移动</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="105" />
+        <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
+        <translation>机器人对 {0}-{1} 至少需要 3 个启用的触点，实际 {2} 个（刚体变换需要 3 个不共线的点）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="106" />
+        <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
+        <translation>机器人对 {0}-{1}：在导轨上的从机器人需要 least_squares 方法</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <source>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</source>
+        <translation>机器人对 {0}-{1}：从机器人的导轨无法确定：请在 2 个或更多导轨位置触碰，或为机器人“{1}”添加 tracks 条目</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="108" />
+        <source>pair {0}-{1}: the touches do not determine the slave's base and its track</source>
+        <translation>机器人对 {0}-{1}：这些触点无法确定从机器人的基坐标及其导轨</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="110" />
+        <source>track of robot '{0}' needs at least {1} enabled touches, got {2}</source>
+        <translation>机器人“{0}”的导轨至少需要 {1} 个启用的触点，实际 {2} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="113" />
+        <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
+        <translation>P4 位于过 P1..P3 圆心的法线上：X 方向无法确定</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="114" />
+        <source>master and slave point counts differ ({0} vs {1})</source>
+        <translation>主、从机器人点数不同（{0} 对 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="115" />
+        <source>the three touches</source>
+        <translation>这三个触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="116" />
+        <source>the touches</source>
+        <translation>这些触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="117" />
+        <source>touches</source>
+        <translation>触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="118" />
+        <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
+        <translation>{0}共线（在长 {2:.3g} 的直线两侧仅离散 {1:.3g}）：圆或坐标系需要不在直线上的点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="121" />
+        <source>Tolerance {0}: must be a positive number, got {1:g}</source>
+        <translation>公差 {0}：必须为正数，输入为 {1:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="122" />
+        <source>a pair needs two robots: add a robot first</source>
+        <translation>机器人对需要两台机器人：请先添加机器人</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="123" />
+        <source>a positioner has at most {0} axes</source>
+        <translation>变位机最多有 {0} 个轴</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="124" />
+        <source>a positioner needs at least one axis</source>
+        <translation>变位机至少需要一个轴</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="125" />
+        <source>axis</source>
+        <translation>轴</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="126" />
+        <source>every robot is already paired with {0}</source>
+        <translation>每台机器人都已与 {0} 组成机器人对</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="127" />
+        <source>master and slave must be different robots</source>
+        <translation>主、从机器人必须不同</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="128" />
+        <source>positioner</source>
+        <translation>变位机</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="129" />
+        <source>robot</source>
+        <translation>机器人</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="130" />
+        <source>robot '{0}' is used by {1}: change or remove that first</source>
+        <translation>机器人“{0}”被 {1} 使用：请先修改或删除</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="131" />
+        <source>the {0} name must not be empty</source>
+        <translation>{0}名称不能为空</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="132" />
+        <source>there is already a {0} (or robot) named '{1}'</source>
+        <translation>已有名为“{1}”的{0}（或机器人）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="133" />
+        <source>unknown fit '{0}'</source>
+        <translation>未知拟合“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="134" />
+        <source>unknown method '{0}'</source>
+        <translation>未知方法“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="135" />
+        <source>unknown robot '{0}'</source>
+        <translation>未知机器人“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="138" />
+        <source>a name must be one line of visible text, got {0!r}</source>
+        <translation>名称必须是一行可见文字，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="139" />
+        <source>a positioner has 1 to {0} axes, got {1}</source>
+        <translation>变位机有 1 到 {0} 个轴，实际 {1} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="140" />
+        <source>duplicate axis name '{0}'</source>
+        <translation>轴名称“{0}”重复</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="141" />
+        <source>duplicate positioner '{0}' measured by '{1}'</source>
+        <translation>由“{1}”测量的变位机“{0}”重复</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="142" />
+        <source>duplicate robot name '{0}'</source>
+        <translation>机器人名称“{0}”重复</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="143" />
+        <source>expected {0} joint values (one per axis), got {1}</source>
+        <translation>应有 {0} 个关节值（每轴一个），实际 {1} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="144" />
+        <source>expected {0} joint values, got {1}</source>
+        <translation>应有 {0} 个关节值，实际 {1} 个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="145" />
+        <source>master and slave are the same robot '{0}'</source>
+        <translation>主、从机器人是同一台机器人“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="146" />
+        <source>must be a positive number, got {0!r}</source>
+        <translation>必须为正数，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <source>positioner name '{0}' is also a robot name</source>
+        <translation>变位机名称“{0}”与机器人名称相同</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="149" />
+        <source>robot '{0}' is on two tracks</source>
+        <translation>机器人“{0}”在两条导轨上</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="150" />
+        <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
+        <translation>机器人“{0}”在导轨上：请将其设为该机器人对的从机器人（导轨位置按从机器人记录）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="151" />
+        <source>unknown alignment method '{0}' (use laser or visual)</source>
+        <translation>未知对准方式“{0}”（可用 laser 或 visual）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <source>unknown angle unit '{0}' (use deg or rad)</source>
+        <translation>未知角度单位“{0}”（可用 deg 或 rad）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="153" />
+        <source>unknown axis type '{0}' (use rotary or linear)</source>
+        <translation>未知轴类型“{0}”（可用 rotary 或 linear）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="154" />
+        <source>unknown fit '{0}' (use {1})</source>
+        <translation>未知拟合“{0}”（可用 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <source>unknown length unit '{0}' (use mm or m)</source>
+        <translation>未知长度单位“{0}”（可用 mm 或 m）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="156" />
+        <source>unknown method '{0}' (use {1})</source>
+        <translation>未知方法“{0}”（可用 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="157" />
+        <source>unknown robot '{0}' ({1}; robots are: {2})</source>
+        <translation>未知机器人“{0}”（{1}；现有机器人：{2}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="160" />
+        <source>RWS connection lost ({0})</source>
+        <translation>RWS 连接中断（{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="161" />
+        <source>RWS error {0}: {1}</source>
+        <translation>RWS 错误 {0}：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="162" />
+        <source>RWS refused the login (user/password?)</source>
+        <translation>RWS 拒绝登录（用户名/密码？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="163" />
+        <source>RWS: {0}</source>
+        <translation>RWS：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="164" />
+        <source>expected an abb:// URL</source>
+        <translation>应为 abb:// 地址</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="165" />
+        <source>is Robot Web Services reachable (WAN port)?</source>
+        <translation>Robot Web Services 是否可达（WAN 口）？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="166" />
+        <source>malformed robtarget answer: {0}</source>
+        <translation>robtarget 应答格式错误：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="167" />
+        <source>malformed robtarget: {0}</source>
+        <translation>robtarget 格式错误：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="168" />
+        <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
+        <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="171" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <source>internal error: {0}</source>
+        <translation>内部错误：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="172" />
+        <source>no answer for {0:g} s (controller hung?)</source>
+        <translation>{0:g} s 无应答（控制器死机？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="173" />
+        <source>no reading within {0:g} s (state {1})</source>
+        <translation>{0:g} s 内无读数（状态 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="174" />
+        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <source>robot URL must not be empty</source>
+        <translation>机器人地址不能为空</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="177" />
+        <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
+        <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install 'basecal[{2}]'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="180" />
+        <source>KUKAVARPROXY closed the connection</source>
+        <translation>KUKAVARPROXY 关闭了连接</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="181" />
+        <source>KUKAVARPROXY closed the connection at once</source>
+        <translation>KUKAVARPROXY 立即关闭了连接</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="182" />
+        <source>KUKAVARPROXY connection lost ({0})</source>
+        <translation>KUKAVARPROXY 连接中断（{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
+        <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <source>cannot decode the KUKAVARPROXY answer ({0})</source>
+        <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <source>expected a kuka:// URL</source>
+        <translation>应为 kuka:// 地址</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
+        <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <source>option 'var': not a KRL variable name: {0!r}</source>
+        <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <source>{0}: {1}</source>
+        <translation>{0}：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="191" />
+        <source>cannot connect to port {0} ({1})</source>
+        <translation>无法连接端口 {0}（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="192" />
+        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <source>connection refused on port {0}</source>
+        <translation>端口 {0} 拒绝连接</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="193" />
+        <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
+        <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <source>unknown host name</source>
+        <translation>未知主机名</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <source>cell '{0}' already exists with {1}={2:g}</source>
+        <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="199" />
+        <source>connection lost (simulated)</source>
+        <translation>连接中断（模拟）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <source>connection refused (simulated)</source>
+        <translation>拒绝连接（模拟）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <source>expected a sim:// URL</source>
+        <translation>应为 sim:// 地址</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
+        <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <source>option 'seed': must be a whole number</source>
+        <translation>选项 seed：必须为整数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <source>option 'tol': must be &gt; 0</source>
+        <translation>选项 tol：必须 &gt; 0</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <source>external axis {0} is not in use on this controller</source>
+        <translation>该控制器未使用外部轴 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <source>RTDE connection lost</source>
+        <translation>RTDE 连接中断</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <source>RTDE read failed ({0})</source>
+        <translation>RTDE 读取失败（{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <source>actual_TCP_pose: {0}</source>
+        <translation>actual_TCP_pose：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <source>cannot connect to RTDE port {0} ({1})</source>
+        <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <source>expected a ur:// URL</source>
+        <translation>应为 ur:// 地址</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <source>is the controller on and RTDE reachable?</source>
+        <translation>控制器是否开机，RTDE 是否可达？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
+        <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <source>host name {0!r}: expected one word of visible characters</source>
+        <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <source>missing host name</source>
+        <translation>缺少主机名</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <source>option '{0}': expected a number, got {1!r}</source>
+        <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
+        <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
+        <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <source>port must be a number 0-65535</source>
+        <translation>端口必须是 0-65535 的数字</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <source>unknown controller scheme '{0}' (use {1})</source>
+        <translation>未知控制器协议“{0}”（可用 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <source>unknown option '{0}' (allowed: {1})</source>
+        <translation>未知选项“{0}”（允许：{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
+        <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <source>HSES 0x75 instance {0}: {1}</source>
+        <translation>HSES 0x75 实例 {0}：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <source>cannot reach UDP port {0} ({1})</source>
+        <translation>无法访问 UDP 端口 {0}（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <source>expected a yaskawa:// URL</source>
+        <translation>应为 yaskawa:// 地址</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
+        <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
+        <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <source>option 'ppu': 1 to 8 positive numbers</source>
+        <translation>选项 ppu：1 到 8 个正数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
+        <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <source>option '{0}': expected {1}..{2}, got {3!r}</source>
+        <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
+        <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <source>station S{0}: data type {1}, expected 0 (pulses)</source>
+        <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <source>cannot open ({0})</source>
+        <translation>无法打开（{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <source>no reply for {0:g} s (board hung?)</source>
+        <translation>{0:g} s 无应答（板卡死机？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <source>no such port</source>
+        <translation>无此端口</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
+        <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="248" />
+        <source>permission denied (add yourself to the dialout group)</source>
+        <translation>权限不足（请将当前用户加入 dialout 组）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="249" />
+        <source>port busy (another program has it open?)</source>
+        <translation>端口被占用（其他程序已打开？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <source>device lost (unplugged?)</source>
+        <translation>设备丢失（已拔出？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
+        <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
+        <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <source>no uncertainty for the circle fit: {0}</source>
+        <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>
 </context>
 </TS>

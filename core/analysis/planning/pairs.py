@@ -12,6 +12,7 @@ from core.calibration.pairs import calibrate_pair
 from core.errors import CalibrationError
 from core.geometry.covariance import point_sigma, rotation_sigma
 from core.model.session import Pair, PairTouch, Session, Units
+from core.note import Note
 
 from .layout import DEG
 
@@ -82,7 +83,7 @@ def predict_pair(plan: PairPlan, T_slave_in_master: NDArray[np.float64] | None =
     """Predicted sigma of a pair plan, from :func:`core.calibration.pairs.calibrate_pair` on noise-free touches."""
     pts = np.asarray(plan.points, float)
     if not plan.sigma > 0:
-        raise CalibrationError(f"plan '{plan.name}': touch sigma must be positive, got {plan.sigma:g}")
+        raise CalibrationError(Note("plan '{0}': touch sigma must be positive, got {1:g}", plan.name, plan.sigma))
     T = np.eye(4) if T_slave_in_master is None else np.asarray(T_slave_in_master, float)
     Ti = np.linalg.inv(T)
     touches = [PairTouch(list(p), list((Ti @ np.append(p, 1.0))[:3]), label=f"P{i + 1}", alignment="visual")
@@ -91,7 +92,7 @@ def predict_pair(plan: PairPlan, T_slave_in_master: NDArray[np.float64] | None =
                       pairs=[Pair("master", "slave", plan.method, touches)])
     fit, errors, _ = calibrate_pair(session.pairs[0], session, "plan")
     if fit is None:
-        raise CalibrationError(f"plan '{plan.name}': {errors[0].message if errors else 'cannot be solved'}")
+        raise CalibrationError(Note("plan '{0}': {1}", plan.name, errors[0].message if errors else Note("cannot be solved")))
     C = fit.covariance
     wp = None if plan.working_point is None else point_sigma(C, np.asarray(plan.working_point, float))
     return PairPrediction(plan.name, len(pts), rotation_sigma(C) / DEG, fit.sigma["translation"],
@@ -117,7 +118,7 @@ def pair_pattern(kind: str, center: Sequence[float] = (1200.0, 0.0, 300.0), size
         return c + size * np.column_stack([np.cos(a), np.sin(a), np.zeros(n)])
     if kind == "line":
         return c + np.outer(np.linspace(-size, size, n), [1.0, 0.0, 0.0])
-    raise CalibrationError(f"unknown point pattern '{kind}' (use paper, box, plane or line)")
+    raise CalibrationError(Note("unknown point pattern '{0}' (use paper, box, plane or line)", kind))
 
 
 def fitzpatrick_tre(points: NDArray[np.float64], fle: float, target: NDArray[np.float64]) -> float:

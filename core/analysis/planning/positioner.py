@@ -13,6 +13,7 @@ from core.errors import CalibrationError
 from core.geometry.covariance import point_sigma, rotation_sigma
 from core.geometry.transforms import perpendicular_basis, rotation_about_line, unit
 from core.model.session import Axis, Positioner, Session, Touch, Units
+from core.note import Note
 
 from .layout import DEG, PositionerLayout
 
@@ -96,7 +97,7 @@ def plan_blocks(layout: PositionerLayout, plan: PositionerPlan) -> tuple[Positio
     """
     n = len(layout.axis_names)
     if len(plan.axes) != n:
-        raise CalibrationError(f"plan '{plan.name}' has {len(plan.axes)} axis entries, the layout has {n} axes")
+        raise CalibrationError(Note("plan '{0}' has {1} axis entries, the layout has {2} axes", plan.name, len(plan.axes), n))
     feats = dict(layout.features)
     blocks: list[Block] = []
     for k, ap in enumerate(plan.axes):
@@ -112,7 +113,7 @@ def plan_blocks(layout: PositionerLayout, plan: PositionerPlan) -> tuple[Positio
             o, d, r0 = layout.points[k], perpendicular_basis(u)[0], 100.0
         r = ap.radius if ap.radius is not None else r0
         if not (r > 0 or (layout.linear(k) and r == 0)):  # a linear axis' feature may sit on its drawing line
-            raise CalibrationError(f"plan '{plan.name}': axis '{layout.axis_names[k]}' feature radius must be positive, got {r:g}")
+            raise CalibrationError(Note("plan '{0}': axis '{1}' feature radius must be positive, got {2:g}", plan.name, layout.axis_names[k], r))
         names = []
         for m in range(max(1, ap.features)):
             dm = rotation_about_line(np.zeros(3), u, 2 * math.pi * m / max(1, ap.features))[:3, :3] @ d
@@ -158,15 +159,15 @@ def predict_blocks(layout: PositionerLayout, blocks: Sequence[Block], sigma: flo
         If the blocks cannot determine an axis (too few joint values, ...).
     """
     if not sigma > 0:
-        raise CalibrationError(f"plan '{name}': touch sigma must be positive, got {sigma:g}")
+        raise CalibrationError(Note("plan '{0}': touch sigma must be positive, got {1:g}", name, sigma))
     pos, session = synthetic_positioner(layout, blocks, sigma, fit)
     result, errors, _ = calibrate_positioner(pos, session, "plan")
     if errors or result is None:
-        raise CalibrationError(f"plan '{name}': {errors[0].message if errors else 'cannot be solved'}")
+        raise CalibrationError(Note("plan '{0}': {1}", name, errors[0].message if errors else Note("cannot be solved")))
     if len(result.axes) != len(blocks):
-        raise CalibrationError(f"plan '{name}': only {len(result.axes)} of {len(blocks)} axes can be solved")
+        raise CalibrationError(Note("plan '{0}': only {1} of {2} axes can be solved", name, len(result.axes), len(blocks)))
     if not result.axes[0].sigma:
-        raise CalibrationError(f"plan '{name}': fit '{fit}' reports no uncertainty")
+        raise CalibrationError(Note("plan '{0}': fit '{1}' reports no uncertainty", name, fit))
     axes = tuple({k: (v / DEG if k == "direction" else v) for k, v in a.sigma.items()} for a in result.axes)
     frame: dict[str, float] = {}
     if result.frame_covariances:

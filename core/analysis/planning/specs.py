@@ -8,6 +8,7 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 
 from core.errors import CalibrationError
+from core.note import Note
 
 from .pairs import PairPrediction
 from .positioner import AxisPlan, PositionerPlan, PositionerPrediction
@@ -33,9 +34,9 @@ def parse_angles(text: str) -> tuple[float, ...]:
             return tuple(float(v) for v in (np.linspace(a, b, n) if n > 1 else [a]))
         values = tuple(float(v) for v in text.replace(" ", "").split(",") if v != "")
     except ValueError:
-        raise CalibrationError(f"angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{text}'") from None
+        raise CalibrationError(Note("angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'", text)) from None
     if not values or not all(math.isfinite(v) for v in values):
-        raise CalibrationError(f"angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{text}'")
+        raise CalibrationError(Note("angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'", text))
     return values
 
 
@@ -48,7 +49,7 @@ def parse_plan(spec: str, n_axes: int, sigma: float, radii: Sequence[float | Non
     label, _, body = spec.rpartition("=") if "=" in spec else ("", "", spec)
     parts = [p for p in body.split("/")]
     if len(parts) != n_axes:
-        raise CalibrationError(f"plan '{spec}': expected {n_axes} angle lists separated by '/', got {len(parts)}")
+        raise CalibrationError(Note("plan '{0}': expected {1} angle lists separated by '/', got {2}", spec, n_axes, len(parts)))
     axes = []
     for k, part in enumerate(parts):
         feats = 1
@@ -61,7 +62,7 @@ def parse_plan(spec: str, n_axes: int, sigma: float, radii: Sequence[float | Non
             try:
                 radius = float(rtext)
             except ValueError:
-                raise CalibrationError(f"plan '{spec}': radius after '@' must be a number, got '{rtext}'") from None
+                raise CalibrationError(Note("plan '{0}': radius after '@' must be a number, got '{1}'", spec, rtext)) from None
         axes.append(AxisPlan(parse_angles(part), radius, feats))
     return PositionerPlan(name or label.strip() or body, tuple(axes), sigma)
 

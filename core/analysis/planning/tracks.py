@@ -16,6 +16,7 @@ from core.calibration.track import fit_track
 from core.errors import CalibrationError
 from core.geometry.covariance import trace_sigma
 from core.model.session import Session, Track, TrackTouch, Units
+from core.note import Note
 
 from .layout import DEG
 
@@ -59,7 +60,7 @@ def predict_track(plan: TrackPlan, far_end: float | None = None) -> TrackPredict
         Fewer than 3 values, all at one value, or a non-positive sigma.
     """
     if not plan.sigma > 0:
-        raise CalibrationError(f"track plan '{plan.name}': touch sigma must be positive, got {plan.sigma:g}")
+        raise CalibrationError(Note("track plan '{0}': touch sigma must be positive, got {1:g}", plan.name, plan.sigma))
     values: Sequence[float] = plan.values
     point = np.array([1000.0, 0.0, 300.0])
     travel = np.array([0.0, 1.0, 0.0])  # the fit's covariance does not depend on the direction
@@ -68,7 +69,7 @@ def predict_track(plan: TrackPlan, far_end: float | None = None) -> TrackPredict
     session = Session(robots=["robot"], units=Units("mm", "deg"), touch_sigma={"laser": float(plan.sigma)}, tracks=[track])
     fit, errors, _ = fit_track(track, session, "plan")
     if fit is None:
-        raise CalibrationError(f"track plan '{plan.name}': {errors[0].message}")
+        raise CalibrationError(Note("track plan '{0}': {1}", plan.name, errors[0].message))
     end = max(abs(float(v)) for v in values) if far_end is None else abs(float(far_end))
     sig = fit.sigma
     return TrackPrediction(plan.name, len(values), sig["direction"] / DEG, sig["scale"], end * trace_sigma(fit.covariance), end)

@@ -29,6 +29,7 @@ from core.calibration.track import TrackGain, track_pair_gain
 from core.errors import Problem
 from core.geometry.covariance import Cov6, compose_with_cov, invert_with_cov
 from core.geometry.transforms import Transform
+from core.note import Note
 
 
 @dataclass(frozen=True)
@@ -152,17 +153,16 @@ def build_network(session, positioners: Sequence, pairs: Sequence) -> Network:
         for idx, fit in fits:
             where = f"positioners[{idx}]"
             if not fit.frame_covariances:
-                warnings.append(Problem(where, f"positioner '{name}' measured by {fit.measured_by} has no covariance (fit '{fit.fit}'): "
-                                        f"left out of the network fit (use fit known_angles)", "network_excluded"))
+                warnings.append(Problem(where, Note("positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use "
+                                                    "fit known_angles)", name, fit.measured_by, fit.fit), "network_excluded"))
                 continue
             if ref is not None and fit.axes[0].feature != ref.axes[0].feature:
-                warnings.append(Problem(where, f"positioner '{name}' measured by {fit.measured_by}: axis '{fit.axes[0].name}' is built on feature "
-                                        f"'{fit.axes[0].feature}', the measurement by {ref.measured_by} on '{ref.axes[0].feature}': "
-                                        f"their axis-1 frames differ, so it is left out of the network fit", "network_excluded"))
+                warnings.append(Problem(where, Note("positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on "
+                                                    "'{5}': their axis-1 frames differ, so it is left out of the network fit", name, fit.measured_by, fit.axes[0].name, fit.axes[0].feature, ref.measured_by, ref.axes[0].feature), "network_excluded"))
                 continue
             if ref is not None and fit.axis_indices[0] != ref.axis_indices[0]:
-                warnings.append(Problem(where, f"positioner '{name}' measured by {fit.measured_by}: its first solved axis differs from the "
-                                        f"measurement by {ref.measured_by}: left out of the network fit", "network_excluded"))
+                warnings.append(Problem(where, Note("positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left "
+                                                    "out of the network fit", name, fit.measured_by, ref.measured_by), "network_excluded"))
                 continue
             ref = ref or fit
             links.append(Link(fit.measured_by, name, fit.axes[0].frame, fit.frame_covariances[0], "positioner", idx))

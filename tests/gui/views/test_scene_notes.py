@@ -10,7 +10,7 @@ import core
 import core.present.scene as scene_module
 from calib_gui import i18n
 from calib_gui.views.drawing import CORE_NOTES, notes_text
-from core.present.note import Note
+from core.note import Note
 from core.present.scene import build_scene
 
 SAMPLES = Path(__file__).resolve().parents[3] / "sample_sessions"

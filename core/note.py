@@ -1,0 +1,47 @@
+"""A message that is also its template: shown as English text by the core, translated by the GUI.
+
+A :class:`Note` is a ``str`` (the English text, for the CLI, logs, exports
+and tests: byte for byte what an f-string would have made) that keeps the
+``str.format`` template it was made from and the values put into it, so a
+front end can look the template up in its translations and format the same
+values into it.  A value that is itself a Note (a kind such as
+``Note("sign slip")``, or a message quoted inside another) is translated the
+same way, so a message built from parts is translated part by part.
+
+Write the template as a literal at the call, ``Note("axis '{0}' needs at least
+3 enabled touches, got {1}", name, n)``: the GUI lists every template (in
+:mod:`calib_gui.core_notes`) so that Qt's translation tools see them, and a
+test finds the literal templates of the core's sources that are not listed.
+A template chosen at run time comes from a module constant whose name ends in
+``_TEXTS`` (a tuple or a dict of templates), which the test collects as well.
+
+The module sits in the lowest layer (beside :mod:`core.errors`), so every
+layer, the robot connections included, can make Notes.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+__all__ = ["Note"]
+
+
+class Note(str):
+    """``template.format(*args)``, remembering ``template`` and ``args``."""
+
+    template: str
+    args: tuple[Any, ...]
+
+    def __new__(cls, template: str, *args: Any) -> Note:
+        self = super().__new__(cls, template.format(*args))
+        self.template = template
+        self.args = args
+        return self
+
+    def __getnewargs__(self) -> tuple[Any, ...]:  # type: ignore[override]
+        """Copies and pickles are made from the template and values (str's default would re-format the text)."""
+        return (self.template, *self.args)
+
+    def translated(self, translate: Any) -> str:
+        """The note in another language: ``translate(template)`` formatted with the same values, Notes among them translated too."""
+        args = tuple(a.translated(translate) if isinstance(a, Note) else a for a in self.args)
+        return str(translate(self.template)).format(*args)
