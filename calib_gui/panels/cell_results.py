@@ -8,6 +8,7 @@ from PySide6.QtWidgets import (
     QAbstractItemView,
     QHBoxLayout,
     QLabel,
+    QVBoxLayout,
     QWidget,
 )
 
@@ -59,16 +60,23 @@ class CellPanel(ResultsPanel):
         self.matrix_table.horizontalHeader().setVisible(False)
         self.matrix_table.verticalHeader().setVisible(False)
         self.matrix_table.setFont(matrix_font(self.font()))
+        # the copy buttons under the matrix's name, beside the matrix: a row less in height, so the narrow
+        # layout's frames pane (280 px at 1280x800) shows the 4x4 and both buttons whole in either language
+        side = QVBoxLayout()
+        side.setContentsMargins(0, 0, 0, 0)
+        side.addWidget(self.matrix_label)
+        side.addLayout(self.copy_row)
+        side.addStretch(1)
         row = QHBoxLayout()
         row.addWidget(self.matrix_table)
-        row.addWidget(self.matrix_label, 0, Qt.AlignmentFlag.AlignTop)
+        row.addLayout(side)
         row.addStretch(1)
         self.body.addLayout(row)
         self.copy_button(tr("Copy all frames"), tr("Every frame, one pose per line, in the chosen convention"), self.frames_copy)
         self.copy_button(tr("Copy 4x4"), tr("The selected frame as 4 tab-separated lines"), self.matrix_copy)
         self.copy_row.addStretch(1)
         self.names: list[str] = []
-        self.finish()
+        self.finish(copy_row_placed=True)
 
     def frames(self) -> dict[str, np.ndarray]:
         res = self.ctl.results

@@ -195,9 +195,11 @@ class ResultsPanel(RefreshWhenShown, QWidget):
         self.problems = ProblemList(body)
         self.copy_row = QHBoxLayout()
 
-    def finish(self) -> None:
+    def finish(self, copy_row_placed: bool = False) -> None:
+        """Add the problem list and (unless the panel placed it itself) the copy row under the body; connect."""
         self.body.addWidget(self.problems)
-        self.body.addLayout(self.copy_row)
+        if not copy_row_placed:
+            self.body.addLayout(self.copy_row)
         self.body.addStretch(1)
         self._stale = False
         self.ctl.resultsChanged.connect(lambda _r: self.changed())
