@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.errors import BaseCalError
 from core.export.bundle import export_bundle
@@ -124,8 +125,8 @@ def compare_and_export(window: Any, paths: Sequence[str] | None = None,
     try:
         comparisons = compare_with_backup(results, paths)
     except BaseCalError as exc:
-        window.show_status(f"Compare failed: {exc}")
-        QMessageBox.critical(window, tr("Controller backup"), str(exc))
+        window.show_status(tr("Compare failed: {0}").format(error_text(exc)))
+        QMessageBox.critical(window, tr("Controller backup"), error_text(exc))
         return None
     dialog = BackupCompareDialog(comparisons, window)
     window.last_backup_dialog = dialog
@@ -139,8 +140,8 @@ def compare_and_export(window: Any, paths: Sequence[str] | None = None,
         out = export_bundle(window.ctl.session, results, dest, window.ctl.path, operator=window.operator or None,
                             backup=paths)
     except (BaseCalError, OSError) as exc:
-        window.show_status(f"Export failed: {exc}")
-        QMessageBox.critical(window, tr("Export failed"), str(exc))
+        window.show_status(tr("Export failed: {0}").format(error_text(exc)))
+        QMessageBox.critical(window, tr("Export failed"), error_text(exc))
         return None
     patched = [p for p in out.files if "backup-patched" in p.parts]
     window.show_status(f"Exported {len(out.files)} files to {out.folder}, {len(patched)} of them patched backup files and diffs")

@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.errors import BaseCalError
 from core.export.bundle import export_bundle
@@ -90,8 +91,8 @@ def export_results(parent: QWidget, ctl: SessionController, dest: Path, operator
     try:
         out = export_bundle(ctl.session, results, dest, ctl.path, operator=operator or None, snapshot_png=snapshot_png())
     except (BaseCalError, OSError) as exc:
-        show_status(tr("Export failed: {0}").format(exc))
-        QMessageBox.critical(parent, tr("Export failed"), str(exc))
+        show_status(tr("Export failed: {0}").format(error_text(exc)))
+        QMessageBox.critical(parent, tr("Export failed"), error_text(exc))
         return None
     n = len(out.files)
     text = (tr("Exported {0} files to {1}") if n != 1 else tr("Exported {0} file to {1}")).format(n, out.folder)

@@ -24,6 +24,7 @@ from PySide6.QtCore import QSize, Signal
 from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QDialog, QDialogButtonBox, QTabWidget, QVBoxLayout, QWidget
 
+from calib_gui.core_text import shown
 from calib_gui.tr import tr
 from core.analysis.planning import PositionerLayout, PositionerPlan, PositionerPrediction, predict_positioner
 from core.errors import CalibrationError
@@ -238,7 +239,7 @@ class PlanDialog(QDialog):
             try:
                 preds.append(predict_positioner(lay, p))
             except CalibrationError as exc:
-                errors.append(exc.message)
+                errors.append(shown(exc.message))
         self.predictions = preds
         fill_comparison(self.results_table, [(p.name, p.rows()) for p in preds])
         pair_preds, pair_err = read_pair_plans(self.pair_table, self.pair_sigma.value())

@@ -16,6 +16,8 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import QDoubleSpinBox, QTableWidget, QTableWidgetItem, QWidget
 
+from calib_gui.core_text import shown
+from calib_gui.tr import tr
 from core.analysis.planning import (
     AxisPlan,
     PairPlan,
@@ -89,11 +91,11 @@ def read_plans(table: QTableWidget, axis_names: Sequence[str], sigma: float) -> 
                 try:
                     radius = float(rtext) if rtext else None
                 except ValueError:
-                    raise CalibrationError(f"axis '{axis_names[k]}' radius must be a number, got '{rtext}'") from None
+                    raise CalibrationError(tr("axis '{0}' radius must be a number, got '{1}'").format(axis_names[k], rtext)) from None
                 axes.append(AxisPlan(parse_angles(text), radius))
             out.append(PositionerPlan(name, tuple(axes), sigma))
         except CalibrationError as exc:
-            errors.append(f"{name}: {exc.message}")
+            errors.append(f"{name}: {shown(exc.message)}")
     return out, errors
 
 
@@ -106,9 +108,9 @@ def read_pair_plans(table: QTableWidget, sigma: float) -> tuple[list, list[str]]
             size = float(cells[2] or 250)
             preds.append(predict_pair(PairPlan(cells[0] or f"pattern {r + 1}", pair_pattern(cells[1] or "paper", size=size), sigma)))
         except ValueError:
-            errors.append(f"{cells[0]}: size must be a number, got '{cells[2]}'")
+            errors.append(tr("{0}: size must be a number, got '{1}'").format(cells[0], cells[2]))
         except CalibrationError as exc:
-            errors.append(f"{cells[0]}: {exc.message}")
+            errors.append(f"{cells[0]}: {shown(exc.message)}")
     return preds, errors
 
 

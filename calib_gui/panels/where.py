@@ -110,7 +110,7 @@ class WherePanel(QWidget):
         self.positioner_box.blockSignals(True)
         self.positioner_box.clear()
         self.point_in_box.blockSignals(True)
-        current_in = self.point_in_box.currentText()
+        current_in = self.point_in()
         self.point_in_box.clear()
         if results is not None:
             s = results.session
@@ -118,9 +118,12 @@ class WherePanel(QWidget):
             self.positioner_box.addItems(names)
             if current in names:
                 self.positioner_box.setCurrentText(current)
-            self.point_in_box.addItems([PLATE] + [r for r in s.robots if r in results.frames])
+            self.point_in_box.addItem(tr("plate"), PLATE)  # the core's word, shown translated
+            for r in s.robots:
+                if r in results.frames:
+                    self.point_in_box.addItem(r, r)
             if current_in:
-                self.point_in_box.setCurrentText(current_in)
+                self._choose_point_in(current_in)
             for sp in self.point_spins:
                 sp.setSuffix(f" {s.units.length}")
         self.point_in_box.blockSignals(False)
@@ -177,12 +180,22 @@ class WherePanel(QWidget):
             for c, v in enumerate((*p, sigma)):
                 self.bases_table.setItem(row, c, QTableWidgetItem(f"{v:.3f}"))
 
+    def point_in(self) -> str:
+        """The frame the point is given in: ``plate`` (:data:`core.analysis.where.PLATE`) or a robot's name."""
+        data = self.point_in_box.currentData()
+        return str(data) if data is not None else self.point_in_box.currentText()
+
+    def _choose_point_in(self, name: str) -> None:
+        i = self.point_in_box.findData(name)
+        if i >= 0:
+            self.point_in_box.setCurrentIndex(i)
+
     def set_inputs(self, positioner: str, joints: list[float], point: list[float], point_in: str = PLATE) -> None:
         """Set every input at once (session units) and recompute once."""
         for w in [self.positioner_box, self.point_in_box] + self.point_spins:
             w.blockSignals(True)
         self.positioner_box.setCurrentText(positioner)
-        self.point_in_box.setCurrentText(point_in)
+        self._choose_point_in(point_in)
         for w in [self.positioner_box]:
             w.blockSignals(False)
         self._rebuild_joints(recompute=False)
@@ -246,7 +259,7 @@ class WherePanel(QWidget):
         q = joints_to_model(s, name, [sp.value() for sp in self.joint_spins])
         point = [sp.value() for sp in self.point_spins]
         try:
-            w = where(r, name, q, point, self.point_in_box.currentText() or PLATE, tracks=self.track_values())
+            w = where(r, name, q, point, self.point_in() or PLATE, tracks=self.track_values())
         except WhereError as exc:
             self.status.setText(f"\u26a0 {error_text(exc)}")
             self.answered.emit(None)

@@ -11,7 +11,7 @@ from calib_gui.tr import QT_TR_NOOP, tr
 from core.note import Note
 from core.present.scene import Scene
 
-#: The templates of the notes the core's scene builder writes (:class:`core.note.Note`), listed so
+#: The templates of the notes (and label texts) the core's scene builder writes (:class:`core.note.Note`), listed so
 #: that the translation tools collect them; a test checks the list against the notes of the sample scenes.
 CORE_NOTES = (
     QT_TR_NOOP("positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"),
@@ -21,6 +21,9 @@ CORE_NOTES = (
     QT_TR_NOOP("uncertainty cones: half angle = {0:g} x the 1-sigma of each axis direction"),
     QT_TR_NOOP("robot '{0}' is not placed in the world: its base is not drawn"),
     QT_TR_NOOP("world=False: each positioner is drawn in its measuring robot's base, each pair in its master's base"),
+    # labels (drawn translated by the views with calib_gui.core_text.shown)
+    QT_TR_NOOP("{0} (world)"),
+    QT_TR_NOOP("{0} (sigma {1}, cone x{2:g})"),
 )
 
 

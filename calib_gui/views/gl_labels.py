@@ -17,6 +17,7 @@ from pyqtgraph.opengl import GLGraphicsItem
 from PySide6.QtCore import QPointF, QRectF, QTimer
 from PySide6.QtGui import QColor, QFont, QFontMetricsF, QMatrix4x4, QPainter, QPen, QVector3D
 
+from calib_gui.core_text import shown
 from core.present.label_layout import layout_labels
 from core.present.scene import Label
 
@@ -57,7 +58,7 @@ class GLLabelsItem(GLGraphicsItem.GLGraphicsItem):
         for lab in self.labels:
             p = project.map(QVector3D(*(float(v) for v in lab.xyz)))
             anchors.append((p.x(), p.y()))
-        sizes = np.array([(fm.horizontalAdvance(lab.text) + 4.0, fm.height()) for lab in self.labels])
+        sizes = np.array([(fm.horizontalAdvance(shown(lab.text)) + 4.0, fm.height()) for lab in self.labels])
         rect = QRectF(view.rect())
         self.placed = layout_labels(np.array(anchors), sizes, [lab.kind for lab in self.labels],
                                     (rect.x(), rect.y(), rect.width(), rect.height()), gap=4.0)
@@ -75,7 +76,7 @@ class GLLabelsItem(GLGraphicsItem.GLGraphicsItem):
                 painter.setPen(QPen(lead, 1.0))
                 painter.drawLine(QPointF(ax, ay), QPointF(x if x > ax else x + w, y + h / 2))
             painter.setPen(colour)
-            painter.drawText(QRectF(x, y, w, h), 0, lab.text)
+            painter.drawText(QRectF(x, y, w, h), 0, shown(lab.text))  # a core Note ("A (world)") translated
         painter.end()
         if self.hidden != self._last_hidden and self.on_hidden is not None:
             self._last_hidden = self.hidden

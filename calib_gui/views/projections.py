@@ -18,6 +18,7 @@ from PySide6.QtWidgets import QGridLayout, QWidget
 from calib_gui.tr import tr
 from core.present.scene import GREY, TRIAD_RGBA, Label, Scene
 
+from ..core_text import shown
 from .drawing import nan_join, qcolor
 from .labels2d import place_plot_labels
 from .point_cloud import PointCloudItem
@@ -171,8 +172,9 @@ class Projections:
             texts = []
             for lab in labels:
                 t = self._pooled(name, pool, used, "labels", self._new_label)
-                if t.toPlainText() != lab.text:
-                    t.setText(lab.text)
+                text = shown(lab.text)  # "A (world)": a core Note, in the installed language
+                if t.toPlainText() != text:
+                    t.setText(text)
                 rgba = tuple(lab.rgba)
                 if getattr(t, "_basecal_rgba", None) != rgba:
                     t.setColor(qcolor(rgba))

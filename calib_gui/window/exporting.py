@@ -18,6 +18,8 @@ from typing import Any
 from PySide6.QtCore import QSettings, QSize
 from PySide6.QtWidgets import QMessageBox, QWidget
 
+from calib_gui.core_text import error_text, shown
+from calib_gui.tr import tr
 from core.errors import BaseCalError
 from core.export.bundle import export_bundle
 
@@ -82,15 +84,15 @@ class Exporting:
     def _export_failed_anyway(self, out: Any, dest: Path) -> Any:
         """After an export marked FAIL: ask whether to export the controller files too (headers saying FAIL)."""
         B = QMessageBox.StandardButton
-        if QMessageBox.question(self._me(), "Calibration marked FAIL", f"{out.verdict.header}.\n\nThe record is in {out.folder}, "
-                                f"without controller files. Export again with the controller files (their headers say "
-                                f"FAIL)?", B.Yes | B.No, B.No) != B.Yes:
+        question = tr("{0}.\n\nThe record is in {1}, without controller files. Export again with the controller files "
+                      "(their headers say FAIL)?").format(shown(out.verdict.header), out.folder)
+        if QMessageBox.question(self._me(), tr("Calibration marked FAIL"), question, B.Yes | B.No, B.No) != B.Yes:
             return out
         try:
             out = export_bundle(self.ctl.session, self.ctl.solve_for_export(), dest, self.ctl.path,
                                 operator=self.operator or None, snapshot_png=self.snapshot_png(), force=True)
         except (BaseCalError, OSError) as exc:
-            QMessageBox.critical(self._me(), "Export failed", str(exc))
+            QMessageBox.critical(self._me(), tr("Export failed"), error_text(exc))
             return None
-        self.show_status(f"Exported {len(out.files)} files to {out.folder}, controller files marked FAIL")
+        self.show_status(tr("Exported {0} files to {1}, controller files marked FAIL").format(len(out.files), out.folder))
         return out

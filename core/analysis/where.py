@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from core.errors import BaseCalError, CalibrationError
 from core.geometry.covariance import point_sigma
 from core.geometry.transforms import Transform, Vector3, apply, invert
+from core.note import Note
 
 PLATE = "plate"
 
@@ -63,16 +64,16 @@ def measurements(results, name: str) -> list:
     """
     s = results.session
     if name not in [p.name for p in s.positioners]:
-        names = ", ".join(dict.fromkeys(p.name for p in s.positioners)) or "none"
-        raise WhereError(f"positioner '{name}' is not in the session (positioners: {names})")
+        names = ", ".join(dict.fromkeys(p.name for p in s.positioners)) or Note("none")
+        raise WhereError(Note("positioner '{0}' is not in the session (positioners: {1})", name, names))
     fits = [f for _, f in results.positioners if f.name == name]
     if not fits:
         why = [e.message for e in results.errors if e.where.startswith("positioners") and name in e.message]
-        raise WhereError(f"positioner '{name}' is not solved" + (f" ({why[0]})" if why else ""))
+        raise WhereError(Note("positioner '{0}' is not solved ({1})", name, why[0]) if why else Note("positioner '{0}' is not solved", name))
     known = [f for f in fits if f.measured_by in results.frames]
     if not known or name not in results.frames:
         by = ", ".join(dict.fromkeys(f.measured_by for f in fits))
-        raise WhereError(f"positioner '{name}' is measured by {by}, not connected to the world '{results.world}' by any solved pair")
+        raise WhereError(Note("positioner '{0}' is measured by {1}, not connected to the world '{2}' by any solved pair", name, by, results.world))
     anchored = _anchored(results, name, known)
     return [f for f in known if f.measured_by in anchored] + [f for f in known if f.measured_by not in anchored]
 
@@ -101,9 +102,9 @@ def _check_joints(results, name: str, joints: Sequence[float]) -> NDArray[np.flo
         measurements(results, name)  # raises: not in the session
     q = np.asarray(joints, dtype=np.float64).ravel()
     if len(q) not in n_axes:
-        raise WhereError(f"positioner '{name}' has {min(n_axes)} axes, got {len(q)} joint values")
+        raise WhereError(Note("positioner '{0}' has {1} axes, got {2} joint values", name, min(n_axes), len(q)))
     if not np.all(np.isfinite(q)):
-        raise WhereError(f"positioner '{name}': joint values must be finite numbers")
+        raise WhereError(Note("positioner '{0}': joint values must be finite numbers", name))
     return q
 
 
@@ -147,12 +148,12 @@ def tracked_bases(results, tracks: Mapping[str, float]) -> dict[str, tuple[Vecto
 def _robot(results, robot: str, tracks: Mapping[str, float] | None = None) -> Transform:
     """Robot ``robot``'s base in the world; on a track, at its value in ``tracks`` (default 0)."""
     if robot not in results.session.robots:
-        raise WhereError(f"unknown robot '{robot}' (robots are: {', '.join(results.session.robots)})")
+        raise WhereError(Note("unknown robot '{0}' (robots are: {1})", robot, ', '.join(results.session.robots)))
     if robot not in results.frames:
-        raise WhereError(f"robot '{robot}' is not connected to the world '{results.world}' by any solved pair")
+        raise WhereError(Note("robot '{0}' is not connected to the world '{1}' by any solved pair", robot, results.world))
     value = (tracks or {}).get(robot, 0.0)
     if value != 0.0 and results.track(robot) is None:
-        raise WhereError(f"robot '{robot}' is not on a solved track: it has no track value")
+        raise WhereError(Note("robot '{0}' is not on a solved track: it has no track value", robot))
     return results.frame_at(robot, value)
 
 
@@ -170,13 +171,13 @@ def tcp_in_world(results, name: str, joints_rad: Sequence[float], via: str | Non
     else:
         sel = [f for f in fits if f.measured_by == via]
         if not sel:
-            raise WhereError(f"positioner '{name}' has no solved measurement by '{via}' (measured by: {', '.join(f.measured_by for f in fits)})")
+            raise WhereError(Note("positioner '{0}' has no solved measurement by '{1}' (measured by: {2})", name, via, ', '.join(f.measured_by for f in fits)))
         fit = sel[0]
     q = _check_joints(results, name, joints_rad)
     try:
         fk = fit.forward_kinematics(q)
     except CalibrationError as exc:
-        raise WhereError(f"positioner '{name}': {exc.message}") from exc
+        raise WhereError(Note("positioner '{0}': {1}", name, exc.message)) from exc
     return _base_of(results, fit, anchored) @ fk, fit.measured_by
 
 
@@ -213,7 +214,7 @@ def where(results, positioner: str, joints_rad: Sequence[float], point: ArrayLik
     """
     p = np.asarray(point, dtype=np.float64).ravel()
     if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise WhereError("point: expected 3 finite numbers X Y Z")
+        raise WhereError(Note("point: expected 3 finite numbers X Y Z"))
     measurements(results, positioner)
     q = _check_joints(results, positioner, joints_rad)
     T, used = tcp_in_world(results, positioner, q, via)
@@ -250,7 +251,7 @@ def robot_tcp(results, robot: str, xyz: ArrayLike, positioner: str | None = None
     """
     p = np.asarray(xyz, dtype=np.float64).ravel()
     if p.shape != (3,) or not np.all(np.isfinite(p)):
-        raise WhereError("robot TCP: expected 3 finite numbers X Y Z")
+        raise WhereError(Note("robot TCP: expected 3 finite numbers X Y Z"))
     _check_tracks(results, tracks)
     pw = apply(_robot(results, robot, tracks), p)
     out = {r: apply(invert(_robot(results, r, tracks)), pw) for r in results.session.robots if r in results.frames}

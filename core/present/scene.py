@@ -223,7 +223,7 @@ class _Builder:
         for text, where, sig in self.axis_labels:
             if sig is not None:
                 shown = f"{math.degrees(sig):.3f} deg" if deg else f"{sig:.2e} rad"
-                text = f"{text} (sigma {shown}, cone x{factor:g})"
+                text = Note("{0} (sigma {1}, cone x{2:g})", text, shown, factor)
             self.labels.append(Label(text, _frozen(where), "axis"))
         if self.cone_specs:
             self.notes.append(Note("uncertainty cones: half angle = {0:g} x the 1-sigma of each axis direction", factor))
@@ -244,7 +244,7 @@ class _Builder:
         length = max(0.08 * cell_size, 50.0 / session.units.length_to_mm)
         for r, T in poses.items():
             self.triads.append(Triad(r, _frozen(T), length))
-            text = f"{r} (world)" if self.world and r == self.scene_frame else r
+            text = Note("{0} (world)", r) if self.world and r == self.scene_frame else r
             self.labels.append(Label(text, _frozen(T[:3, 3] - 0.12 * length * (T[:3, 0] + T[:3, 1])), "frame"))
         if self.world:
             self.notes += [Note("robot '{0}' is not placed in the world: its base is not drawn", r)

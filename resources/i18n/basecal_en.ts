@@ -9,100 +9,107 @@
         <translation>Unexpected error</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="59" />
+        <location filename="../../calib_gui/dialogs/export.py" line="60" />
         <source>Export results into</source>
         <extracomment>Folder under the session's folder that Export writes into (unless another was chosen).</extracomment>
         <translation>Export results into</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="88" />
+        <location filename="../../calib_gui/dialogs/export.py" line="89" />
         <source>Export failed: nothing solved ({0})</source>
         <translation>Export failed: nothing solved ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="93" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="143" />
+        <location filename="../../calib_gui/dialogs/export.py" line="94" />
         <source>Export failed: {0}</source>
         <translation>Export failed: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="68" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="69" />
         <source>Compare with controller backup</source>
         <extracomment>Table columns of the comparison.</extracomment>
         <translation>Compare with controller backup</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="73" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="74" />
         <source>{n} frames compared, {m} moved beyond 2 sigma. Nothing is written until you export.</source>
         <translation>{n} frames compared, {m} moved beyond 2 sigma. Nothing is written until you export.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="90" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="91" />
         <source>Export with patched backup</source>
         <translation>Export with patched backup</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="100" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="101" />
         <source>Controller backup files (or cancel to pick a folder)</source>
         <translation>Controller backup files (or cancel to pick a folder)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="105" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="106" />
         <source>Controller backup folder</source>
         <translation>Controller backup folder</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/backup_compare.py" line="128" />
+        <source>Compare failed: {0}</source>
+        <translation>Compare failed: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="129" />
         <source>Controller backup</source>
         <translation>Controller backup</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="143" />
-        <location filename="../../calib_gui/dialogs/export.py" line="94" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="144" />
+        <location filename="../../calib_gui/dialogs/export.py" line="95" />
+        <location filename="../../calib_gui/window/exporting.py" line="95" />
         <source>Export failed</source>
         <translation>Export failed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="97" />
+        <location filename="../../calib_gui/dialogs/export.py" line="98" />
         <source>Exported {0} files to {1}</source>
         <translation>Exported {0} files to {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="97" />
+        <location filename="../../calib_gui/dialogs/export.py" line="98" />
         <source>Exported {0} file to {1}</source>
         <translation>Exported {0} file to {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="99" />
+        <location filename="../../calib_gui/dialogs/export.py" line="100" />
         <source>(with {0} error(s))</source>
         <translation>(with {0} error(s))</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="116" />
+        <location filename="../../calib_gui/dialogs/export.py" line="117" />
         <source>Export written</source>
         <translation>Export written</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="120" />
+        <location filename="../../calib_gui/dialogs/export.py" line="121" />
         <source>{0} files written into the new folder:</source>
         <translation>{0} files written into the new folder:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="120" />
+        <location filename="../../calib_gui/dialogs/export.py" line="121" />
         <source>1 file written into the new folder:</source>
         <translation>1 file written into the new folder:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="140" />
+        <location filename="../../calib_gui/dialogs/export.py" line="141" />
         <source>The results had {0} error(s): see the report.</source>
         <translation>The results had {0} error(s): see the report.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="148" />
+        <location filename="../../calib_gui/dialogs/export.py" line="149" />
         <source>&amp;Open folder</source>
         <translation>&amp;Open folder</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="150" />
+        <location filename="../../calib_gui/dialogs/export.py" line="151" />
         <source>Show the new folder in the desktop's file manager</source>
         <translation>Show the new folder in the desktop's file manager</translation>
     </message>
@@ -500,9 +507,44 @@
         <translation>Save session as</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="23" />
+        <source>File changed on disk</source>
+        <translation>File changed on disk</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="24" />
+        <source>{0} was changed on disk since it was opened here (by another window or program).
+
+Reload it (your unsaved changes here are lost), save yours under another name, or overwrite it (the other changes are lost)?</source>
+        <translation>{0} was changed on disk since it was opened here (by another window or program).
+
+Reload it (your unsaved changes here are lost), save yours under another name, or overwrite it (the other changes are lost)?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="27" />
+        <source>Reload</source>
+        <translation>Reload</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="28" />
+        <source>Save As…</source>
+        <translation>Save As…</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="29" />
+        <source>Overwrite</source>
+        <translation>Overwrite</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="47" />
         <location filename="../../calib_gui/window/files.py" line="112" />
         <source>Save failed: {0}</source>
         <translation>Save failed: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="50" />
+        <source>Not saved: {0} changed on disk</source>
+        <translation>Not saved: {0} changed on disk</translation>
     </message>
     <message>
         <location filename="../../calib_gui/window/files.py" line="113" />
@@ -534,70 +576,70 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
         <translation>Cannot import points</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="67" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="75" />
         <source>Copy all frames</source>
         <extracomment>The 4x4's font is this much smaller than the panel's [pt].</extracomment>
         <translation>Copy all frames</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="67" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="75" />
         <source>Every frame, one pose per line, in the chosen convention</source>
         <translation>Every frame, one pose per line, in the chosen convention</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="68" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="76" />
         <location filename="../../calib_gui/panels/pair_results.py" line="63" />
         <source>Copy 4x4</source>
         <translation>Copy 4x4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="68" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="76" />
         <source>The selected frame as 4 tab-separated lines</source>
         <translation>The selected frame as 4 tab-separated lines</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="83" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="91" />
         <source>Every base frame in the world ({0}'s base)</source>
         <translation>Every base frame in the world ({0}'s base)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="83" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="91" />
         <source>No world frame: add a robot</source>
         <translation>No world frame: add a robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <location filename="../../calib_gui/panels/results.py" line="127" />
         <source>Frame</source>
         <translation>Frame</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <source>Kind</source>
         <translation>Kind</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <source>sigma pos [{0}]</source>
         <translation>sigma pos [{0}]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <source>sigma rot [{0}]</source>
         <translation>sigma rot [{0}]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="104" />
         <source>positioner (axis 1)</source>
         <translation>positioner (axis 1)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="104" />
         <source>robot base</source>
         <translation>robot base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="101" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="109" />
         <source>1-sigma of the frame origin in the world</source>
         <translation>1-sigma of the frame origin in the world</translation>
     </message>
@@ -709,17 +751,17 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Unknown base: {0}.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="30" />
+        <location filename="../../calib_gui/views/projections.py" line="31" />
         <source>top</source>
         <translation>top</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="30" />
+        <location filename="../../calib_gui/views/projections.py" line="31" />
         <source>front</source>
         <translation>front</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="30" />
+        <location filename="../../calib_gui/views/projections.py" line="31" />
         <source>side</source>
         <translation>side</translation>
     </message>
@@ -753,7 +795,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="17" />
         <source>positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'</source>
-        <extracomment>The templates of the notes the core's scene builder writes (:class:`core.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
+        <extracomment>The templates of the notes (and label texts) the core's scene builder writes (:class:`core.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
         <translation>positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'</translation>
     </message>
     <message>
@@ -787,17 +829,22 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>world=False: each positioner is drawn in its measuring robot's base, each pair in its master's base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="71" />
+        <location filename="../../calib_gui/views/drawing.py" line="26" />
+        <source>{0} (sigma {1}, cone x{2:g})</source>
+        <translation>{0} (sigma {1}, cone x{2:g})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/views/drawing.py" line="74" />
         <source>Frame: {0}'s base</source>
         <translation>Frame: {0}'s base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="71" />
+        <location filename="../../calib_gui/views/drawing.py" line="74" />
         <source>Frame: each robot's own base</source>
         <translation>Frame: each robot's own base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="72" />
+        <location filename="../../calib_gui/views/drawing.py" line="75" />
         <source>Points: green = residual 0, red = {0:g} sigma or more; hollow grey = disabled</source>
         <translation>Points: green = residual 0, red = {0:g} sigma or more; hollow grey = disabled</translation>
     </message>
@@ -824,7 +871,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Saved {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="65" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="66" />
         <source>Plan touches</source>
         <translation>Plan touches</translation>
     </message>
@@ -861,7 +908,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Geometry</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="96" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="97" />
         <location filename="../../calib_gui/panels/robot_training.py" line="49" />
         <source>Positioner</source>
         <translation>Positioner</translation>
@@ -892,7 +939,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Predicted 1-sigma (best in green)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="101" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="102" />
         <source>Robot pairs</source>
         <translation>Robot pairs</translation>
     </message>
@@ -922,7 +969,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Sigma per pendant</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="181" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="182" />
         <source>Plan touches — {0}</source>
         <translation>Plan touches — {0}</translation>
     </message>
@@ -1025,7 +1072,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <location filename="../../calib_gui/core_notes.py" line="211" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1158,12 +1205,12 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>✖ error: {0}{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="217" />
+        <location filename="../../calib_gui/panels/common.py" line="219" />
         <source>Copied to the clipboard ({0})</source>
         <translation>Copied to the clipboard ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="219" />
+        <location filename="../../calib_gui/panels/common.py" line="221" />
         <source>Nothing to copy: not solved yet</source>
         <translation>Nothing to copy: not solved yet</translation>
     </message>
@@ -1633,7 +1680,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="147" />
+        <location filename="../../calib_gui/core_notes.py" line="75" />
+        <location filename="../../calib_gui/core_notes.py" line="163" />
         <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
@@ -1810,42 +1858,48 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>Bases on tracks (origin in the world):</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="146" />
+        <location filename="../../calib_gui/panels/where.py" line="121" />
+        <source>plate</source>
+        <translation>plate</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/where.py" line="149" />
         <source>track value of robot {0} (calibrated from {1:g} to {2:g} {3})</source>
         <translation>track value of robot {0} (calibrated from {1:g} to {2:g} {3})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="148" />
+        <location filename="../../calib_gui/panels/where.py" line="151" />
         <source>track value of robot {0}</source>
         <translation>track value of robot {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="215" />
+        <location filename="../../calib_gui/panels/where.py" line="228" />
         <source>joint {0} ({1})</source>
         <translation>joint {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="241" />
+        <location filename="../../calib_gui/panels/where.py" line="254" />
         <source>No positioner in this session.</source>
         <translation>No positioner in this session.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="257" />
+        <location filename="../../calib_gui/panels/where.py" line="270" />
+        <location filename="../../calib_gui/views/drawing.py" line="25" />
         <source>{0} (world)</source>
         <translation>{0} (world)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="260" />
+        <location filename="../../calib_gui/panels/where.py" line="273" />
         <source>Kinematics of {0} as measured by {1}; {2} in each robot's base</source>
         <translation>Kinematics of {0} as measured by {1}; {2} in each robot's base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="262" />
+        <location filename="../../calib_gui/panels/where.py" line="275" />
         <source>{0} at track {1} {2}</source>
         <translation>{0} at track {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="265" />
+        <location filename="../../calib_gui/panels/where.py" line="278" />
         <source> With {0}'s measurement: {1} {2} away.</source>
         <translation> With {0}'s measurement: {1} {2} away.</translation>
     </message>
@@ -2754,694 +2808,789 @@ frame the touches' X Y Z are in</translation>
         <translation>too few redundant touches ({0} at dof {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="75" />
+        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <source>point: expected 3 finite numbers X Y Z</source>
+        <translation>point: expected 3 finite numbers X Y Z</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="77" />
+        <source>positioner '{0}' has no solved measurement by '{1}' (measured by: {2})</source>
+        <translation>positioner '{0}' has no solved measurement by '{1}' (measured by: {2})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="78" />
+        <source>positioner '{0}' has {1} axes, got {2} joint values</source>
+        <translation>positioner '{0}' has {1} axes, got {2} joint values</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <source>positioner '{0}' is measured by {1}, not connected to the world '{2}' by any solved pair</source>
+        <translation>positioner '{0}' is measured by {1}, not connected to the world '{2}' by any solved pair</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <source>positioner '{0}' is not in the session (positioners: {1})</source>
+        <translation>positioner '{0}' is not in the session (positioners: {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <source>positioner '{0}' is not solved</source>
+        <translation>positioner '{0}' is not solved</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="82" />
+        <source>positioner '{0}' is not solved ({1})</source>
+        <translation>positioner '{0}' is not solved ({1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="83" />
+        <source>positioner '{0}': joint values must be finite numbers</source>
+        <translation>positioner '{0}': joint values must be finite numbers</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <source>positioner '{0}': {1}</source>
+        <translation>positioner '{0}': {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <source>robot '{0}' is not connected to the world '{1}' by any solved pair</source>
+        <translation>robot '{0}' is not connected to the world '{1}' by any solved pair</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <source>robot '{0}' is not on a solved track: it has no track value</source>
+        <translation>robot '{0}' is not on a solved track: it has no track value</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <source>robot TCP: expected 3 finite numbers X Y Z</source>
+        <translation>robot TCP: expected 3 finite numbers X Y Z</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <source>unknown robot '{0}' (robots are: {1})</source>
+        <translation>unknown robot '{0}' (robots are: {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="91" />
         <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
         <translation>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <location filename="../../calib_gui/core_notes.py" line="92" />
         <source>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</source>
         <translation>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <location filename="../../calib_gui/core_notes.py" line="95" />
         <source>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</source>
         <translation>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <location filename="../../calib_gui/core_notes.py" line="96" />
         <source>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</source>
         <translation>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <location filename="../../calib_gui/core_notes.py" line="97" />
         <source>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
         <translation>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <location filename="../../calib_gui/core_notes.py" line="100" />
         <source>a rigid transform needs 3 non-collinear points</source>
         <translation>a rigid transform needs 3 non-collinear points</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <location filename="../../calib_gui/core_notes.py" line="101" />
         <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
         <translation>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <location filename="../../calib_gui/core_notes.py" line="102" />
         <source>the paper's method needs P1..P4</source>
         <translation>the paper's method needs P1..P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <location filename="../../calib_gui/core_notes.py" line="103" />
         <source>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
         <translation>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="88" />
-        <location filename="../../calib_gui/core_notes.py" line="100" />
-        <location filename="../../calib_gui/core_notes.py" line="109" />
+        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <location filename="../../calib_gui/core_notes.py" line="116" />
+        <location filename="../../calib_gui/core_notes.py" line="125" />
         <source>touch is incomplete and was left out of the fit</source>
         <translation>touch is incomplete and was left out of the fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <location filename="../../calib_gui/core_notes.py" line="107" />
         <source>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
         <translation>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <location filename="../../calib_gui/core_notes.py" line="108" />
         <source>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</source>
         <translation>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="93" />
+        <location filename="../../calib_gui/core_notes.py" line="109" />
         <source>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</source>
         <translation>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="94" />
+        <location filename="../../calib_gui/core_notes.py" line="110" />
         <source>axis '{0}' needs at least 3 enabled touches, got {1}</source>
         <translation>axis '{0}' needs at least 3 enabled touches, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <location filename="../../calib_gui/core_notes.py" line="111" />
         <source>axis '{0}' needs touches at 3 or more different {1} values, got {2}</source>
         <translation>axis '{0}' needs touches at 3 or more different {1} values, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="96" />
+        <location filename="../../calib_gui/core_notes.py" line="112" />
         <source>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</source>
         <translation>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="97" />
+        <location filename="../../calib_gui/core_notes.py" line="113" />
         <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
         <translation>axis {0} of {1} is not calibrated: its joint value must be 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="98" />
+        <location filename="../../calib_gui/core_notes.py" line="114" />
         <source>fit 'circle' has no linear axes: use known_angles</source>
         <translation>fit 'circle' has no linear axes: use known_angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="99" />
+        <location filename="../../calib_gui/core_notes.py" line="115" />
         <source>positioner '{0}' could not be fitted: {1}</source>
         <translation>positioner '{0}' could not be fitted: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <location filename="../../calib_gui/core_notes.py" line="117" />
         <source>touches of axis '{0}'</source>
         <translation>touches of axis '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <location filename="../../calib_gui/core_notes.py" line="120" />
         <source>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</source>
         <translation>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="105" />
+        <location filename="../../calib_gui/core_notes.py" line="121" />
         <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
         <translation>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="106" />
+        <location filename="../../calib_gui/core_notes.py" line="122" />
         <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
         <translation>pair {0}-{1}: a slave on a track needs method least_squares</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <location filename="../../calib_gui/core_notes.py" line="123" />
         <source>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</source>
         <translation>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="108" />
+        <location filename="../../calib_gui/core_notes.py" line="124" />
         <source>pair {0}-{1}: the touches do not determine the slave's base and its track</source>
         <translation>pair {0}-{1}: the touches do not determine the slave's base and its track</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="110" />
+        <location filename="../../calib_gui/core_notes.py" line="126" />
         <source>track of robot '{0}' needs at least {1} enabled touches, got {2}</source>
         <translation>track of robot '{0}' needs at least {1} enabled touches, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="113" />
+        <location filename="../../calib_gui/core_notes.py" line="129" />
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 lies on the normal through the centre of P1..P3: X is undefined</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="114" />
+        <location filename="../../calib_gui/core_notes.py" line="130" />
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>master and slave point counts differ ({0} vs {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="115" />
+        <location filename="../../calib_gui/core_notes.py" line="131" />
         <source>the three touches</source>
         <translation>the three touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="116" />
+        <location filename="../../calib_gui/core_notes.py" line="132" />
         <source>the touches</source>
         <translation>the touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="117" />
+        <location filename="../../calib_gui/core_notes.py" line="133" />
         <source>touches</source>
         <translation>touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="118" />
+        <location filename="../../calib_gui/core_notes.py" line="134" />
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="121" />
+        <location filename="../../calib_gui/core_notes.py" line="137" />
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>Tolerance {0}: must be a positive number, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="122" />
+        <location filename="../../calib_gui/core_notes.py" line="138" />
         <source>a pair needs two robots: add a robot first</source>
         <translation>a pair needs two robots: add a robot first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="123" />
+        <location filename="../../calib_gui/core_notes.py" line="139" />
         <source>a positioner has at most {0} axes</source>
         <translation>a positioner has at most {0} axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="124" />
+        <location filename="../../calib_gui/core_notes.py" line="140" />
         <source>a positioner needs at least one axis</source>
         <translation>a positioner needs at least one axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="125" />
+        <location filename="../../calib_gui/core_notes.py" line="141" />
         <source>axis</source>
         <translation>axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="126" />
+        <location filename="../../calib_gui/core_notes.py" line="142" />
         <source>every robot is already paired with {0}</source>
         <translation>every robot is already paired with {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="127" />
+        <location filename="../../calib_gui/core_notes.py" line="143" />
         <source>master and slave must be different robots</source>
         <translation>master and slave must be different robots</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="128" />
+        <location filename="../../calib_gui/core_notes.py" line="144" />
         <source>positioner</source>
         <translation>positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="129" />
+        <location filename="../../calib_gui/core_notes.py" line="145" />
         <source>robot</source>
         <translation>robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="130" />
+        <location filename="../../calib_gui/core_notes.py" line="146" />
         <source>robot '{0}' is used by {1}: change or remove that first</source>
         <translation>robot '{0}' is used by {1}: change or remove that first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="131" />
+        <location filename="../../calib_gui/core_notes.py" line="147" />
         <source>the {0} name must not be empty</source>
         <translation>the {0} name must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="132" />
+        <location filename="../../calib_gui/core_notes.py" line="148" />
         <source>there is already a {0} (or robot) named '{1}'</source>
         <translation>there is already a {0} (or robot) named '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="133" />
+        <location filename="../../calib_gui/core_notes.py" line="149" />
         <source>unknown fit '{0}'</source>
         <translation>unknown fit '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="134" />
+        <location filename="../../calib_gui/core_notes.py" line="150" />
         <source>unknown method '{0}'</source>
         <translation>unknown method '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="135" />
+        <location filename="../../calib_gui/core_notes.py" line="151" />
         <source>unknown robot '{0}'</source>
         <translation>unknown robot '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="138" />
+        <location filename="../../calib_gui/core_notes.py" line="154" />
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>a name must be one line of visible text, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="139" />
+        <location filename="../../calib_gui/core_notes.py" line="155" />
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>a positioner has 1 to {0} axes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="140" />
+        <location filename="../../calib_gui/core_notes.py" line="156" />
         <source>duplicate axis name '{0}'</source>
         <translation>duplicate axis name '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="141" />
+        <location filename="../../calib_gui/core_notes.py" line="157" />
         <source>duplicate positioner '{0}' measured by '{1}'</source>
         <translation>duplicate positioner '{0}' measured by '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="142" />
+        <location filename="../../calib_gui/core_notes.py" line="158" />
         <source>duplicate robot name '{0}'</source>
         <translation>duplicate robot name '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="143" />
+        <location filename="../../calib_gui/core_notes.py" line="159" />
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>expected {0} joint values (one per axis), got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="144" />
+        <location filename="../../calib_gui/core_notes.py" line="160" />
         <source>expected {0} joint values, got {1}</source>
         <translation>expected {0} joint values, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="145" />
+        <location filename="../../calib_gui/core_notes.py" line="161" />
         <source>master and slave are the same robot '{0}'</source>
         <translation>master and slave are the same robot '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="146" />
+        <location filename="../../calib_gui/core_notes.py" line="162" />
         <source>must be a positive number, got {0!r}</source>
         <translation>must be a positive number, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <location filename="../../calib_gui/core_notes.py" line="164" />
         <source>positioner name '{0}' is also a robot name</source>
         <translation>positioner name '{0}' is also a robot name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="149" />
+        <location filename="../../calib_gui/core_notes.py" line="165" />
         <source>robot '{0}' is on two tracks</source>
         <translation>robot '{0}' is on two tracks</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="150" />
+        <location filename="../../calib_gui/core_notes.py" line="166" />
         <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="151" />
+        <location filename="../../calib_gui/core_notes.py" line="167" />
         <source>unknown alignment method '{0}' (use laser or visual)</source>
         <translation>unknown alignment method '{0}' (use laser or visual)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <location filename="../../calib_gui/core_notes.py" line="168" />
         <source>unknown angle unit '{0}' (use deg or rad)</source>
         <translation>unknown angle unit '{0}' (use deg or rad)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="153" />
+        <location filename="../../calib_gui/core_notes.py" line="169" />
         <source>unknown axis type '{0}' (use rotary or linear)</source>
         <translation>unknown axis type '{0}' (use rotary or linear)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="154" />
+        <location filename="../../calib_gui/core_notes.py" line="170" />
         <source>unknown fit '{0}' (use {1})</source>
         <translation>unknown fit '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <location filename="../../calib_gui/core_notes.py" line="171" />
         <source>unknown length unit '{0}' (use mm or m)</source>
         <translation>unknown length unit '{0}' (use mm or m)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="156" />
+        <location filename="../../calib_gui/core_notes.py" line="172" />
         <source>unknown method '{0}' (use {1})</source>
         <translation>unknown method '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="157" />
+        <location filename="../../calib_gui/core_notes.py" line="173" />
         <source>unknown robot '{0}' ({1}; robots are: {2})</source>
         <translation>unknown robot '{0}' ({1}; robots are: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="160" />
+        <location filename="../../calib_gui/core_notes.py" line="176" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="161" />
+        <location filename="../../calib_gui/core_notes.py" line="177" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS error {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="162" />
+        <location filename="../../calib_gui/core_notes.py" line="178" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS refused the login (user/password?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="163" />
+        <location filename="../../calib_gui/core_notes.py" line="179" />
         <source>RWS: {0}</source>
         <translation>RWS: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="164" />
+        <location filename="../../calib_gui/core_notes.py" line="180" />
         <source>expected an abb:// URL</source>
         <translation>expected an abb:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="165" />
+        <location filename="../../calib_gui/core_notes.py" line="181" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>is Robot Web Services reachable (WAN port)?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="166" />
+        <location filename="../../calib_gui/core_notes.py" line="182" />
         <source>malformed robtarget answer: {0}</source>
         <translation>malformed robtarget answer: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="167" />
+        <location filename="../../calib_gui/core_notes.py" line="183" />
         <source>malformed robtarget: {0}</source>
         <translation>malformed robtarget: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="168" />
+        <location filename="../../calib_gui/core_notes.py" line="184" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="171" />
-        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <location filename="../../calib_gui/core_notes.py" line="269" />
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="172" />
+        <location filename="../../calib_gui/core_notes.py" line="188" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>no answer for {0:g} s (controller hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="173" />
+        <location filename="../../calib_gui/core_notes.py" line="189" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>no reading within {0:g} s (state {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="174" />
-        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <location filename="../../calib_gui/core_notes.py" line="190" />
+        <location filename="../../calib_gui/core_notes.py" line="242" />
         <source>robot URL must not be empty</source>
         <translation>robot URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="177" />
+        <location filename="../../calib_gui/core_notes.py" line="193" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="180" />
+        <location filename="../../calib_gui/core_notes.py" line="196" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY closed the connection</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="181" />
+        <location filename="../../calib_gui/core_notes.py" line="197" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY closed the connection at once</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="182" />
+        <location filename="../../calib_gui/core_notes.py" line="198" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <location filename="../../calib_gui/core_notes.py" line="199" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <location filename="../../calib_gui/core_notes.py" line="200" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <location filename="../../calib_gui/core_notes.py" line="201" />
         <source>expected a kuka:// URL</source>
         <translation>expected a kuka:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <location filename="../../calib_gui/core_notes.py" line="202" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <location filename="../../calib_gui/core_notes.py" line="203" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>option 'var': not a KRL variable name: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <location filename="../../calib_gui/core_notes.py" line="204" />
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="191" />
+        <location filename="../../calib_gui/core_notes.py" line="207" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>cannot connect to port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192" />
-        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <location filename="../../calib_gui/core_notes.py" line="230" />
         <source>connection refused on port {0}</source>
         <translation>connection refused on port {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="193" />
+        <location filename="../../calib_gui/core_notes.py" line="209" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <location filename="../../calib_gui/core_notes.py" line="210" />
         <source>unknown host name</source>
         <translation>unknown host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <location filename="../../calib_gui/core_notes.py" line="214" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>cell '{0}' already exists with {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="199" />
+        <location filename="../../calib_gui/core_notes.py" line="215" />
         <source>connection lost (simulated)</source>
         <translation>connection lost (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <location filename="../../calib_gui/core_notes.py" line="216" />
         <source>connection refused (simulated)</source>
         <translation>connection refused (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <location filename="../../calib_gui/core_notes.py" line="217" />
         <source>expected a sim:// URL</source>
         <translation>expected a sim:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <location filename="../../calib_gui/core_notes.py" line="218" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>option 'robot': cell '{0}' has robots {1}, not {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <location filename="../../calib_gui/core_notes.py" line="219" />
         <source>option 'seed': must be a whole number</source>
         <translation>option 'seed': must be a whole number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <location filename="../../calib_gui/core_notes.py" line="220" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>option 'tol': must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="223" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>external axis {0} is not in use on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <location filename="../../calib_gui/core_notes.py" line="226" />
         <source>RTDE connection lost</source>
         <translation>RTDE connection lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <location filename="../../calib_gui/core_notes.py" line="227" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE read failed ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <location filename="../../calib_gui/core_notes.py" line="228" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <location filename="../../calib_gui/core_notes.py" line="229" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>cannot connect to RTDE port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <location filename="../../calib_gui/core_notes.py" line="231" />
         <source>expected a ur:// URL</source>
         <translation>expected a ur:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <location filename="../../calib_gui/core_notes.py" line="232" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>is the controller on and RTDE reachable?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <location filename="../../calib_gui/core_notes.py" line="233" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde always connects to port {0}; remove ':{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <location filename="../../calib_gui/core_notes.py" line="236" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>host name {0!r}: expected one word of visible characters</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="237" />
         <source>missing host name</source>
         <translation>missing host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <location filename="../../calib_gui/core_notes.py" line="238" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>option '{0}': expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <location filename="../../calib_gui/core_notes.py" line="239" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>option '{0}': expected at most {1} visible characters, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <location filename="../../calib_gui/core_notes.py" line="240" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>option '{0}': must be &gt;= {1:g}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <location filename="../../calib_gui/core_notes.py" line="241" />
         <source>port must be a number 0-65535</source>
         <translation>port must be a number 0-65535</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <location filename="../../calib_gui/core_notes.py" line="243" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>unknown controller scheme '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <location filename="../../calib_gui/core_notes.py" line="244" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>unknown option '{0}' (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <location filename="../../calib_gui/core_notes.py" line="247" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <location filename="../../calib_gui/core_notes.py" line="248" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 instance {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <location filename="../../calib_gui/core_notes.py" line="249" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>cannot reach UDP port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <location filename="../../calib_gui/core_notes.py" line="250" />
         <source>expected a yaskawa:// URL</source>
         <translation>expected a yaskawa:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <location filename="../../calib_gui/core_notes.py" line="251" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <location filename="../../calib_gui/core_notes.py" line="252" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>option 'ppu': 1 to 8 positive numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <location filename="../../calib_gui/core_notes.py" line="254" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>option 'ppu': expected numbers separated by commas, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <location filename="../../calib_gui/core_notes.py" line="255" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>option '{0}': expected {1}..{2}, got {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <location filename="../../calib_gui/core_notes.py" line="256" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <location filename="../../calib_gui/core_notes.py" line="257" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <location filename="../../calib_gui/core_notes.py" line="260" />
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <location filename="../../calib_gui/core_notes.py" line="261" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <location filename="../../calib_gui/core_notes.py" line="262" />
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <location filename="../../calib_gui/core_notes.py" line="263" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="248" />
+        <location filename="../../calib_gui/core_notes.py" line="264" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="249" />
+        <location filename="../../calib_gui/core_notes.py" line="265" />
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <location filename="../../calib_gui/core_notes.py" line="268" />
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <location filename="../../calib_gui/core_notes.py" line="270" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <location filename="../../calib_gui/core_notes.py" line="271" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan_rows.py" line="94" />
+        <source>axis '{0}' radius must be a number, got '{1}'</source>
+        <translation>axis '{0}' radius must be a number, got '{1}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan_rows.py" line="111" />
+        <source>{0}: size must be a number, got '{1}'</source>
+        <translation>{0}: size must be a number, got '{1}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/window/exporting.py" line="87" />
+        <source>{0}.
+
+The record is in {1}, without controller files. Export again with the controller files (their headers say FAIL)?</source>
+        <extracomment>Size of the 3-D picture put into the exported report (OpenGL view only).</extracomment>
+        <translation>{0}.
+
+The record is in {1}, without controller files. Export again with the controller files (their headers say FAIL)?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/window/exporting.py" line="89" />
+        <source>Calibration marked FAIL</source>
+        <translation>Calibration marked FAIL</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/window/exporting.py" line="97" />
+        <source>Exported {0} files to {1}, controller files marked FAIL</source>
+        <translation>Exported {0} files to {1}, controller files marked FAIL</translation>
     </message>
 </context>
 </TS>

@@ -9,100 +9,107 @@
         <translation>意外错误</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="59" />
+        <location filename="../../calib_gui/dialogs/export.py" line="60" />
         <source>Export results into</source>
         <extracomment>Folder under the session's folder that Export writes into (unless another was chosen).</extracomment>
         <translation>导出结果到</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="88" />
+        <location filename="../../calib_gui/dialogs/export.py" line="89" />
         <source>Export failed: nothing solved ({0})</source>
         <translation>导出失败：没有可用的求解结果（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="93" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="143" />
+        <location filename="../../calib_gui/dialogs/export.py" line="94" />
         <source>Export failed: {0}</source>
         <translation>导出失败：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="68" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="69" />
         <source>Compare with controller backup</source>
         <extracomment>Table columns of the comparison.</extracomment>
         <translation>与控制器备份比较</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="73" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="74" />
         <source>{n} frames compared, {m} moved beyond 2 sigma. Nothing is written until you export.</source>
         <translation>已比较 {n} 个坐标系，其中 {m} 个移动超过 2σ。导出前不会写入任何内容。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="90" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="91" />
         <source>Export with patched backup</source>
         <translation>导出并附上修补后的备份</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="100" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="101" />
         <source>Controller backup files (or cancel to pick a folder)</source>
         <translation>控制器备份文件（或取消以选择文件夹）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="105" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="106" />
         <source>Controller backup folder</source>
         <translation>控制器备份文件夹</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/backup_compare.py" line="128" />
+        <source>Compare failed: {0}</source>
+        <translation>比对失败：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="129" />
         <source>Controller backup</source>
         <translation>控制器备份</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/backup_compare.py" line="143" />
-        <location filename="../../calib_gui/dialogs/export.py" line="94" />
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="144" />
+        <location filename="../../calib_gui/dialogs/export.py" line="95" />
+        <location filename="../../calib_gui/window/exporting.py" line="95" />
         <source>Export failed</source>
         <translation>导出失败</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="97" />
+        <location filename="../../calib_gui/dialogs/export.py" line="98" />
         <source>Exported {0} files to {1}</source>
         <translation>已导出 {0} 个文件到 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="97" />
+        <location filename="../../calib_gui/dialogs/export.py" line="98" />
         <source>Exported {0} file to {1}</source>
         <translation>已导出 {0} 个文件到 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="99" />
+        <location filename="../../calib_gui/dialogs/export.py" line="100" />
         <source>(with {0} error(s))</source>
         <translation>（含 {0} 个错误）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="116" />
+        <location filename="../../calib_gui/dialogs/export.py" line="117" />
         <source>Export written</source>
         <translation>导出完成</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="120" />
+        <location filename="../../calib_gui/dialogs/export.py" line="121" />
         <source>{0} files written into the new folder:</source>
         <translation>已将 {0} 个文件写入新文件夹：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="120" />
+        <location filename="../../calib_gui/dialogs/export.py" line="121" />
         <source>1 file written into the new folder:</source>
         <translation>已将 1 个文件写入新文件夹：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="140" />
+        <location filename="../../calib_gui/dialogs/export.py" line="141" />
         <source>The results had {0} error(s): see the report.</source>
         <translation>结果中有 {0} 个错误：见报告。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="148" />
+        <location filename="../../calib_gui/dialogs/export.py" line="149" />
         <source>&amp;Open folder</source>
         <translation>打开文件夹(&amp;O)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/export.py" line="150" />
+        <location filename="../../calib_gui/dialogs/export.py" line="151" />
         <source>Show the new folder in the desktop's file manager</source>
         <translation>在桌面文件管理器中显示新文件夹</translation>
     </message>
@@ -500,9 +507,44 @@
         <translation>会话另存为</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="23" />
+        <source>File changed on disk</source>
+        <translation>文件已在磁盘上被修改</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="24" />
+        <source>{0} was changed on disk since it was opened here (by another window or program).
+
+Reload it (your unsaved changes here are lost), save yours under another name, or overwrite it (the other changes are lost)?</source>
+        <translation>{0} 在此打开后已在磁盘上被修改（被其他窗口或程序）。
+
+重新载入（此处未保存的修改将丢失）、另存为其他文件名，还是覆盖它（其他修改将丢失）？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="27" />
+        <source>Reload</source>
+        <translation>重新载入</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="28" />
+        <source>Save As…</source>
+        <translation>另存为…</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="29" />
+        <source>Overwrite</source>
+        <translation>覆盖</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="47" />
         <location filename="../../calib_gui/window/files.py" line="112" />
         <source>Save failed: {0}</source>
         <translation>保存失败：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/changed_on_disk.py" line="50" />
+        <source>Not saved: {0} changed on disk</source>
+        <translation>未保存：{0} 已在磁盘上被修改</translation>
     </message>
     <message>
         <location filename="../../calib_gui/window/files.py" line="113" />
@@ -534,70 +576,70 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
         <translation>无法导入点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="67" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="75" />
         <source>Copy all frames</source>
         <extracomment>The 4x4's font is this much smaller than the panel's [pt].</extracomment>
         <translation>复制全部坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="67" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="75" />
         <source>Every frame, one pose per line, in the chosen convention</source>
         <translation>全部坐标系，每行一个位姿，采用所选约定</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="68" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="76" />
         <location filename="../../calib_gui/panels/pair_results.py" line="63" />
         <source>Copy 4x4</source>
         <translation>复制 4x4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="68" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="76" />
         <source>The selected frame as 4 tab-separated lines</source>
         <translation>所选坐标系，4 行，以制表符分隔</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="83" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="91" />
         <source>Every base frame in the world ({0}'s base)</source>
         <translation>世界坐标系中的全部基坐标系（{0} 的基座）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="83" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="91" />
         <source>No world frame: add a robot</source>
         <translation>没有世界坐标系：请添加机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <location filename="../../calib_gui/panels/results.py" line="127" />
         <source>Frame</source>
         <translation>坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <source>Kind</source>
         <translation>类型</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <source>sigma pos [{0}]</source>
         <translation>位置 σ [{0}]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="88" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
         <source>sigma rot [{0}]</source>
         <translation>旋转 σ [{0}]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="104" />
         <source>positioner (axis 1)</source>
         <translation>变位机（轴 1）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="96" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="104" />
         <source>robot base</source>
         <translation>机器人基座</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/cell_results.py" line="101" />
+        <location filename="../../calib_gui/panels/cell_results.py" line="109" />
         <source>1-sigma of the frame origin in the world</source>
         <translation>坐标系原点在世界坐标系中的 1σ</translation>
     </message>
@@ -709,17 +751,17 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>基座未知：{0}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="30" />
+        <location filename="../../calib_gui/views/projections.py" line="31" />
         <source>top</source>
         <translation>俯视</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="30" />
+        <location filename="../../calib_gui/views/projections.py" line="31" />
         <source>front</source>
         <translation>前视</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="30" />
+        <location filename="../../calib_gui/views/projections.py" line="31" />
         <source>side</source>
         <translation>侧视</translation>
     </message>
@@ -753,7 +795,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="17" />
         <source>positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'</source>
-        <extracomment>The templates of the notes the core's scene builder writes (:class:`core.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
+        <extracomment>The templates of the notes (and label texts) the core's scene builder writes (:class:`core.note.Note`), listed so that the translation tools collect them; a test checks the list against the notes of the sample scenes.</extracomment>
         <translation>变位机“{0}”画在机器人“{1}”的基坐标中：“{1}”未放入世界坐标系“{2}”</translation>
     </message>
     <message>
@@ -787,17 +829,22 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>world=False：每个变位机画在测量它的机器人基坐标中，每个机器人对画在其主机器人基坐标中</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="71" />
+        <location filename="../../calib_gui/views/drawing.py" line="26" />
+        <source>{0} (sigma {1}, cone x{2:g})</source>
+        <translation>{0}（σ {1}，锥 x{2:g}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/views/drawing.py" line="74" />
         <source>Frame: {0}'s base</source>
         <translation>坐标系：{0} 的基座</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="71" />
+        <location filename="../../calib_gui/views/drawing.py" line="74" />
         <source>Frame: each robot's own base</source>
         <translation>坐标系：各机器人自己的基座</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="72" />
+        <location filename="../../calib_gui/views/drawing.py" line="75" />
         <source>Points: green = residual 0, red = {0:g} sigma or more; hollow grey = disabled</source>
         <translation>点：绿色 = 残差 0，红色 = {0:g}σ 或更大；空心灰色 = 已禁用</translation>
     </message>
@@ -824,7 +871,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>已保存 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="65" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="66" />
         <source>Plan touches</source>
         <translation>规划触碰点</translation>
     </message>
@@ -861,7 +908,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>几何</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="96" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="97" />
         <location filename="../../calib_gui/panels/robot_training.py" line="49" />
         <source>Positioner</source>
         <translation>变位机</translation>
@@ -892,7 +939,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>预测的 1σ（最佳者为绿色）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="101" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="102" />
         <source>Robot pairs</source>
         <translation>机器人对</translation>
     </message>
@@ -922,7 +969,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>每次示教器读数的 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/plan.py" line="181" />
+        <location filename="../../calib_gui/dialogs/plan.py" line="182" />
         <source>Plan touches — {0}</source>
         <translation>规划触碰点 — {0}</translation>
     </message>
@@ -1025,7 +1072,7 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <location filename="../../calib_gui/core_notes.py" line="211" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1158,12 +1205,12 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>✖ 错误：{0}{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="217" />
+        <location filename="../../calib_gui/panels/common.py" line="219" />
         <source>Copied to the clipboard ({0})</source>
         <translation>已复制到剪贴板（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="219" />
+        <location filename="../../calib_gui/panels/common.py" line="221" />
         <source>Nothing to copy: not solved yet</source>
         <translation>无可复制内容：尚未求解</translation>
     </message>
@@ -1633,7 +1680,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>名义值与公差保存在会话中；导出给出相同的判定。无公差时：|偏差| ≤ 3σ。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="147" />
+        <location filename="../../calib_gui/core_notes.py" line="75" />
+        <location filename="../../calib_gui/core_notes.py" line="163" />
         <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
@@ -1810,42 +1858,48 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>导轨上的基坐标（世界坐标系中的原点）：</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="146" />
+        <location filename="../../calib_gui/panels/where.py" line="121" />
+        <source>plate</source>
+        <translation>工作台</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/where.py" line="149" />
         <source>track value of robot {0} (calibrated from {1:g} to {2:g} {3})</source>
         <translation>机器人 {0} 的导轨位置（标定范围 {1:g} 至 {2:g} {3}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="148" />
+        <location filename="../../calib_gui/panels/where.py" line="151" />
         <source>track value of robot {0}</source>
         <translation>机器人 {0} 的导轨位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="215" />
+        <location filename="../../calib_gui/panels/where.py" line="228" />
         <source>joint {0} ({1})</source>
         <translation>关节 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="241" />
+        <location filename="../../calib_gui/panels/where.py" line="254" />
         <source>No positioner in this session.</source>
         <translation>本会话中没有变位机。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="257" />
+        <location filename="../../calib_gui/panels/where.py" line="270" />
+        <location filename="../../calib_gui/views/drawing.py" line="25" />
         <source>{0} (world)</source>
         <translation>{0}（世界）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="260" />
+        <location filename="../../calib_gui/panels/where.py" line="273" />
         <source>Kinematics of {0} as measured by {1}; {2} in each robot's base</source>
         <translation>{0} 的运动学（由 {1} 测得）；各机器人基坐标中，单位 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="262" />
+        <location filename="../../calib_gui/panels/where.py" line="275" />
         <source>{0} at track {1} {2}</source>
         <translation>{0} 位于导轨 {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/where.py" line="265" />
+        <location filename="../../calib_gui/panels/where.py" line="278" />
         <source> With {0}'s measurement: {1} {2} away.</source>
         <translation> 按 {0} 的测量：相差 {1} {2}。</translation>
     </message>
@@ -2754,694 +2808,789 @@ frame the touches' X Y Z are in</source>
         <translation>冗余触点太少（自由度 {1} 时{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="75" />
+        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <source>point: expected 3 finite numbers X Y Z</source>
+        <translation>点：应为 3 个有限数值 X Y Z</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="77" />
+        <source>positioner '{0}' has no solved measurement by '{1}' (measured by: {2})</source>
+        <translation>变位机“{0}”没有由“{1}”完成的已求解测量（测量者：{2}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="78" />
+        <source>positioner '{0}' has {1} axes, got {2} joint values</source>
+        <translation>变位机“{0}”有 {1} 个轴，输入了 {2} 个关节值</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <source>positioner '{0}' is measured by {1}, not connected to the world '{2}' by any solved pair</source>
+        <translation>变位机“{0}”由 {1} 测量，未通过任何已求解的机器人对与世界坐标系“{2}”相连</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <source>positioner '{0}' is not in the session (positioners: {1})</source>
+        <translation>会话中没有变位机“{0}”（现有变位机：{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <source>positioner '{0}' is not solved</source>
+        <translation>变位机“{0}”未求解</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="82" />
+        <source>positioner '{0}' is not solved ({1})</source>
+        <translation>变位机“{0}”未求解（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="83" />
+        <source>positioner '{0}': joint values must be finite numbers</source>
+        <translation>变位机“{0}”：关节值必须是有限数值</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <source>positioner '{0}': {1}</source>
+        <translation>变位机“{0}”：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <source>robot '{0}' is not connected to the world '{1}' by any solved pair</source>
+        <translation>机器人“{0}”未通过任何已求解的机器人对与世界坐标系“{1}”相连</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <source>robot '{0}' is not on a solved track: it has no track value</source>
+        <translation>机器人“{0}”不在已求解的导轨上：没有导轨位置</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <source>robot TCP: expected 3 finite numbers X Y Z</source>
+        <translation>机器人 TCP：应为 3 个有限数值 X Y Z</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <source>unknown robot '{0}' (robots are: {1})</source>
+        <translation>未知机器人“{0}”（现有机器人：{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="91" />
         <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
         <translation>闭环 {0} 不闭合：工作点处 {1:.3g} {2}，预期 {3:.3g} {2}（卡方 {4:.1f}，自由度 {5}）{6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <location filename="../../calib_gui/core_notes.py" line="92" />
         <source>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</source>
         <translation>机器人“{0}”未通过任何已求解的机器人对与世界坐标系“{1}”相连：其基坐标未知</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <location filename="../../calib_gui/core_notes.py" line="95" />
         <source>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</source>
         <translation>由 {1} 测量的变位机“{0}”没有协方差（拟合“{2}”）：不参与网络拟合（请用 known_angles 拟合）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <location filename="../../calib_gui/core_notes.py" line="96" />
         <source>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</source>
         <translation>由 {1} 测量的变位机“{0}”：轴“{2}”基于特征“{3}”，而 {4} 的测量基于“{5}”：两者的轴 1 坐标系不同，因此不参与网络拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <location filename="../../calib_gui/core_notes.py" line="97" />
         <source>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
         <translation>由 {1} 测量的变位机“{0}”：其第一个已求解轴与 {2} 的测量不同：不参与网络拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <location filename="../../calib_gui/core_notes.py" line="100" />
         <source>a rigid transform needs 3 non-collinear points</source>
         <translation>刚体变换需要 3 个不共线的点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <location filename="../../calib_gui/core_notes.py" line="101" />
         <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
         <translation>机器人对 {0}-{1} 至少需要 {2} 个启用的触点，实际 {3} 个（{4}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <location filename="../../calib_gui/core_notes.py" line="102" />
         <source>the paper's method needs P1..P4</source>
         <translation>论文方法需要 P1..P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <location filename="../../calib_gui/core_notes.py" line="103" />
         <source>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
         <translation>论文方法只用前 4 个触点（{0}）；least_squares 会用全部 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="88" />
-        <location filename="../../calib_gui/core_notes.py" line="100" />
-        <location filename="../../calib_gui/core_notes.py" line="109" />
+        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <location filename="../../calib_gui/core_notes.py" line="116" />
+        <location filename="../../calib_gui/core_notes.py" line="125" />
         <source>touch is incomplete and was left out of the fit</source>
         <translation>触点不完整，未参与拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <location filename="../../calib_gui/core_notes.py" line="107" />
         <source>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
         <translation>轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须转动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <location filename="../../calib_gui/core_notes.py" line="108" />
         <source>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</source>
         <translation>直线轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须移动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="93" />
+        <location filename="../../calib_gui/core_notes.py" line="109" />
         <source>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</source>
         <translation>轴“{0}”无法放到零位：其触点在 {1} != 0 处，而轴“{1}”未求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="94" />
+        <location filename="../../calib_gui/core_notes.py" line="110" />
         <source>axis '{0}' needs at least 3 enabled touches, got {1}</source>
         <translation>轴“{0}”至少需要 3 个启用的触点，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <location filename="../../calib_gui/core_notes.py" line="111" />
         <source>axis '{0}' needs touches at 3 or more different {1} values, got {2}</source>
         <translation>轴“{0}”需要在 3 个或更多不同的 {1} 值处触碰，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="96" />
+        <location filename="../../calib_gui/core_notes.py" line="112" />
         <source>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</source>
         <translation>轴“{0}”：circle 拟合需要特征“{1}”的 3 个触点，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="97" />
+        <location filename="../../calib_gui/core_notes.py" line="113" />
         <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
         <translation>{1} 的轴 {0} 未标定：其关节值必须为 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="98" />
+        <location filename="../../calib_gui/core_notes.py" line="114" />
         <source>fit 'circle' has no linear axes: use known_angles</source>
         <translation>circle 拟合不支持直线轴：请用 known_angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="99" />
+        <location filename="../../calib_gui/core_notes.py" line="115" />
         <source>positioner '{0}' could not be fitted: {1}</source>
         <translation>变位机“{0}”无法拟合：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <location filename="../../calib_gui/core_notes.py" line="117" />
         <source>touches of axis '{0}'</source>
         <translation>轴“{0}”的触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <location filename="../../calib_gui/core_notes.py" line="120" />
         <source>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</source>
         <translation>机器人“{0}”导轨的所有触点都在同一导轨位置（{1:g} {2}）：两次触碰之间导轨必须移动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="105" />
+        <location filename="../../calib_gui/core_notes.py" line="121" />
         <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
         <translation>机器人对 {0}-{1} 至少需要 3 个启用的触点，实际 {2} 个（刚体变换需要 3 个不共线的点）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="106" />
+        <location filename="../../calib_gui/core_notes.py" line="122" />
         <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
         <translation>机器人对 {0}-{1}：在导轨上的从机器人需要 least_squares 方法</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <location filename="../../calib_gui/core_notes.py" line="123" />
         <source>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</source>
         <translation>机器人对 {0}-{1}：从机器人的导轨无法确定：请在 2 个或更多导轨位置触碰，或为机器人“{1}”添加 tracks 条目</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="108" />
+        <location filename="../../calib_gui/core_notes.py" line="124" />
         <source>pair {0}-{1}: the touches do not determine the slave's base and its track</source>
         <translation>机器人对 {0}-{1}：这些触点无法确定从机器人的基坐标及其导轨</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="110" />
+        <location filename="../../calib_gui/core_notes.py" line="126" />
         <source>track of robot '{0}' needs at least {1} enabled touches, got {2}</source>
         <translation>机器人“{0}”的导轨至少需要 {1} 个启用的触点，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="113" />
+        <location filename="../../calib_gui/core_notes.py" line="129" />
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 位于过 P1..P3 圆心的法线上：X 方向无法确定</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="114" />
+        <location filename="../../calib_gui/core_notes.py" line="130" />
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>主、从机器人点数不同（{0} 对 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="115" />
+        <location filename="../../calib_gui/core_notes.py" line="131" />
         <source>the three touches</source>
         <translation>这三个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="116" />
+        <location filename="../../calib_gui/core_notes.py" line="132" />
         <source>the touches</source>
         <translation>这些触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="117" />
+        <location filename="../../calib_gui/core_notes.py" line="133" />
         <source>touches</source>
         <translation>触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="118" />
+        <location filename="../../calib_gui/core_notes.py" line="134" />
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0}共线（在长 {2:.3g} 的直线两侧仅离散 {1:.3g}）：圆或坐标系需要不在直线上的点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="121" />
+        <location filename="../../calib_gui/core_notes.py" line="137" />
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>公差 {0}：必须为正数，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="122" />
+        <location filename="../../calib_gui/core_notes.py" line="138" />
         <source>a pair needs two robots: add a robot first</source>
         <translation>机器人对需要两台机器人：请先添加机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="123" />
+        <location filename="../../calib_gui/core_notes.py" line="139" />
         <source>a positioner has at most {0} axes</source>
         <translation>变位机最多有 {0} 个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="124" />
+        <location filename="../../calib_gui/core_notes.py" line="140" />
         <source>a positioner needs at least one axis</source>
         <translation>变位机至少需要一个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="125" />
+        <location filename="../../calib_gui/core_notes.py" line="141" />
         <source>axis</source>
         <translation>轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="126" />
+        <location filename="../../calib_gui/core_notes.py" line="142" />
         <source>every robot is already paired with {0}</source>
         <translation>每台机器人都已与 {0} 组成机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="127" />
+        <location filename="../../calib_gui/core_notes.py" line="143" />
         <source>master and slave must be different robots</source>
         <translation>主、从机器人必须不同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="128" />
+        <location filename="../../calib_gui/core_notes.py" line="144" />
         <source>positioner</source>
         <translation>变位机</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="129" />
+        <location filename="../../calib_gui/core_notes.py" line="145" />
         <source>robot</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="130" />
+        <location filename="../../calib_gui/core_notes.py" line="146" />
         <source>robot '{0}' is used by {1}: change or remove that first</source>
         <translation>机器人“{0}”被 {1} 使用：请先修改或删除</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="131" />
+        <location filename="../../calib_gui/core_notes.py" line="147" />
         <source>the {0} name must not be empty</source>
         <translation>{0}名称不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="132" />
+        <location filename="../../calib_gui/core_notes.py" line="148" />
         <source>there is already a {0} (or robot) named '{1}'</source>
         <translation>已有名为“{1}”的{0}（或机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="133" />
+        <location filename="../../calib_gui/core_notes.py" line="149" />
         <source>unknown fit '{0}'</source>
         <translation>未知拟合“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="134" />
+        <location filename="../../calib_gui/core_notes.py" line="150" />
         <source>unknown method '{0}'</source>
         <translation>未知方法“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="135" />
+        <location filename="../../calib_gui/core_notes.py" line="151" />
         <source>unknown robot '{0}'</source>
         <translation>未知机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="138" />
+        <location filename="../../calib_gui/core_notes.py" line="154" />
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>名称必须是一行可见文字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="139" />
+        <location filename="../../calib_gui/core_notes.py" line="155" />
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>变位机有 1 到 {0} 个轴，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="140" />
+        <location filename="../../calib_gui/core_notes.py" line="156" />
         <source>duplicate axis name '{0}'</source>
         <translation>轴名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="141" />
+        <location filename="../../calib_gui/core_notes.py" line="157" />
         <source>duplicate positioner '{0}' measured by '{1}'</source>
         <translation>由“{1}”测量的变位机“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="142" />
+        <location filename="../../calib_gui/core_notes.py" line="158" />
         <source>duplicate robot name '{0}'</source>
         <translation>机器人名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="143" />
+        <location filename="../../calib_gui/core_notes.py" line="159" />
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>应有 {0} 个关节值（每轴一个），实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="144" />
+        <location filename="../../calib_gui/core_notes.py" line="160" />
         <source>expected {0} joint values, got {1}</source>
         <translation>应有 {0} 个关节值，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="145" />
+        <location filename="../../calib_gui/core_notes.py" line="161" />
         <source>master and slave are the same robot '{0}'</source>
         <translation>主、从机器人是同一台机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="146" />
+        <location filename="../../calib_gui/core_notes.py" line="162" />
         <source>must be a positive number, got {0!r}</source>
         <translation>必须为正数，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <location filename="../../calib_gui/core_notes.py" line="164" />
         <source>positioner name '{0}' is also a robot name</source>
         <translation>变位机名称“{0}”与机器人名称相同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="149" />
+        <location filename="../../calib_gui/core_notes.py" line="165" />
         <source>robot '{0}' is on two tracks</source>
         <translation>机器人“{0}”在两条导轨上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="150" />
+        <location filename="../../calib_gui/core_notes.py" line="166" />
         <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>机器人“{0}”在导轨上：请将其设为该机器人对的从机器人（导轨位置按从机器人记录）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="151" />
+        <location filename="../../calib_gui/core_notes.py" line="167" />
         <source>unknown alignment method '{0}' (use laser or visual)</source>
         <translation>未知对准方式“{0}”（可用 laser 或 visual）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <location filename="../../calib_gui/core_notes.py" line="168" />
         <source>unknown angle unit '{0}' (use deg or rad)</source>
         <translation>未知角度单位“{0}”（可用 deg 或 rad）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="153" />
+        <location filename="../../calib_gui/core_notes.py" line="169" />
         <source>unknown axis type '{0}' (use rotary or linear)</source>
         <translation>未知轴类型“{0}”（可用 rotary 或 linear）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="154" />
+        <location filename="../../calib_gui/core_notes.py" line="170" />
         <source>unknown fit '{0}' (use {1})</source>
         <translation>未知拟合“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <location filename="../../calib_gui/core_notes.py" line="171" />
         <source>unknown length unit '{0}' (use mm or m)</source>
         <translation>未知长度单位“{0}”（可用 mm 或 m）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="156" />
+        <location filename="../../calib_gui/core_notes.py" line="172" />
         <source>unknown method '{0}' (use {1})</source>
         <translation>未知方法“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="157" />
+        <location filename="../../calib_gui/core_notes.py" line="173" />
         <source>unknown robot '{0}' ({1}; robots are: {2})</source>
         <translation>未知机器人“{0}”（{1}；现有机器人：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="160" />
+        <location filename="../../calib_gui/core_notes.py" line="176" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="161" />
+        <location filename="../../calib_gui/core_notes.py" line="177" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS 错误 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="162" />
+        <location filename="../../calib_gui/core_notes.py" line="178" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS 拒绝登录（用户名/密码？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="163" />
+        <location filename="../../calib_gui/core_notes.py" line="179" />
         <source>RWS: {0}</source>
         <translation>RWS：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="164" />
+        <location filename="../../calib_gui/core_notes.py" line="180" />
         <source>expected an abb:// URL</source>
         <translation>应为 abb:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="165" />
+        <location filename="../../calib_gui/core_notes.py" line="181" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>Robot Web Services 是否可达（WAN 口）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="166" />
+        <location filename="../../calib_gui/core_notes.py" line="182" />
         <source>malformed robtarget answer: {0}</source>
         <translation>robtarget 应答格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="167" />
+        <location filename="../../calib_gui/core_notes.py" line="183" />
         <source>malformed robtarget: {0}</source>
         <translation>robtarget 格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="168" />
+        <location filename="../../calib_gui/core_notes.py" line="184" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="171" />
-        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <location filename="../../calib_gui/core_notes.py" line="269" />
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="172" />
+        <location filename="../../calib_gui/core_notes.py" line="188" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>{0:g} s 无应答（控制器死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="173" />
+        <location filename="../../calib_gui/core_notes.py" line="189" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>{0:g} s 内无读数（状态 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="174" />
-        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <location filename="../../calib_gui/core_notes.py" line="190" />
+        <location filename="../../calib_gui/core_notes.py" line="242" />
         <source>robot URL must not be empty</source>
         <translation>机器人地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="177" />
+        <location filename="../../calib_gui/core_notes.py" line="193" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="180" />
+        <location filename="../../calib_gui/core_notes.py" line="196" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY 关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="181" />
+        <location filename="../../calib_gui/core_notes.py" line="197" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY 立即关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="182" />
+        <location filename="../../calib_gui/core_notes.py" line="198" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <location filename="../../calib_gui/core_notes.py" line="199" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <location filename="../../calib_gui/core_notes.py" line="200" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <location filename="../../calib_gui/core_notes.py" line="201" />
         <source>expected a kuka:// URL</source>
         <translation>应为 kuka:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <location filename="../../calib_gui/core_notes.py" line="202" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <location filename="../../calib_gui/core_notes.py" line="203" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <location filename="../../calib_gui/core_notes.py" line="204" />
         <source>{0}: {1}</source>
         <translation>{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="191" />
+        <location filename="../../calib_gui/core_notes.py" line="207" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>无法连接端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192" />
-        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <location filename="../../calib_gui/core_notes.py" line="230" />
         <source>connection refused on port {0}</source>
         <translation>端口 {0} 拒绝连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="193" />
+        <location filename="../../calib_gui/core_notes.py" line="209" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <location filename="../../calib_gui/core_notes.py" line="210" />
         <source>unknown host name</source>
         <translation>未知主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <location filename="../../calib_gui/core_notes.py" line="214" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="199" />
+        <location filename="../../calib_gui/core_notes.py" line="215" />
         <source>connection lost (simulated)</source>
         <translation>连接中断（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <location filename="../../calib_gui/core_notes.py" line="216" />
         <source>connection refused (simulated)</source>
         <translation>拒绝连接（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <location filename="../../calib_gui/core_notes.py" line="217" />
         <source>expected a sim:// URL</source>
         <translation>应为 sim:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <location filename="../../calib_gui/core_notes.py" line="218" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <location filename="../../calib_gui/core_notes.py" line="219" />
         <source>option 'seed': must be a whole number</source>
         <translation>选项 seed：必须为整数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <location filename="../../calib_gui/core_notes.py" line="220" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="223" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>该控制器未使用外部轴 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <location filename="../../calib_gui/core_notes.py" line="226" />
         <source>RTDE connection lost</source>
         <translation>RTDE 连接中断</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <location filename="../../calib_gui/core_notes.py" line="227" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE 读取失败（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <location filename="../../calib_gui/core_notes.py" line="228" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <location filename="../../calib_gui/core_notes.py" line="229" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <location filename="../../calib_gui/core_notes.py" line="231" />
         <source>expected a ur:// URL</source>
         <translation>应为 ur:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <location filename="../../calib_gui/core_notes.py" line="232" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>控制器是否开机，RTDE 是否可达？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <location filename="../../calib_gui/core_notes.py" line="233" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <location filename="../../calib_gui/core_notes.py" line="236" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="237" />
         <source>missing host name</source>
         <translation>缺少主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <location filename="../../calib_gui/core_notes.py" line="238" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <location filename="../../calib_gui/core_notes.py" line="239" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <location filename="../../calib_gui/core_notes.py" line="240" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <location filename="../../calib_gui/core_notes.py" line="241" />
         <source>port must be a number 0-65535</source>
         <translation>端口必须是 0-65535 的数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <location filename="../../calib_gui/core_notes.py" line="243" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>未知控制器协议“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <location filename="../../calib_gui/core_notes.py" line="244" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>未知选项“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <location filename="../../calib_gui/core_notes.py" line="247" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <location filename="../../calib_gui/core_notes.py" line="248" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 实例 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <location filename="../../calib_gui/core_notes.py" line="249" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>无法访问 UDP 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <location filename="../../calib_gui/core_notes.py" line="250" />
         <source>expected a yaskawa:// URL</source>
         <translation>应为 yaskawa:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <location filename="../../calib_gui/core_notes.py" line="251" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <location filename="../../calib_gui/core_notes.py" line="252" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>选项 ppu：1 到 8 个正数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <location filename="../../calib_gui/core_notes.py" line="254" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <location filename="../../calib_gui/core_notes.py" line="255" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <location filename="../../calib_gui/core_notes.py" line="256" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <location filename="../../calib_gui/core_notes.py" line="257" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <location filename="../../calib_gui/core_notes.py" line="260" />
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <location filename="../../calib_gui/core_notes.py" line="261" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <location filename="../../calib_gui/core_notes.py" line="262" />
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <location filename="../../calib_gui/core_notes.py" line="263" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="248" />
+        <location filename="../../calib_gui/core_notes.py" line="264" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="249" />
+        <location filename="../../calib_gui/core_notes.py" line="265" />
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <location filename="../../calib_gui/core_notes.py" line="268" />
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <location filename="../../calib_gui/core_notes.py" line="270" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <location filename="../../calib_gui/core_notes.py" line="271" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan_rows.py" line="94" />
+        <source>axis '{0}' radius must be a number, got '{1}'</source>
+        <translation>轴“{0}”的半径必须是数字，输入为“{1}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan_rows.py" line="111" />
+        <source>{0}: size must be a number, got '{1}'</source>
+        <translation>{0}：尺寸必须是数字，输入为“{1}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/window/exporting.py" line="87" />
+        <source>{0}.
+
+The record is in {1}, without controller files. Export again with the controller files (their headers say FAIL)?</source>
+        <extracomment>Size of the 3-D picture put into the exported report (OpenGL view only).</extracomment>
+        <translation>{0}。
+
+记录已写入 {1}，不含控制器文件。是否再次导出并包含控制器文件（文件头标明 FAIL）？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/window/exporting.py" line="89" />
+        <source>Calibration marked FAIL</source>
+        <translation>标定判为不合格</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/window/exporting.py" line="97" />
+        <source>Exported {0} files to {1}, controller files marked FAIL</source>
+        <translation>已导出 {0} 个文件到 {1}，控制器文件标明 FAIL</translation>
     </message>
 </context>
 </TS>

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import core.robot
 
-ALLOWED_CORE = {"core.geometry.poses", "core.geometry.transforms", "core.errors", "core.sensor", "core.sensor.simulator"}
+ALLOWED_CORE = {"core.geometry.poses", "core.geometry.transforms", "core.errors", "core.note", "core.sensor", "core.sensor.simulator"}
 THIRD_PARTY_OK = {"numpy", "scipy", "serial"}
 PACKAGE = Path(core.robot.__file__).parent
 
