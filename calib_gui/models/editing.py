@@ -14,6 +14,7 @@ from typing import Any
 
 from PySide6.QtCore import QModelIndex, Qt
 
+from calib_gui.core_text import error_text
 from core.io.pendant import parse_value
 
 from ..session.document import get_field
@@ -56,7 +57,7 @@ class CellEditing:
         try:
             changes, notice = self.edit_changes(row, index.column(), text)
         except ValueError as exc:
-            self.editRejected.emit(f"{col.header}, row {row + 1}: {exc}")
+            self.editRejected.emit(f"{col.header}, row {row + 1}: {error_text(exc)}")
             return False
         MARKS.clear(touch, [k for _, k, _ in changes])
         changes = [(r, k, v) for r, k, v in changes if v != get_field(touch, k)]
@@ -79,7 +80,7 @@ class CellEditing:
             try:
                 pose = self.pose_in(text) if col.kind == "number" and not col.key.startswith("joints.") else None
             except ValueError as bad_pose:
-                raise ValueError(str(bad_pose)) from None
+                raise ValueError(*bad_pose.args) from None  # its Note kept (translated where shown)
             if pose is None:
                 raise exc from None
         ignored = pose.ignored_text()
@@ -92,7 +93,7 @@ class CellEditing:
         try:
             self.edit_changes(index.row(), index.column(), text)
         except ValueError as exc:
-            return str(exc)
+            return error_text(exc)
         return ""
 
     def parse(self, col: Column, text: str) -> Any:

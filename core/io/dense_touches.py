@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from core.model.session import Touch
+from core.note import Note
 
 #: A number as :func:`~core.io.session_nodes.scalar` reads it (``_FLOAT``), except a negative zero
 #: written as an integer (``-0``): YAML reads that as the integer 0, ``float()`` as -0.0.
@@ -84,7 +85,7 @@ def field_lines(source: str, offset: int, line: int) -> dict[str, int]:
     the line of each value, as :class:`~core.io.session_nodes.NodeReader` records it from nodes."""
     m = _ITEM.match(source, offset)
     if m is None:
-        raise ValueError(f"no touch of the writer's form at offset {offset}")
+        raise ValueError(Note("no touch of the writer's form at offset {0}", offset))
     return {name: line + source.count("\n", offset, m.start(g)) for name, g in _FIELDS if m.start(g) >= 0}
 
 

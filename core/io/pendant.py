@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 from core.io.point_csv import parse_number
 from core.model.session import ANGLE_UNITS, LENGTH_UNITS
+from core.note import Note
 
 #: Unit words accepted after a number, with the unit they mean.
 _UNIT_WORDS = {"mm": "mm", "m": "m", "deg": "deg", "\u00b0": "deg", "rad": "rad"}
@@ -72,7 +73,7 @@ def _convert(value: float, unit: str | None, target: str | None) -> float:
     for table in (LENGTH_UNITS, ANGLE_UNITS):
         if unit in table and target in table:
             return float(f"{value * table[unit] / table[target]:.15g}")
-    raise ValueError(f"'{unit}' cannot be converted to {target}")
+    raise ValueError(Note("'{0}' cannot be converted to {1}", unit, target))
 
 
 def parse_value(text: str, unit: str | None = None, axis: str | None = None) -> float:
@@ -100,9 +101,9 @@ def parse_value(text: str, unit: str | None = None, axis: str | None = None) -> 
             raise plain from None
     letter = m.group("axis")
     if letter is not None and axis is not None and letter.upper() != axis.upper():
-        raise ValueError(f"'{text.strip()}': typed {letter.upper()} into the {axis.upper()} column")
+        raise ValueError(Note("'{0}': typed {1} into the {2} column", text.strip(), letter.upper(), axis.upper()))
     if letter is not None and axis is None:
-        raise ValueError(f"'{text.strip()}' is not a number (an axis letter only goes in an X, Y or Z column)")
+        raise ValueError(Note("'{0}' is not a number (an axis letter only goes in an X, Y or Z column)", text.strip()))
     value = _number(m.group("num"))
     return _convert(value, _UNIT_WORDS.get(m.group("unit") or ""), unit)
 
@@ -116,19 +117,19 @@ def _letters(body: str) -> tuple[dict[str, float], str | None]:
     for m in _LETTER_PAIR.finditer(body):
         gap = body[pos:m.start()]
         if gap.strip(" ,;\t"):
-            raise ValueError(f"'{gap.strip()}' is not part of a pose")
+            raise ValueError(Note("'{0}' is not part of a pose", gap.strip()))
         key = m.group("key").upper()
         if key in values:
-            raise ValueError(f"{key} appears twice")
+            raise ValueError(Note("{0} appears twice", key))
         values[key] = _number(m.group("num"))
         if m.group("unit"):
             units.add(_UNIT_WORDS[m.group("unit")])
         pos = m.end()
     if body[pos:].strip(" ,;\t"):
-        raise ValueError(f"'{body[pos:].strip()}' is not part of a pose")
+        raise ValueError(Note("'{0}' is not part of a pose", body[pos:].strip()))
     length = {u for u in units if u in LENGTH_UNITS}
     if len(length) > 1:
-        raise ValueError("mixed length units in one pose")
+        raise ValueError(Note("mixed length units in one pose"))
     return values, (length.pop() if length else None)
 
 
@@ -139,10 +140,10 @@ def _rapid(text: str, unit: str | None) -> PendantPose:
         t = t.split(":=", 1)[1]
     groups = re.findall(r"\[([^\[\]]*)\]", t)
     if not groups:
-        raise ValueError("no [x,y,z] in the robtarget")
+        raise ValueError(Note("no [x,y,z] in the robtarget"))
     xyz = [_number(v) for v in groups[0].split(",") if v.strip()]
     if len(xyz) != 3:
-        raise ValueError(f"the robtarget's position has {len(xyz)} values, expected 3")
+        raise ValueError(Note("the robtarget's position has {0} values, expected 3", len(xyz)))
     rot: tuple[float, ...] = ()
     if len(groups) > 1:
         rot = tuple(_number(v) for v in groups[1].split(",") if v.strip())
@@ -190,10 +191,10 @@ def parse_pose(text: str, unit: str | None = None) -> PendantPose | None:
     values, stated = _letters(t)
     missing = [k for k in "XYZ" if k not in values]
     if missing:
-        raise ValueError(f"pose: {' '.join(missing)} missing")
+        raise ValueError(Note("pose: {0} missing", ' '.join(missing)))
     unknown = [k for k in values if k not in "XYZ" and k not in _ROTATION_KEYS and k not in _IGNORED_KEYS]
     if unknown:
-        raise ValueError(f"pose: unknown value '{unknown[0]}' (expected X Y Z and rotation A B C)")
+        raise ValueError(Note("pose: unknown value '{0}' (expected X Y Z and rotation A B C)", unknown[0]))
     if form == "krl" and stated is None:
         stated = "mm"  # KRL positions are in mm (KUKA System Software, data type POS)
     x, y, z = (_convert(values[k], stated, unit) for k in "XYZ")

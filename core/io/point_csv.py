@@ -31,6 +31,7 @@ from pathlib import Path
 
 from core.errors import SessionError
 from core.model.session import ALIGNMENTS, ANGLE_UNITS, LENGTH_UNITS, Touch, Units
+from core.note import Note
 
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 _BRACKET = re.compile(r"^(.*?)\s*[\[(]\s*([^\])]*?)\s*[\])]\s*$")
@@ -58,16 +59,16 @@ def parse_number(text: str, decimal_comma: bool = True) -> float:
     raw = text
     t = text.strip().replace("\u2212", "-").replace("\u00a0", "").replace(" ", "")
     if not t:
-        raise ValueError("missing value")
+        raise ValueError(Note("missing value"))
     if decimal_comma and "," in t:
         if "." in t or t.count(",") > 1:
-            raise ValueError(f"'{raw.strip()}' is not a number (use one decimal mark, no thousands separators)")
+            raise ValueError(Note("'{0}' is not a number (use one decimal mark, no thousands separators)", raw.strip()))
         t = t.replace(",", ".")
     if not _NUMBER.match(t):
-        raise ValueError(f"'{raw.strip()}' is not a number")
+        raise ValueError(Note("'{0}' is not a number", raw.strip()))
     value = float(t)
     if value != value or value in (float("inf"), float("-inf")):
-        raise ValueError(f"'{raw.strip()}' is not a finite number")
+        raise ValueError(Note("'{0}' is not a finite number", raw.strip()))
     return value
 
 
@@ -108,24 +109,23 @@ class _Columns:
         self.unit_lines = [line] * len(self.names)
         low = [n.lower() for n in self.names]
         if not low or low[0] != "label":
-            raise SessionError("header: the first column must be 'label' (expected label,joint...,x,y,z)", file, line)
+            raise SessionError(Note("header: the first column must be 'label' (expected label,joint...,x,y,z)"), file, line)
         try:
             ix = next(i for i in range(len(low) - 2) if low[i:i + 3] == ["x", "y", "z"])
         except StopIteration:
-            raise SessionError("header: columns x, y, z not found (expected label,joint...,x,y,z)", file, line) from None
+            raise SessionError(Note("header: columns x, y, z not found (expected label,joint...,x,y,z)"), file, line) from None
         self.joints = list(range(1, ix))
         self.xyz = [ix, ix + 1, ix + 2]
         self.optional: dict[str, int] = {}
         for i in range(ix + 3, len(low)):
             if low[i] not in _OPTIONAL:
-                raise SessionError(f"header: unknown column '{self.names[i]}' after x, y, z "
-                                   f"(allowed: {', '.join(_OPTIONAL)})", file, line)
+                raise SessionError(Note("header: unknown column '{0}' after x, y, z (allowed: {1})", self.names[i], ', '.join(_OPTIONAL)), file, line)
             if low[i] in self.optional:
-                raise SessionError(f"header: column '{self.names[i]}' appears twice", file, line)
+                raise SessionError(Note("header: column '{0}' appears twice", self.names[i]), file, line)
             self.optional[low[i]] = i
         dup = {n for n in low[1:ix] if low[1:ix].count(n) > 1}
         if dup:
-            raise SessionError(f"header: joint column '{sorted(dup)[0]}' appears twice", file, line)
+            raise SessionError(Note("header: joint column '{0}' appears twice", sorted(dup)[0]), file, line)
 
     def apply_units_line(self, cells: list[str], file: str, line: int) -> None:
         for i, cell in enumerate(cells[1:len(self.units)], start=1):
@@ -133,7 +133,7 @@ class _Columns:
             if unit is None:
                 continue
             if self.units[i] not in (None, unit):
-                raise SessionError(f"unit '{unit}' contradicts the header's '{self.units[i]}'", file, line, self.names[i])
+                raise SessionError(Note("unit '{0}' contradicts the header's '{1}'", unit, self.units[i]), file, line, self.names[i])
             self.units[i] = unit
             self.unit_lines[i] = line
 
@@ -142,13 +142,13 @@ class _Columns:
             return SessionError(problem, self.file, self.unit_lines[i], self.names[i])
         for i in self.joints:
             if self.units[i] is not None and self.units[i] not in ANGLE_UNITS:
-                raise fail(i, f"unknown angle unit '{self.units[i]}' (use {' or '.join(ANGLE_UNITS)})")
+                raise fail(i, Note("unknown angle unit '{0}' (use {1})", self.units[i], ' or '.join(ANGLE_UNITS)))
         for i in self.xyz:
             if self.units[i] is not None and self.units[i] not in LENGTH_UNITS:
-                raise fail(i, f"unknown length unit '{self.units[i]}' (use {' or '.join(LENGTH_UNITS)})")
+                raise fail(i, Note("unknown length unit '{0}' (use {1})", self.units[i], ' or '.join(LENGTH_UNITS)))
         for name, i in self.optional.items():
             if self.units[i] is not None:
-                raise fail(i, f"column '{name}' takes no unit")
+                raise fail(i, Note("column '{0}' takes no unit", name))
 
 
 def _is_units_line(cells: list[str]) -> bool:
@@ -191,14 +191,14 @@ def parse_point_csv(text: str, file: str = "<csv>", n_joints: int | None = None,
     text = text.lstrip("\ufeff")
     first = next((ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")), None)
     if first is None:
-        raise SessionError("file is empty (expected a header line label,joint...,x,y,z)", file, None)
+        raise SessionError(Note("file is empty (expected a header line label,joint...,x,y,z)"), file, None)
     delim = _delimiter(first)
     rows = _rows(text, delim)
     head_line, head = rows[0]
     cols = _Columns(head, file, head_line)
     if n_joints is not None and len(cols.joints) != n_joints:
         names = ", ".join(cols.names[i] for i in cols.joints) or "none"
-        raise SessionError(f"header: expected {n_joints} joint columns (one per axis), got {len(cols.joints)} ({names})", file, head_line)
+        raise SessionError(Note("header: expected {0} joint columns (one per axis), got {1} ({2})", n_joints, len(cols.joints), names), file, head_line)
     body = rows[1:]
     if body and _is_units_line(body[0][1]):
         cols.apply_units_line(body[0][1], file, body[0][0])
@@ -216,7 +216,7 @@ def parse_point_csv(text: str, file: str = "<csv>", n_joints: int | None = None,
     touches: list[Touch] = []
     for lineno, cells in body:
         if len(cells) != len(cols.names):
-            raise SessionError(f"expected {len(cols.names)} columns ({delim!r}-separated), got {len(cells)}", file, lineno)
+            raise SessionError(Note("expected {0} columns ({1!r}-separated), got {2}", len(cols.names), delim, len(cells)), file, lineno)
 
         def number(i: int) -> float:
             try:
@@ -229,18 +229,18 @@ def parse_point_csv(text: str, file: str = "<csv>", n_joints: int | None = None,
         if "alignment" in cols.optional:
             value = cells[cols.optional["alignment"]].lower() or "visual"
             if value not in ALIGNMENTS:
-                raise SessionError(f"expected {' or '.join(ALIGNMENTS)}, got '{value}'", file, lineno, "alignment")
+                raise SessionError(Note("expected {0}, got '{1}'", ' or '.join(ALIGNMENTS), value), file, lineno, "alignment")
             touch.alignment = value
         if "enabled" in cols.optional:
             value = cells[cols.optional["enabled"]].lower()
             if value not in _TRUE | _FALSE:
-                raise SessionError(f"expected true or false, got '{value}'", file, lineno, "enabled")
+                raise SessionError(Note("expected true or false, got '{0}'", value), file, lineno, "enabled")
             touch.enabled = value in _TRUE or value == ""
         if "feature" in cols.optional and cells[cols.optional["feature"]]:
             touch.feature = cells[cols.optional["feature"]]
         touches.append(touch)
     if not touches:
-        raise SessionError("no touches after the header", file, head_line)
+        raise SessionError(Note("no touches after the header"), file, head_line)
     return touches
 
 
@@ -250,11 +250,11 @@ def load_point_csv(path: str | os.PathLike[str], n_joints: int | None = None, un
     try:
         data = p.read_bytes()
     except FileNotFoundError:
-        raise SessionError("no such file", p.name) from None
+        raise SessionError(Note("no such file"), p.name) from None
     except IsADirectoryError:
-        raise SessionError("is a folder, not a point file", p.name) from None
+        raise SessionError(Note("is a folder, not a point file"), p.name) from None
     except OSError as exc:
-        raise SessionError(f"cannot read: {exc.strerror}", p.name) from None
+        raise SessionError(Note("cannot read: {0}", exc.strerror), p.name) from None
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError:

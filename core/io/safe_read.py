@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from core.errors import SessionError
+from core.note import Note
 
 #: Largest input file read, in bytes (16 MiB: about 100,000 touches; the 10,000-per-axis benchmark file is 3 MB).
 MAX_BYTES = 16 * 1024 * 1024
@@ -64,27 +65,27 @@ def read_limited(path: str | os.PathLike[str], limit: int | None = None) -> byte
     except FileNotFoundError:
         raise SessionError(_missing(p), str(p)) from None
     except IsADirectoryError:
-        raise SessionError("is a folder, not a session file", str(p)) from None
+        raise SessionError(Note("is a folder, not a session file"), str(p)) from None
     except OSError as exc:
-        raise SessionError(f"cannot read: {exc.strerror}", str(p)) from None
+        raise SessionError(Note("cannot read: {0}", exc.strerror), str(p)) from None
     try:
         st = os.fstat(fd)
         mode = st.st_mode
         if stat.S_ISDIR(mode):
-            raise SessionError("is a folder, not a session file", str(p))
+            raise SessionError(Note("is a folder, not a session file"), str(p))
         if not stat.S_ISREG(mode):
             kind = "a FIFO" if stat.S_ISFIFO(mode) else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "a socket or other special file"
-            raise SessionError(f"not a regular file ({kind}): read sessions from ordinary files", str(p))
+            raise SessionError(Note("not a regular file ({0}): read sessions from ordinary files", kind), str(p))
         if st.st_size > limit:
-            raise SessionError(f"file is larger than the limit of {_size_text(limit)} ({_size_text(st.st_size)})", str(p))
+            raise SessionError(Note("file is larger than the limit of {0} ({1})", _size_text(limit), _size_text(st.st_size)), str(p))
         with os.fdopen(fd, "rb", closefd=False) as f:
             data = f.read(limit + 1)  # the file may have grown since fstat
     except OSError as exc:
-        raise SessionError(f"cannot read: {exc.strerror}", str(p)) from None
+        raise SessionError(Note("cannot read: {0}", exc.strerror), str(p)) from None
     finally:
         os.close(fd)
     if len(data) > limit:
-        raise SessionError(f"file is larger than the limit of {_size_text(limit)}", str(p))
+        raise SessionError(Note("file is larger than the limit of {0}", _size_text(limit)), str(p))
     return data
 
 
@@ -105,19 +106,20 @@ def check_text(data: str | bytes, file: str, limit: int | None = None, max_depth
     else:
         raw = data
         if raw[:2] in (b"\xff\xfe", b"\xfe\xff"):
-            raise SessionError("UTF-16 text (byte order mark at the start): save the session as UTF-8", file, 1)
+            raise SessionError(Note("UTF-16 text (byte order mark at the start): save the session as UTF-8"), file, 1)
         text = ""
     if len(raw) > limit:
-        raise SessionError(f"document is larger than the limit of {_size_text(limit)} ({_size_text(len(raw))})", file)
+        raise SessionError(Note("document is larger than the limit of {0} ({1})", _size_text(limit), _size_text(len(raw))), file)
     nul = raw.find(b"\x00")
     if nul >= 0:
-        raise SessionError(f"binary data, not text (NUL byte at byte {nul}; UTF-16 text also has them): save the session as UTF-8 text",
+        raise SessionError(Note("binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 "
+                                "text", nul),
                            file, _line_at(raw, nul))
     if isinstance(data, bytes):
         try:
             text = raw.decode("utf-8-sig")
         except UnicodeDecodeError as exc:
-            raise SessionError(f"not UTF-8 text (byte {exc.start})", file, _line_at(raw, exc.start)) from None
+            raise SessionError(Note("not UTF-8 text (byte {0})", exc.start), file, _line_at(raw, exc.start)) from None
     _check_depth(raw, file, max_depth)
     return text
 
@@ -130,7 +132,7 @@ def _check_depth(raw: bytes, file: str, max_depth: int) -> None:
         depth = np.cumsum(steps[at], dtype=np.int64)
         if len(depth) and int(depth.max()) > max_depth:
             first = int(at[np.argmax(depth > max_depth)])
-            raise SessionError(f"nested more than {max_depth} levels deep in brackets ([ and {{), the limit", file, _line_at(raw, first))
+            raise SessionError(Note("nested more than {0} levels deep in brackets ([ and {{), the limit", max_depth), file, _line_at(raw, first))
     # A line's indentation depth is at most the length of its run of leading spaces and - ? indicators,
     # so only a document with such a run longer than the limit needs the exact count.
     if not re.search(rb"^[ ?-]{%d}" % (max_depth + 1), raw, re.MULTILINE):
@@ -143,4 +145,4 @@ def _check_depth(raw: bytes, file: str, max_depth: int) -> None:
         if indent > levels[-1]:
             levels.append(indent)
         if len(levels) - 1 + m.group(2).count(b"-") + m.group(2).count(b"?") > max_depth:
-            raise SessionError(f"nested more than {max_depth} levels deep in indentation, the limit", file, _line_at(raw, m.start()))
+            raise SessionError(Note("nested more than {0} levels deep in indentation, the limit", max_depth), file, _line_at(raw, m.start()))

@@ -42,6 +42,7 @@ from core.io.source_lines import SourceLines
 from core.model.session import (
     Session,
 )
+from core.note import Note
 
 #: Migrations from older format versions: ``{old_version: function(raw dict) -> raw dict of old_version + 1}``.
 MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {}
@@ -86,16 +87,16 @@ def _compose_with(loader: type, text: str, file: str) -> yaml.Node:
         if "&" in text or "*" in text:  # only then can there be anchors or aliases: look at the events
             for event in yaml.parse(text, Loader=loader):
                 if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
-                    raise SessionError("anchors and aliases (&, *) are not allowed in session files", file, event.start_mark.line + 1)
+                    raise SessionError(Note("anchors and aliases (&, *) are not allowed in session files"), file, event.start_mark.line + 1)
         root = yaml.compose(text, Loader=loader)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         msg = (exc.problem or exc.context or "invalid YAML").strip()
-        raise SessionError(f"invalid YAML: {msg}", file, mark.line + 1 if mark else None) from None
+        raise SessionError(Note("invalid YAML: {0}", msg), file, mark.line + 1 if mark else None) from None
     except yaml.YAMLError as exc:
-        raise SessionError(f"invalid YAML: {str(exc).splitlines()[0]}", file, None) from None
+        raise SessionError(Note("invalid YAML: {0}", str(exc).splitlines()[0]), file, None) from None
     except RecursionError:
-        raise SessionError("invalid YAML: nested too deeply", file, None) from None
+        raise SessionError(Note("invalid YAML: nested too deeply"), file, None) from None
     return root
 
 
@@ -155,7 +156,7 @@ def loads_session(text: str | bytes, file: str = "<session>") -> Session:
 
 def _read(root: yaml.Node | None, file: str, dense: DenseTouches | None) -> Session:
     if root is None:
-        raise SessionError("file is empty (expected a BaseCal session)", file, 1)
+        raise SessionError(Note("file is empty (expected a BaseCal session)"), file, 1)
     reader = NodeReader(file, dense)
     session = reader.session(_migrate(reader, root, file))
     # not a field, never written back (line_of); the fields of touches read from the text are looked up when asked for
@@ -173,7 +174,7 @@ def load_plain_yaml(path: str | os.PathLike[str], what: str = "a YAML document")
     p = Path(path)
     root = _compose(read_limited(p), p.name)
     if root is None:
-        raise SessionError(f"file is empty (expected {what})", p.name, 1)
+        raise SessionError(Note("file is empty (expected {0})", what), p.name, 1)
     reader = NodeReader(p.name)
     return reader.plain(root, ""), reader.lines
 
@@ -191,7 +192,7 @@ def _migrate(reader: NodeReader, root: yaml.Node, file: str) -> yaml.Node:
     while raw.get("version", VERSION) < VERSION:
         step = MIGRATIONS.get(raw["version"])
         if step is None:
-            raise SessionError(f"no migration from version {raw['version']}", file, vnode.start_mark.line + 1, "version")
+            raise SessionError(Note("no migration from version {0}", raw['version']), file, vnode.start_mark.line + 1, "version")
         raw = step(raw)
     return yaml.compose(yaml.safe_dump(raw, sort_keys=False), Loader=yaml.SafeLoader)
 

@@ -37,6 +37,7 @@ from core.model.session import (
     Units,
     validate_session,
 )
+from core.note import Note
 
 _HEX = re.compile(r"0x[0-9a-fA-F]+$")
 _FLOAT = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?$")
@@ -114,7 +115,7 @@ class NodeChecks:
         """``value`` unless it holds a lone surrogate (``"\\ud800"``: not text any file or terminal can hold)."""
         bad = _SURROGATE.search(value)
         if bad:
-            raise self.fail(node, path, f"invalid text: lone surrogate \\u{ord(bad.group()):04x} (not a Unicode character)")
+            raise self.fail(node, path, Note("invalid text: lone surrogate \\u{0:04x} (not a Unicode character)", ord(bad.group())))
         return value
 
     def plain(self, node: yaml.Node, path: str) -> Any:
@@ -129,22 +130,22 @@ class NodeChecks:
 
     def mapping(self, node: yaml.Node, path: str) -> dict[str, tuple[yaml.Node, yaml.Node]]:
         if not isinstance(node, yaml.MappingNode):
-            raise self.fail(node, path, f"expected a mapping (key: value), got {self._describe(node)}")
+            raise self.fail(node, path, Note("expected a mapping (key: value), got {0}", self._describe(node)))
         self.lines.setdefault(path, node.start_mark.line + 1)
         out: dict[str, tuple[yaml.Node, yaml.Node]] = {}
         for knode, vnode in node.value:
             if not isinstance(knode, yaml.ScalarNode):
-                raise self.fail(knode, path, "keys must be plain names")
+                raise self.fail(knode, path, Note("keys must be plain names"))
             key = self.valid_text(knode, path, str(knode.value))
             if key in out:
-                raise self.fail(knode, f"{path}.{key}" if path else key, "duplicate key")
+                raise self.fail(knode, f"{path}.{key}" if path else key, Note("duplicate key"))
             out[key] = (knode, vnode)
             self.lines[f"{path}.{key}" if path else key] = vnode.start_mark.line + 1
         return out
 
     def sequence(self, node: yaml.Node, path: str) -> list[yaml.Node]:
         if not isinstance(node, yaml.SequenceNode):
-            raise self.fail(node, path, f"expected a list, got {self._describe(node)}")
+            raise self.fail(node, path, Note("expected a list, got {0}", self._describe(node)))
         for i, n in enumerate(node.value):
             self.lines[f"{path}[{i}]"] = n.start_mark.line + 1
         return list(node.value)
@@ -161,17 +162,18 @@ class NodeChecks:
             return None
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             shown = _shown(repr(value)) if isinstance(value, (str, bool)) or value is None else self._describe(node)
-            raise self.fail(node, path, f"expected a number, got {shown}")
+            raise self.fail(node, path, Note("expected a number, got {0}", shown))
         if not math.isfinite(value):
-            raise self.fail(node, path, f"must be a finite number, got {_shown(node.value)}")
+            raise self.fail(node, path, Note("must be a finite number, got {0}", _shown(node.value)))
         return float(value)
 
-    def numbers(self, node: yaml.Node, path: str, count: int | None, what: str = "numbers", allow_none: bool = False) -> list[Any]:
+    def numbers(self, node: yaml.Node, path: str, count: int | None, what: str = Note("numbers"), allow_none: bool = False) -> list[Any]:
         """A list of finite numbers; ``allow_none`` admits ``null`` (a value not entered yet)."""
         if not isinstance(node, yaml.SequenceNode):
-            raise self.fail(node, path, f"expected {count if count else 'a list of'} {what}, got {self._describe(node)}")
+            raise self.fail(node, path, Note("expected {0} {1}, got {2}", count, what, self._describe(node)) if count
+                            else Note("expected a list of {0}, got {1}", what, self._describe(node)))
         if count is not None and len(node.value) != count:
-            raise self.fail(node, path, f"expected {count} {what}, got {len(node.value)}")
+            raise self.fail(node, path, Note("expected {0} {1}, got {2}", count, what, len(node.value)))
         out = []
         for i, n in enumerate(node.value):
             v = scalar(n) if isinstance(n, yaml.ScalarNode) else None
@@ -180,30 +182,31 @@ class NodeChecks:
                 continue
             if isinstance(v, bool) or not isinstance(v, (int, float)):
                 shown = _shown(repr(v)) if isinstance(n, yaml.ScalarNode) else self._describe(n)
-                raise self.fail(n, path, f"expected {count if count else ''} {what}, got {shown}".replace("  ", " "))
+                raise self.fail(n, path, Note("expected {0} {1}, got {2}", count, what, shown) if count
+                                else Note("expected {0}, got {1}", what, shown))
             if not math.isfinite(v):
-                raise self.fail(n, path, f"value {i + 1} must be a finite number, got {_shown(n.value)}")
+                raise self.fail(n, path, Note("value {0} must be a finite number, got {1}", i + 1, _shown(n.value)))
             out.append(float(v))
         return out
 
     def text(self, node: yaml.Node, path: str) -> str:
         if not isinstance(node, yaml.ScalarNode):
-            raise self.fail(node, path, f"expected text, got {self._describe(node)}")
+            raise self.fail(node, path, Note("expected text, got {0}", self._describe(node)))
         v = scalar(node)
         if v is None:
-            raise self.fail(node, path, "must not be empty")
+            raise self.fail(node, path, Note("must not be empty"))
         return self.valid_text(node, path, str(node.value))
 
     def boolean(self, node: yaml.Node, path: str) -> bool:
         v = scalar(node) if isinstance(node, yaml.ScalarNode) else None
         if not isinstance(v, bool):
-            raise self.fail(node, path, f"expected true or false, got {self._describe(node)}")
+            raise self.fail(node, path, Note("expected true or false, got {0}", self._describe(node)))
         return v
 
     def choice(self, node: yaml.Node, path: str, options: tuple[str, ...] | list[str] | dict) -> str:
         v = self.text(node, path)
         if v not in options:
-            raise self.fail(node, path, f"expected one of {', '.join(options)}, got '{v}'")
+            raise self.fail(node, path, Note("expected one of {0}, got '{1}'", ', '.join(options), v))
         return v
 
 
@@ -220,7 +223,7 @@ class NodeReader(NodeChecks):
 
     def require(self, fields: dict, key: str, node: yaml.Node, path: str) -> yaml.Node:
         if key not in fields:
-            raise self.fail(node, path, f"missing required key '{key}'")
+            raise self.fail(node, path, Note("missing required key '{0}'", key))
         return fields[key][1]
 
     def touch(self, node: yaml.Node, path: str) -> Touch:
@@ -233,7 +236,7 @@ class NodeReader(NodeChecks):
         f = self.mapping(node, path)
         known = {"joints", "xyz", "alignment", "label", "enabled", "feature", "aligned_at", "source"}
         touch = Touch(
-            joints=self.numbers(self.require(f, "joints", node, path), f"{path}.joints", None, "joint values", allow_none=True),
+            joints=self.numbers(self.require(f, "joints", node, path), f"{path}.joints", None, Note("joint values"), allow_none=True),
             xyz=self.numbers(self.require(f, "xyz", node, path), f"{path}.xyz", 3, allow_none=True),
         )
         self._touch_common(touch, f, path)
@@ -290,10 +293,10 @@ class NodeReader(NodeChecks):
             rnode = f["rotation"][1]
             rf = self.mapping(rnode, f"{path}.rotation")
             if len(rf) != 1:
-                raise self.fail(rnode, f"{path}.rotation", f"give exactly one of {', '.join(ROTATION_SIZES)}, got {len(rf)}")
+                raise self.fail(rnode, f"{path}.rotation", Note("give exactly one of {0}, got {1}", ', '.join(ROTATION_SIZES), len(rf)))
             (key, (_, vnode)), = rf.items()
             if key not in ROTATION_SIZES:
-                raise self.fail(rnode, f"{path}.rotation", f"unknown rotation convention '{key}' (use one of {', '.join(ROTATION_SIZES)})")
+                raise self.fail(rnode, f"{path}.rotation", Note("unknown rotation convention '{0}' (use one of {1})", key, ', '.join(ROTATION_SIZES)))
             rpath = f"{path}.rotation.{key}"
             if key == "matrix" and isinstance(vnode, yaml.SequenceNode) and len(vnode.value) == 3:
                 values = [v for i, row in enumerate(vnode.value) for v in self.numbers(row, f"{rpath}[{i}]", 3)]
@@ -362,15 +365,15 @@ class NodeReader(NodeChecks):
         fmt = scalar(f["format"][1]) if "format" in f and isinstance(f["format"][1], yaml.ScalarNode) else None
         if fmt != FORMAT:
             node = f["format"][1] if "format" in f else root
-            raise self.fail(node, "format", f"not a BaseCal session (expected 'format: {FORMAT}')")
+            raise self.fail(node, "format", Note("not a BaseCal session (expected 'format: {0}')", FORMAT))
         if "version" not in f:
-            raise self.fail(root, "version", "missing required key 'version'")
+            raise self.fail(root, "version", Note("missing required key 'version'"))
         vnode = f["version"][1]
         version = scalar(vnode) if isinstance(vnode, yaml.ScalarNode) else None
         if isinstance(version, bool) or not isinstance(version, int) or version < 1:
-            raise self.fail(vnode, "version", f"expected a whole number >= 1, got {_shown(vnode.value) if isinstance(vnode, yaml.ScalarNode) else '?'}")
+            raise self.fail(vnode, "version", Note("expected a whole number >= 1, got {0}", _shown(vnode.value) if isinstance(vnode, yaml.ScalarNode) else '?'))
         if version > VERSION:
-            raise self.fail(vnode, "version", f"version {version} was made by a newer BaseCal (this one reads up to {VERSION}); please update BaseCal")
+            raise self.fail(vnode, "version", Note("version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal", version, VERSION))
         s = Session()
         if "name" in f:
             s.name = "" if scalar(f["name"][1]) is None else self.text(f["name"][1], "name")
@@ -383,15 +386,15 @@ class NodeReader(NodeChecks):
             unknown = set(uf) - {"length", "angle"}
             if unknown:
                 key = sorted(unknown)[0]
-                raise self.fail(uf[key][0], f"units.{key}", "unknown unit kind (units has length and angle)")
+                raise self.fail(uf[key][0], f"units.{key}", Note("unknown unit kind (units has length and angle)"))
         if "touch_sigma" in f:
             sf = self.mapping(f["touch_sigma"][1], "touch_sigma")
             for k, (knode, v) in sf.items():
                 if k not in ALIGNMENTS:
-                    raise self.fail(knode, f"touch_sigma.{k}", f"unknown alignment method '{k}' (use laser or visual)")
+                    raise self.fail(knode, f"touch_sigma.{k}", Note("unknown alignment method '{0}' (use laser or visual)", k))
                 value = self.number(v, f"touch_sigma.{k}")
                 if value is None or value <= 0:
-                    raise self.fail(v, f"touch_sigma.{k}", f"must be a positive number, got {v.value}")
+                    raise self.fail(v, f"touch_sigma.{k}", Note("must be a positive number, got {0}", v.value))
                 s.touch_sigma[k] = value
         s.robots = [self.text(n, f"robots[{i}]") for i, n in enumerate(self.sequence(self.require(f, "robots", root, ""), "robots"))]
         if "world" in f and scalar(f["world"][1]) is not None:
