@@ -35,6 +35,7 @@ from PySide6.QtCore import QAbstractTableModel, QModelIndex, Qt, Signal
 from PySide6.QtGui import QBrush
 from PySide6.QtWidgets import QWidget
 
+from calib_gui.core_text import word
 from core.model.session import PairTouch, Touch
 
 from ..controller import SessionController
@@ -164,6 +165,8 @@ class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableMod
                 mark = {"outlier": OUTLIER_MARK, "suspect": SUSPECT_MARK}.get(self.flag(row)) if role == R.DisplayRole else None
                 return f"{mark} {r:.3f}" if mark else f"{r:.3f}"
             value = get_field(touch, col.key)
+            if col.kind == "alignment" and role == R.DisplayRole:
+                return word(value or "")  # "laser" shown in the installed language; edited and copied as typed
             return format_number(value) if col.kind == "number" else (value or "")
         if role == R.CheckStateRole and col.kind == "enabled":
             return Qt.CheckState.Checked if touch.enabled else Qt.CheckState.Unchecked

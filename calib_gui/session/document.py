@@ -19,6 +19,7 @@ from typing import Any
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QUndoCommand, QUndoStack
 
+from calib_gui.tr import tr
 from core.model.paths import SessionPath, pair_path, positioner_path
 from core.model.session import PairTouch, Session, Touch
 
@@ -98,13 +99,13 @@ def describe_where(session: Session, where: str) -> str:
                 axis = pos.axes[path.axis]
                 parts.append(axis.name)
                 if path.touch is not None:
-                    parts.append(axis.touches[path.touch].label or f"row {path.touch + 1}")
+                    parts.append(axis.touches[path.touch].label or tr("row {0}").format(path.touch + 1))
         else:
             pair = session.pairs[path.pair]  # type: ignore[index]
-            parts.append(f"pair {pair.master}-{pair.slave}")
+            parts.append(tr("pair {0}-{1}").format(pair.master, pair.slave))
             k = path.touch if path.touch is not None else path.check
             if k is not None:
-                parts.append((pair.touches if path.touch is not None else pair.checks)[k].label or f"row {k + 1}")
+                parts.append((pair.touches if path.touch is not None else pair.checks)[k].label or tr("row {0}").format(k + 1))
     except IndexError:
         return where
     return " / ".join(parts)

@@ -1433,6 +1433,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="76" />
+        <location filename="../../calib_gui/session/document.py" line="102" />
+        <location filename="../../calib_gui/session/document.py" line="108" />
         <location filename="../../calib_gui/session/recording.py" line="161" />
         <source>row {0}</source>
         <translation>row {0}</translation>
@@ -3973,6 +3975,11 @@ The record is in {1}, without controller files. Export again with the controller
         <location filename="../../calib_gui/window/exporting.py" line="97" />
         <source>Exported {0} files to {1}, controller files marked FAIL</source>
         <translation>Exported {0} files to {1}, controller files marked FAIL</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/document.py" line="105" />
+        <source>pair {0}-{1}</source>
+        <translation>pair {0}-{1}</translation>
     </message>
 </context>
 </TS>
