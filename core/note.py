@@ -20,9 +20,13 @@ layer, the robot connections included, can make Notes.
 """
 from __future__ import annotations
 
+from collections.abc import Iterable
 from typing import Any
 
-__all__ = ["Note"]
+__all__ = ["JOIN_TEXTS", "Note", "join_notes"]
+
+#: Separator -> the template that joins two parts with it (a list of parts is joined pairwise, left to right).
+JOIN_TEXTS = {"; ": "{0}; {1}", ", ": "{0}, {1}", " or ": "{0} or {1}"}
 
 
 class Note(str):
@@ -45,3 +49,12 @@ class Note(str):
         """The note in another language: ``translate(template)`` formatted with the same values, Notes among them translated too."""
         args = tuple(a.translated(translate) if isinstance(a, Note) else a for a in self.args)
         return str(translate(self.template)).format(*args)
+
+
+def join_notes(parts: Iterable[str], sep: str = "; ") -> str:
+    """``sep.join(parts)`` as a Note (pairwise, with the template of :data:`JOIN_TEXTS`), so each part stays
+    translatable; ``""`` for no parts, the part itself for one."""
+    out: str | None = None
+    for p in parts:
+        out = p if out is None else Note(JOIN_TEXTS[sep], out, p)
+    return "" if out is None else out

@@ -120,7 +120,7 @@ def compare_and_export(window: Any, paths: Sequence[str] | None = None,
         return None
     results = window.ctl.solve_for_export()
     if results is None:
-        window.show_status(f"Compare failed: nothing solved ({window.ctl.error})")
+        window.show_status(tr("Compare failed: nothing solved ({0})").format(window.ctl.error))
         return None
     try:
         comparisons = compare_with_backup(results, paths)
@@ -144,6 +144,6 @@ def compare_and_export(window: Any, paths: Sequence[str] | None = None,
         QMessageBox.critical(window, tr("Export failed"), error_text(exc))
         return None
     patched = [p for p in out.files if "backup-patched" in p.parts]
-    window.show_status(f"Exported {len(out.files)} files to {out.folder}, {len(patched)} of them patched backup files and diffs")
+    window.show_status(tr("Exported {0} files to {1}, {2} of them patched backup files and diffs").format(len(out.files), out.folder, len(patched)))
     window.last_export = out
     return out

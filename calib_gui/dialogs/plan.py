@@ -140,9 +140,9 @@ class PlanDialog(QDialog):
         """Enable "Use this plan" for positioner ``target`` (None: no positioner to put rows in)."""
         self.use_button.setEnabled(target is not None)
         self.use_button.setDefault(target is not None)
-        self.use_button.setToolTip(f"Create the selected plan's rows in {target}'s tables, with their joint values "
-                                   "(one undo step),\nand guide the touches one by one" if target is not None else
-                                   "Add a positioner first: the plan's rows go in its tables")
+        self.use_button.setToolTip(tr("Create the selected plan's rows in {0}'s tables, with their joint values "
+                                      "(one undo step),\nand guide the touches one by one").format(target) if target is not None else
+                                   tr("Add a positioner first: the plan's rows go in its tables"))
 
     def chosen_plan(self) -> PositionerPlan | None:
         """The selected plan (else the first) if it can be read."""
@@ -157,7 +157,7 @@ class PlanDialog(QDialog):
         """"Use this plan": emit :attr:`planChosen` and close (a plan that cannot be read says why and stays)."""
         plan = self.chosen_plan()
         if plan is None:
-            self.status.setText("This plan cannot be used: " + ("; ".join(self.errors) or "select a plan first"))
+            self.status.setText(tr("This plan cannot be used: {0}").format("; ".join(self.errors) or tr("select a plan first")))
             self.status.setVisible(True)
             return
         self.planChosen.emit(plan)

@@ -86,7 +86,7 @@ class GuidedMode:
         self.guide_action.setChecked(True)
         self.go_to(*first)
         n = sum(len(r) for r in new)
-        self.ctl.statusMessage.emit(f"Plan '{plan.name}': {n} touches to make; the panel above the tables says which")
+        self.ctl.statusMessage.emit(tr("Plan '{0}': {1} touches to make; the panel above the tables says which").format(plan.name, n))
         return True
 
     @staticmethod

@@ -52,6 +52,11 @@
         <translation>Controller backup folder</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="123" />
+        <source>Compare failed: nothing solved ({0})</source>
+        <translation>Compare failed: nothing solved ({0})</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/dialogs/backup_compare.py" line="128" />
         <source>Compare failed: {0}</source>
         <translation>Compare failed: {0}</translation>
@@ -67,6 +72,11 @@
         <location filename="../../calib_gui/window/exporting.py" line="95" />
         <source>Export failed</source>
         <translation>Export failed</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="147" />
+        <source>Exported {0} files to {1}, {2} of them patched backup files and diffs</source>
+        <translation>Exported {0} files to {1}, {2} of them patched backup files and diffs</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/export.py" line="98" />
@@ -874,6 +884,28 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <location filename="../../calib_gui/dialogs/plan.py" line="66" />
         <source>Plan touches</source>
         <translation>Plan touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="143" />
+        <source>Create the selected plan's rows in {0}'s tables, with their joint values (one undo step),
+and guide the touches one by one</source>
+        <translation>Create the selected plan's rows in {0}'s tables, with their joint values (one undo step),
+and guide the touches one by one</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="145" />
+        <source>Add a positioner first: the plan's rows go in its tables</source>
+        <translation>Add a positioner first: the plan's rows go in its tables</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="160" />
+        <source>This plan cannot be used: {0}</source>
+        <translation>This plan cannot be used: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="160" />
+        <source>select a plan first</source>
+        <translation>select a plan first</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="48" />
@@ -1920,6 +1952,11 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>Plan not used: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="89" />
+        <source>Plan '{0}': {1} touches to make; the panel above the tables says which</source>
+        <translation>Plan '{0}': {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />

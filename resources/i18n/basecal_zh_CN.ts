@@ -52,6 +52,11 @@
         <translation>控制器备份文件夹</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="123" />
+        <source>Compare failed: nothing solved ({0})</source>
+        <translation>比对失败：没有求解结果（{0}）</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/dialogs/backup_compare.py" line="128" />
         <source>Compare failed: {0}</source>
         <translation>比对失败：{0}</translation>
@@ -67,6 +72,11 @@
         <location filename="../../calib_gui/window/exporting.py" line="95" />
         <source>Export failed</source>
         <translation>导出失败</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/backup_compare.py" line="147" />
+        <source>Exported {0} files to {1}, {2} of them patched backup files and diffs</source>
+        <translation>已导出 {0} 个文件到 {1}，其中 {2} 个为修补后的备份文件和差异</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/export.py" line="98" />
@@ -874,6 +884,28 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <location filename="../../calib_gui/dialogs/plan.py" line="66" />
         <source>Plan touches</source>
         <translation>规划触碰点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="143" />
+        <source>Create the selected plan's rows in {0}'s tables, with their joint values (one undo step),
+and guide the touches one by one</source>
+        <translation>在 {0} 的表格中按所选规划创建各行及其关节值（一步撤销），
+并逐个引导触碰</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="145" />
+        <source>Add a positioner first: the plan's rows go in its tables</source>
+        <translation>请先添加变位机：规划的各行放在其表格中</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="160" />
+        <source>This plan cannot be used: {0}</source>
+        <translation>无法采用此规划：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/dialogs/plan.py" line="160" />
+        <source>select a plan first</source>
+        <translation>请先选择一个规划</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="48" />
@@ -1920,6 +1952,11 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>未采用规划：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="89" />
+        <source>Plan '{0}': {1} touches to make; the panel above the tables says which</source>
+        <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />
