@@ -264,6 +264,11 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("unknown method '{0}' (use {1})"),
         QT_TR_NOOP("unknown robot '{0}' ({1}; robots are: {2})"),
     ),
+    "core/note.py": (
+        QT_TR_NOOP("{0} or {1}"),
+        QT_TR_NOOP("{0}, {1}"),
+        QT_TR_NOOP("{0}; {1}"),
+    ),
     "core/robot/abb.py": (
         QT_TR_NOOP("RWS connection lost ({0})"),
         QT_TR_NOOP("RWS error {0}: {1}"),
@@ -313,6 +318,9 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
     ),
     "core/robot/touch.py": (
         QT_TR_NOOP("external axis {0} is not in use on this controller"),
+        QT_TR_NOOP("no external axis '{0}' (the controller reports {1})"),
+        QT_TR_NOOP("the controller reports no external axes, so there is no '{0}'"),
+        QT_TR_NOOP("the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)"),
     ),
     "core/robot/ur.py": (
         QT_TR_NOOP("RTDE connection lost"),

@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from PySide6.QtCore import QTimer
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.model.session import PairTouch, Touch
 from core.robot import RobotError, record_touch
@@ -147,7 +148,7 @@ class RobotRecording:
                                   alignment="laser" if aligned else "visual",
                                   aligned_at=self.alignment_panel.last_aligned_at if aligned else None)
         except RobotError as exc:
-            self.statusMessage.emit(tr("Record touch: {0}").format(exc))
+            self.statusMessage.emit(tr("Record touch: {0}").format(error_text(exc)))
             return False
         if auto and self._last_auto_xyz is not None and \
                 np.linalg.norm(np.asarray(fields["xyz"]) - self._last_auto_xyz) < AUTO_MIN_MOVE_MM:

@@ -100,6 +100,8 @@ def record_touch(
 
 def _no_axis(name: str, reading: RobotReading) -> str:
     if not reading.external_axes:
-        extra = " (a UR arm has no external axes: type the positioner joints)" if reading.controller == "UR" else ""
-        return f"the controller reports no external axes, so there is no '{name}'{extra}"
-    return f"no external axis '{name}' (the controller reports {', '.join(reading.external_axes)})"
+        if reading.controller == "UR":
+            return Note("the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type "
+                        "the positioner joints)", name)
+        return Note("the controller reports no external axes, so there is no '{0}'", name)
+    return Note("no external axis '{0}' (the controller reports {1})", name, ', '.join(reading.external_axes))

@@ -1104,7 +1104,7 @@ and guide the touches one by one</translation>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303" />
+        <location filename="../../calib_gui/core_notes.py" line="308" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1467,7 +1467,7 @@ and guide the touches one by one</translation>
         <location filename="../../calib_gui/panels/guide.py" line="76" />
         <location filename="../../calib_gui/session/document.py" line="102" />
         <location filename="../../calib_gui/session/document.py" line="108" />
-        <location filename="../../calib_gui/session/recording.py" line="161" />
+        <location filename="../../calib_gui/session/recording.py" line="162" />
         <source>row {0}</source>
         <translation>row {0}</translation>
     </message>
@@ -2477,58 +2477,58 @@ frame the touches' X Y Z are in</translation>
         <translation>⏸ {0}: no data</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="116" />
+        <location filename="../../calib_gui/session/recording.py" line="117" />
         <source>{0} / new row {1}</source>
         <extracomment>Auto-record waits this long after ALIGNED and records only if the laser still says ALIGNED (a jog that only crosses the beam records nothing). ... and only if the TCP moved this far (mm) since the last auto-recorded touch (one record per touch).</extracomment>
         <translation>{0} / new row {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="118" />
+        <location filename="../../calib_gui/session/recording.py" line="119" />
         <source> (slave)</source>
         <translation> (slave)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="118" />
+        <location filename="../../calib_gui/session/recording.py" line="119" />
         <source> (master)</source>
         <translation> (master)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="133" />
+        <location filename="../../calib_gui/session/recording.py" line="134" />
         <source>Record touch: no robot connected (Robot dock: choose a driver, Connect)</source>
         <translation>Record touch: no robot connected (Robot dock: choose a driver, Connect)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="136" />
+        <location filename="../../calib_gui/session/recording.py" line="137" />
         <source>Record touch: select the touch row to record into first</source>
         <translation>Record touch: select the touch row to record into first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="150" />
+        <location filename="../../calib_gui/session/recording.py" line="151" />
         <source>Record touch: {0}</source>
         <translation>Record touch: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="163" />
+        <location filename="../../calib_gui/session/recording.py" line="164" />
         <source>Record {0} from the controller</source>
         <translation>Record {0} from the controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="164" />
+        <location filename="../../calib_gui/session/recording.py" line="165" />
         <source>, joints {0}</source>
         <translation>, joints {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="165" />
+        <location filename="../../calib_gui/session/recording.py" line="166" />
         <source> (no external axes mapped: type the joint values)</source>
         <translation> (no external axes mapped: type the joint values)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="166" />
+        <location filename="../../calib_gui/session/recording.py" line="167" />
         <source>Recorded {0} from {1}</source>
         <translation>Recorded {0} from {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="167" />
+        <location filename="../../calib_gui/session/recording.py" line="168" />
         <source> - laser aligned</source>
         <translation> - laser aligned</translation>
     </message>
@@ -3627,359 +3627,389 @@ frame the touches' X Y Z are in</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="268" />
+        <source>{0} or {1}</source>
+        <translation>{0} or {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <source>{0}, {1}</source>
+        <translation>{0}, {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="270" />
+        <source>{0}; {1}</source>
+        <translation>{0}; {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="273" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS error {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="270" />
+        <location filename="../../calib_gui/core_notes.py" line="275" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS refused the login (user/password?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="271" />
+        <location filename="../../calib_gui/core_notes.py" line="276" />
         <source>RWS: {0}</source>
         <translation>RWS: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="272" />
+        <location filename="../../calib_gui/core_notes.py" line="277" />
         <source>expected an abb:// URL</source>
         <translation>expected an abb:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="273" />
+        <location filename="../../calib_gui/core_notes.py" line="278" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>is Robot Web Services reachable (WAN port)?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274" />
+        <location filename="../../calib_gui/core_notes.py" line="279" />
         <source>malformed robtarget answer: {0}</source>
         <translation>malformed robtarget answer: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="275" />
+        <location filename="../../calib_gui/core_notes.py" line="280" />
         <source>malformed robtarget: {0}</source>
         <translation>malformed robtarget: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="276" />
+        <location filename="../../calib_gui/core_notes.py" line="281" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279" />
-        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <location filename="../../calib_gui/core_notes.py" line="284" />
+        <location filename="../../calib_gui/core_notes.py" line="369" />
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="280" />
+        <location filename="../../calib_gui/core_notes.py" line="285" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>no answer for {0:g} s (controller hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281" />
+        <location filename="../../calib_gui/core_notes.py" line="286" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>no reading within {0:g} s (state {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="282" />
-        <location filename="../../calib_gui/core_notes.py" line="334" />
+        <location filename="../../calib_gui/core_notes.py" line="287" />
+        <location filename="../../calib_gui/core_notes.py" line="342" />
         <source>robot URL must not be empty</source>
         <translation>robot URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285" />
+        <location filename="../../calib_gui/core_notes.py" line="290" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="288" />
+        <location filename="../../calib_gui/core_notes.py" line="293" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY closed the connection</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="289" />
+        <location filename="../../calib_gui/core_notes.py" line="294" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY closed the connection at once</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290" />
+        <location filename="../../calib_gui/core_notes.py" line="295" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291" />
+        <location filename="../../calib_gui/core_notes.py" line="296" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="292" />
+        <location filename="../../calib_gui/core_notes.py" line="297" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="293" />
+        <location filename="../../calib_gui/core_notes.py" line="298" />
         <source>expected a kuka:// URL</source>
         <translation>expected a kuka:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294" />
+        <location filename="../../calib_gui/core_notes.py" line="299" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="295" />
+        <location filename="../../calib_gui/core_notes.py" line="300" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>option 'var': not a KRL variable name: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="296" />
+        <location filename="../../calib_gui/core_notes.py" line="301" />
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299" />
+        <location filename="../../calib_gui/core_notes.py" line="304" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>cannot connect to port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300" />
-        <location filename="../../calib_gui/core_notes.py" line="322" />
+        <location filename="../../calib_gui/core_notes.py" line="305" />
+        <location filename="../../calib_gui/core_notes.py" line="330" />
         <source>connection refused on port {0}</source>
         <translation>connection refused on port {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301" />
+        <location filename="../../calib_gui/core_notes.py" line="306" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302" />
+        <location filename="../../calib_gui/core_notes.py" line="307" />
         <source>unknown host name</source>
         <translation>unknown host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="306" />
+        <location filename="../../calib_gui/core_notes.py" line="311" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>cell '{0}' already exists with {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="307" />
+        <location filename="../../calib_gui/core_notes.py" line="312" />
         <source>connection lost (simulated)</source>
         <translation>connection lost (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308" />
+        <location filename="../../calib_gui/core_notes.py" line="313" />
         <source>connection refused (simulated)</source>
         <translation>connection refused (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309" />
+        <location filename="../../calib_gui/core_notes.py" line="314" />
         <source>expected a sim:// URL</source>
         <translation>expected a sim:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310" />
+        <location filename="../../calib_gui/core_notes.py" line="315" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>option 'robot': cell '{0}' has robots {1}, not {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311" />
+        <location filename="../../calib_gui/core_notes.py" line="316" />
         <source>option 'seed': must be a whole number</source>
         <translation>option 'seed': must be a whole number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="312" />
+        <location filename="../../calib_gui/core_notes.py" line="317" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>option 'tol': must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315" />
+        <location filename="../../calib_gui/core_notes.py" line="320" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>external axis {0} is not in use on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="318" />
+        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <source>no external axis '{0}' (the controller reports {1})</source>
+        <translation>no external axis '{0}' (the controller reports {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="322" />
+        <source>the controller reports no external axes, so there is no '{0}'</source>
+        <translation>the controller reports no external axes, so there is no '{0}'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <source>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</source>
+        <translation>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="326" />
         <source>RTDE connection lost</source>
         <translation>RTDE connection lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319" />
+        <location filename="../../calib_gui/core_notes.py" line="327" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE read failed ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="328" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <location filename="../../calib_gui/core_notes.py" line="329" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>cannot connect to RTDE port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <location filename="../../calib_gui/core_notes.py" line="331" />
         <source>expected a ur:// URL</source>
         <translation>expected a ur:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="324" />
+        <location filename="../../calib_gui/core_notes.py" line="332" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>is the controller on and RTDE reachable?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325" />
+        <location filename="../../calib_gui/core_notes.py" line="333" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde always connects to port {0}; remove ':{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="328" />
+        <location filename="../../calib_gui/core_notes.py" line="336" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>host name {0!r}: expected one word of visible characters</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="329" />
+        <location filename="../../calib_gui/core_notes.py" line="337" />
         <source>missing host name</source>
         <translation>missing host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="330" />
+        <location filename="../../calib_gui/core_notes.py" line="338" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>option '{0}': expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="331" />
+        <location filename="../../calib_gui/core_notes.py" line="339" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>option '{0}': expected at most {1} visible characters, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="332" />
+        <location filename="../../calib_gui/core_notes.py" line="340" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>option '{0}': must be &gt;= {1:g}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="333" />
+        <location filename="../../calib_gui/core_notes.py" line="341" />
         <source>port must be a number 0-65535</source>
         <translation>port must be a number 0-65535</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335" />
+        <location filename="../../calib_gui/core_notes.py" line="343" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>unknown controller scheme '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336" />
+        <location filename="../../calib_gui/core_notes.py" line="344" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>unknown option '{0}' (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="339" />
+        <location filename="../../calib_gui/core_notes.py" line="347" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340" />
+        <location filename="../../calib_gui/core_notes.py" line="348" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 instance {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="349" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>cannot reach UDP port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="342" />
+        <location filename="../../calib_gui/core_notes.py" line="350" />
         <source>expected a yaskawa:// URL</source>
         <translation>expected a yaskawa:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="343" />
+        <location filename="../../calib_gui/core_notes.py" line="351" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344" />
+        <location filename="../../calib_gui/core_notes.py" line="352" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345" />
+        <location filename="../../calib_gui/core_notes.py" line="353" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>option 'ppu': 1 to 8 positive numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="346" />
+        <location filename="../../calib_gui/core_notes.py" line="354" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>option 'ppu': expected numbers separated by commas, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="347" />
+        <location filename="../../calib_gui/core_notes.py" line="355" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>option '{0}': expected {1}..{2}, got {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="348" />
+        <location filename="../../calib_gui/core_notes.py" line="356" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="349" />
+        <location filename="../../calib_gui/core_notes.py" line="357" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352" />
+        <location filename="../../calib_gui/core_notes.py" line="360" />
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353" />
+        <location filename="../../calib_gui/core_notes.py" line="361" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354" />
+        <location filename="../../calib_gui/core_notes.py" line="362" />
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355" />
+        <location filename="../../calib_gui/core_notes.py" line="363" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356" />
+        <location filename="../../calib_gui/core_notes.py" line="364" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357" />
+        <location filename="../../calib_gui/core_notes.py" line="365" />
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360" />
+        <location filename="../../calib_gui/core_notes.py" line="368" />
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="362" />
+        <location filename="../../calib_gui/core_notes.py" line="370" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="363" />
+        <location filename="../../calib_gui/core_notes.py" line="371" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366" />
+        <location filename="../../calib_gui/core_notes.py" line="374" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
     </message>

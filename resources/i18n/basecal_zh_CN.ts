@@ -1104,7 +1104,7 @@ and guide the touches one by one</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303" />
+        <location filename="../../calib_gui/core_notes.py" line="308" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1467,7 +1467,7 @@ and guide the touches one by one</source>
         <location filename="../../calib_gui/panels/guide.py" line="76" />
         <location filename="../../calib_gui/session/document.py" line="102" />
         <location filename="../../calib_gui/session/document.py" line="108" />
-        <location filename="../../calib_gui/session/recording.py" line="161" />
+        <location filename="../../calib_gui/session/recording.py" line="162" />
         <source>row {0}</source>
         <translation>第 {0} 行</translation>
     </message>
@@ -2477,58 +2477,58 @@ frame the touches' X Y Z are in</source>
         <translation>⏸ {0}：无数据</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="116" />
+        <location filename="../../calib_gui/session/recording.py" line="117" />
         <source>{0} / new row {1}</source>
         <extracomment>Auto-record waits this long after ALIGNED and records only if the laser still says ALIGNED (a jog that only crosses the beam records nothing). ... and only if the TCP moved this far (mm) since the last auto-recorded touch (one record per touch).</extracomment>
         <translation>{0} / 新行 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="118" />
+        <location filename="../../calib_gui/session/recording.py" line="119" />
         <source> (slave)</source>
         <translation>（从机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="118" />
+        <location filename="../../calib_gui/session/recording.py" line="119" />
         <source> (master)</source>
         <translation>（主机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="133" />
+        <location filename="../../calib_gui/session/recording.py" line="134" />
         <source>Record touch: no robot connected (Robot dock: choose a driver, Connect)</source>
         <translation>记录触点：未连接机器人（机器人面板：选择驱动，点击“连接”）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="136" />
+        <location filename="../../calib_gui/session/recording.py" line="137" />
         <source>Record touch: select the touch row to record into first</source>
         <translation>记录触点：请先选择要记录到的触点行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="150" />
+        <location filename="../../calib_gui/session/recording.py" line="151" />
         <source>Record touch: {0}</source>
         <translation>记录触点：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="163" />
+        <location filename="../../calib_gui/session/recording.py" line="164" />
         <source>Record {0} from the controller</source>
         <translation>从控制器记录 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="164" />
+        <location filename="../../calib_gui/session/recording.py" line="165" />
         <source>, joints {0}</source>
         <translation>，关节 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="165" />
+        <location filename="../../calib_gui/session/recording.py" line="166" />
         <source> (no external axes mapped: type the joint values)</source>
         <translation>（未映射外部轴：请输入关节值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="166" />
+        <location filename="../../calib_gui/session/recording.py" line="167" />
         <source>Recorded {0} from {1}</source>
         <translation>已从 {1} 记录 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="167" />
+        <location filename="../../calib_gui/session/recording.py" line="168" />
         <source> - laser aligned</source>
         <translation> - 激光已对准</translation>
     </message>
@@ -3627,359 +3627,389 @@ frame the touches' X Y Z are in</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="268" />
+        <source>{0} or {1}</source>
+        <translation>{0} 或 {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <source>{0}, {1}</source>
+        <translation>{0}，{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="270" />
+        <source>{0}; {1}</source>
+        <translation>{0}；{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="273" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS 错误 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="270" />
+        <location filename="../../calib_gui/core_notes.py" line="275" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS 拒绝登录（用户名/密码？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="271" />
+        <location filename="../../calib_gui/core_notes.py" line="276" />
         <source>RWS: {0}</source>
         <translation>RWS：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="272" />
+        <location filename="../../calib_gui/core_notes.py" line="277" />
         <source>expected an abb:// URL</source>
         <translation>应为 abb:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="273" />
+        <location filename="../../calib_gui/core_notes.py" line="278" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>Robot Web Services 是否可达（WAN 口）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274" />
+        <location filename="../../calib_gui/core_notes.py" line="279" />
         <source>malformed robtarget answer: {0}</source>
         <translation>robtarget 应答格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="275" />
+        <location filename="../../calib_gui/core_notes.py" line="280" />
         <source>malformed robtarget: {0}</source>
         <translation>robtarget 格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="276" />
+        <location filename="../../calib_gui/core_notes.py" line="281" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279" />
-        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <location filename="../../calib_gui/core_notes.py" line="284" />
+        <location filename="../../calib_gui/core_notes.py" line="369" />
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="280" />
+        <location filename="../../calib_gui/core_notes.py" line="285" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>{0:g} s 无应答（控制器死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281" />
+        <location filename="../../calib_gui/core_notes.py" line="286" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>{0:g} s 内无读数（状态 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="282" />
-        <location filename="../../calib_gui/core_notes.py" line="334" />
+        <location filename="../../calib_gui/core_notes.py" line="287" />
+        <location filename="../../calib_gui/core_notes.py" line="342" />
         <source>robot URL must not be empty</source>
         <translation>机器人地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285" />
+        <location filename="../../calib_gui/core_notes.py" line="290" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="288" />
+        <location filename="../../calib_gui/core_notes.py" line="293" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY 关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="289" />
+        <location filename="../../calib_gui/core_notes.py" line="294" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY 立即关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290" />
+        <location filename="../../calib_gui/core_notes.py" line="295" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291" />
+        <location filename="../../calib_gui/core_notes.py" line="296" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="292" />
+        <location filename="../../calib_gui/core_notes.py" line="297" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="293" />
+        <location filename="../../calib_gui/core_notes.py" line="298" />
         <source>expected a kuka:// URL</source>
         <translation>应为 kuka:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294" />
+        <location filename="../../calib_gui/core_notes.py" line="299" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="295" />
+        <location filename="../../calib_gui/core_notes.py" line="300" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="296" />
+        <location filename="../../calib_gui/core_notes.py" line="301" />
         <source>{0}: {1}</source>
         <translation>{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299" />
+        <location filename="../../calib_gui/core_notes.py" line="304" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>无法连接端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300" />
-        <location filename="../../calib_gui/core_notes.py" line="322" />
+        <location filename="../../calib_gui/core_notes.py" line="305" />
+        <location filename="../../calib_gui/core_notes.py" line="330" />
         <source>connection refused on port {0}</source>
         <translation>端口 {0} 拒绝连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301" />
+        <location filename="../../calib_gui/core_notes.py" line="306" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302" />
+        <location filename="../../calib_gui/core_notes.py" line="307" />
         <source>unknown host name</source>
         <translation>未知主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="306" />
+        <location filename="../../calib_gui/core_notes.py" line="311" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="307" />
+        <location filename="../../calib_gui/core_notes.py" line="312" />
         <source>connection lost (simulated)</source>
         <translation>连接中断（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308" />
+        <location filename="../../calib_gui/core_notes.py" line="313" />
         <source>connection refused (simulated)</source>
         <translation>拒绝连接（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309" />
+        <location filename="../../calib_gui/core_notes.py" line="314" />
         <source>expected a sim:// URL</source>
         <translation>应为 sim:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310" />
+        <location filename="../../calib_gui/core_notes.py" line="315" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311" />
+        <location filename="../../calib_gui/core_notes.py" line="316" />
         <source>option 'seed': must be a whole number</source>
         <translation>选项 seed：必须为整数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="312" />
+        <location filename="../../calib_gui/core_notes.py" line="317" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315" />
+        <location filename="../../calib_gui/core_notes.py" line="320" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>该控制器未使用外部轴 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="318" />
+        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <source>no external axis '{0}' (the controller reports {1})</source>
+        <translation>没有外部轴“{0}”（控制器报告的是 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="322" />
+        <source>the controller reports no external axes, so there is no '{0}'</source>
+        <translation>控制器未报告外部轴，因此没有“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <source>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</source>
+        <translation>控制器未报告外部轴，因此没有“{0}”（UR 机械臂没有外部轴：请手动输入变位机关节值）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="326" />
         <source>RTDE connection lost</source>
         <translation>RTDE 连接中断</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319" />
+        <location filename="../../calib_gui/core_notes.py" line="327" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE 读取失败（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="328" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <location filename="../../calib_gui/core_notes.py" line="329" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <location filename="../../calib_gui/core_notes.py" line="331" />
         <source>expected a ur:// URL</source>
         <translation>应为 ur:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="324" />
+        <location filename="../../calib_gui/core_notes.py" line="332" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>控制器是否开机，RTDE 是否可达？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325" />
+        <location filename="../../calib_gui/core_notes.py" line="333" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="328" />
+        <location filename="../../calib_gui/core_notes.py" line="336" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="329" />
+        <location filename="../../calib_gui/core_notes.py" line="337" />
         <source>missing host name</source>
         <translation>缺少主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="330" />
+        <location filename="../../calib_gui/core_notes.py" line="338" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="331" />
+        <location filename="../../calib_gui/core_notes.py" line="339" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="332" />
+        <location filename="../../calib_gui/core_notes.py" line="340" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="333" />
+        <location filename="../../calib_gui/core_notes.py" line="341" />
         <source>port must be a number 0-65535</source>
         <translation>端口必须是 0-65535 的数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335" />
+        <location filename="../../calib_gui/core_notes.py" line="343" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>未知控制器协议“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336" />
+        <location filename="../../calib_gui/core_notes.py" line="344" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>未知选项“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="339" />
+        <location filename="../../calib_gui/core_notes.py" line="347" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340" />
+        <location filename="../../calib_gui/core_notes.py" line="348" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 实例 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="349" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>无法访问 UDP 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="342" />
+        <location filename="../../calib_gui/core_notes.py" line="350" />
         <source>expected a yaskawa:// URL</source>
         <translation>应为 yaskawa:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="343" />
+        <location filename="../../calib_gui/core_notes.py" line="351" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344" />
+        <location filename="../../calib_gui/core_notes.py" line="352" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345" />
+        <location filename="../../calib_gui/core_notes.py" line="353" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>选项 ppu：1 到 8 个正数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="346" />
+        <location filename="../../calib_gui/core_notes.py" line="354" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="347" />
+        <location filename="../../calib_gui/core_notes.py" line="355" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="348" />
+        <location filename="../../calib_gui/core_notes.py" line="356" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="349" />
+        <location filename="../../calib_gui/core_notes.py" line="357" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352" />
+        <location filename="../../calib_gui/core_notes.py" line="360" />
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353" />
+        <location filename="../../calib_gui/core_notes.py" line="361" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354" />
+        <location filename="../../calib_gui/core_notes.py" line="362" />
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355" />
+        <location filename="../../calib_gui/core_notes.py" line="363" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356" />
+        <location filename="../../calib_gui/core_notes.py" line="364" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357" />
+        <location filename="../../calib_gui/core_notes.py" line="365" />
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360" />
+        <location filename="../../calib_gui/core_notes.py" line="368" />
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="362" />
+        <location filename="../../calib_gui/core_notes.py" line="370" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="363" />
+        <location filename="../../calib_gui/core_notes.py" line="371" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366" />
+        <location filename="../../calib_gui/core_notes.py" line="374" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>
