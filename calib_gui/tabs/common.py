@@ -134,9 +134,9 @@ class DiagnosticsSide:
         if self.ctl.diagnostics_error:
             empty = self.ctl.diagnostics_error
         elif prefix is None:
-            empty = "Nothing to diagnose here yet."
+            empty = tr("Nothing to diagnose here yet.")
         else:
-            empty = "Diagnosing\u2026" if pending else "No diagnostics: this part is not solved (see Results)."
+            empty = tr("Diagnosing\u2026") if pending else tr("No diagnostics: this part is not solved (see Results).")
         panel.empty.setText(empty)
         panel.set_diagnostics(diag, prefix=prefix or "", session=self.ctl.session)
         n = 0

@@ -2030,6 +2030,21 @@ paper: circle P1..P3 + direction P4</translation>
         <translation>Diagnostics</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/tabs/common.py" line="137" />
+        <source>Nothing to diagnose here yet.</source>
+        <translation>Nothing to diagnose here yet.</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/common.py" line="139" />
+        <source>Diagnosing…</source>
+        <translation>Diagnosing…</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/common.py" line="139" />
+        <source>No diagnostics: this part is not solved (see Results).</source>
+        <translation>No diagnostics: this part is not solved (see Results).</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/tabs/positioner.py" line="69" />
         <source>Add &amp;positioner</source>
         <extracomment>Called before focusing a widget of this tab (the window makes the tab current).</extracomment>

@@ -2030,6 +2030,21 @@ paper：圆 P1..P3 + 方向 P4</translation>
         <translation>诊断</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/tabs/common.py" line="137" />
+        <source>Nothing to diagnose here yet.</source>
+        <translation>这里还没有可诊断的内容。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/common.py" line="139" />
+        <source>Diagnosing…</source>
+        <translation>诊断中…</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/common.py" line="139" />
+        <source>No diagnostics: this part is not solved (see Results).</source>
+        <translation>无诊断：这部分尚未求解（见“结果”）。</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/tabs/positioner.py" line="69" />
         <source>Add &amp;positioner</source>
         <extracomment>Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
