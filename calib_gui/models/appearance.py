@@ -14,7 +14,8 @@ from typing import Any
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QBrush
 
-from calib_gui.core_text import shown
+from calib_gui.core_text import shown, word
+from calib_gui.tr import tr
 
 from ..session.document import get_field
 from .cells import (
@@ -111,9 +112,11 @@ class CellAppearance:
     def tooltip(self, touch: Any, row: int, col: Column) -> str | None:
         mark = MARKS.message(self.ctl.session, touch, col.key)
         if mark:
-            return f"The file's value is bad ({mark}): type a new one (the file is unchanged until you save)"
+            return tr("The file's value is bad ({0}): type a new one (the file is unchanged until you save)").format(shown(mark))
         if self._missing(touch, col):
-            return f"Missing: type a number{f' in {col.unit}' if col.unit else ''} (this touch is left out until then)"
+            if col.unit:
+                return tr("Missing: type a number in {0} (this touch is left out until then)").format(col.unit)
+            return tr("Missing: type a number (this touch is left out until then)")
         if col.kind == "text":
             problems = self.problems_at(row)
             return "\n".join(problems) if problems else None
@@ -122,46 +125,49 @@ class CellAppearance:
             L = self.ctl.session.units.length
             if r is None:
                 if not touch.enabled:
-                    return "Not used: this touch is disabled"
+                    return tr("Not used: this touch is disabled")
                 problems = self.problems_at(row)
-                return "Not used: " + (problems[0] if problems else "its calibration is not solved")
+                return tr("Not used: {0}").format(problems[0] if problems else tr("its calibration is not solved"))
             sigma = self.touch_sigma(touch)
             d = self.diagnostic(row)
             if d is not None:
                 return self.diagnostic_tooltip(d, r, sigma, touch.alignment)
-            text = f"Residual {r:.3f} {L} = {r / sigma:.1f} sigma (touch sigma {sigma:g} {L}, {touch.alignment})"
+            text = tr("Residual {0:.3f} {1} = {2:.1f} sigma (touch sigma {3:g} {1}, {4})").format(
+                r, L, r / sigma, sigma, word(touch.alignment))
             if self.is_outlier(row):
-                text += f"\nUnusually large (> {OUTLIER_SIGMAS:g} sigma): re-check this touch or untick 'enabled'"
+                text += "\n" + tr("Unusually large (> {0:g} sigma): re-check this touch or untick 'enabled'").format(OUTLIER_SIGMAS)
             return text
         if col.kind == "alignment" and touch.aligned_at:
-            return f"Laser-confirmed at {touch.aligned_at}"
+            return tr("Laser-confirmed at {0}").format(touch.aligned_at)
         return None
 
     def diagnostic_tooltip(self, d: Any, r: float, sigma: float, alignment: str) -> str:
         L = self.ctl.session.units.length
-        z = "not testable (the fit follows this touch exactly)" if d.normalised is None else f"{d.normalised:.1f} sigma (normalised)"
-        approx = " (approximate: equal leverage assumed)" if d.approximate else ""
+        z = (tr("not testable (the fit follows this touch exactly)") if d.normalised is None
+             else tr("{0:.1f} sigma (normalised)").format(d.normalised))
+        approx = tr(" (approximate: equal leverage assumed)") if d.approximate else ""
         if d.outlier:
-            lines = [f"{OUTLIER_MARK} Outlier: {z}{approx}"]
+            lines = [tr("{0} Outlier: {1}{2}").format(OUTLIER_MARK, z, approx)]
         elif d.suspect:
-            without = "" if d.normalised is None or abs(d.normalised - d.normalised_clean) <= 0.05 else " once the outliers are left out"
-            lines = [f"{SUSPECT_MARK} Suspect: {d.normalised_clean:.1f} sigma (normalised){without}{approx}",
-                     "(not flagged as an outlier: about 1 touch in 370 is this far by chance)"]
+            without = "" if d.normalised is None or abs(d.normalised - d.normalised_clean) <= 0.05 else tr(" once the outliers are left out")
+            lines = [tr("{0} Suspect: {1:.1f} sigma (normalised){2}{3}").format(SUSPECT_MARK, d.normalised_clean, without, approx),
+                     tr("(not flagged as an outlier: about 1 touch in 370 is this far by chance)")]
         elif d.normalised is not None and d.normalised_clean is not None and abs(d.normalised - d.normalised_clean) > 0.05:
-            lines = [f"Normalised residual {d.normalised:.1f} sigma with the outliers in the fit, "
-                     f"{d.normalised_clean:.1f} sigma without them: not an outlier itself{approx}"]
+            lines = [tr("Normalised residual {0:.1f} sigma with the outliers in the fit, {1:.1f} sigma without them: "
+                        "not an outlier itself{2}").format(d.normalised, d.normalised_clean, approx)]
         else:
-            lines = [f"Normalised residual {z}{approx}"]
+            lines = [tr("Normalised residual {0}{1}").format(z, approx)]
         if d.loo_error:
-            lines.append(f"Leaving it out: the fit cannot be solved ({d.loo_error})")
+            lines.append(tr("Leaving it out: the fit cannot be solved ({0})").format(shown(d.loo_error)))
         elif d.loo:
-            lines.append("Leaving it out " + self.loo_text(d.loo))
+            lines.append(tr("Leaving it out {0}").format(self.loo_text(d.loo)))
             p = d.loo.get("p")
             if d.outlier and p is not None:
-                lines.append(f"Without it the fit is {'consistent' if p >= 0.01 else 'still inconsistent'} (p {p:.2g})")
-        lines.append(f"Residual {r:.3f} {L} (touch sigma {sigma:.3g} {L}, {alignment})")
+                lines.append(tr("Without it the fit is consistent (p {0:.2g})").format(p) if p >= 0.01
+                             else tr("Without it the fit is still inconsistent (p {0:.2g})").format(p))
+        lines.append(tr("Residual {0:.3f} {1} (touch sigma {2:.3g} {1}, {3})").format(r, L, sigma, word(alignment)))
         if d.outlier:
-            lines.append("Re-check this touch, or untick 'enabled' to leave it out")
+            lines.append(tr("Re-check this touch, or untick 'enabled' to leave it out"))
         return "\n".join(lines)
 
     def row_header(self, section: int, role: int) -> Any:
@@ -172,11 +178,11 @@ class CellAppearance:
         if role == Qt.ItemDataRole.DisplayRole:
             return (f"{mark} {section + 1}" if mark else str(section + 1)) + (f" {SOURCE_MARK}" if recorded else "")
         if role == Qt.ItemDataRole.ToolTipRole and recorded and not mark:
-            return "Read from the robot controller (Record touch); typed values can still correct it"
+            return tr("Read from the robot controller (Record touch); typed values can still correct it")
         if role == Qt.ItemDataRole.ToolTipRole and mark:
             d = self.diagnostic(section)
             if d is not None and d.normalised is not None:
                 z = d.normalised if d.outlier else d.normalised_clean
-                return f"{d.flag.capitalize()}: {z:.1f} sigma (normalised); see its residual"
-            return "Unusually large residual; see its residual"
+                return tr("{0}: {1:.1f} sigma (normalised); see its residual").format(word(d.flag).capitalize(), z)
+            return tr("Unusually large residual; see its residual")
         return None

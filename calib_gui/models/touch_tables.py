@@ -75,9 +75,11 @@ class TouchTableModel(PointTableModel):
         s = self.ctl.session
         axes = loo.get("axes") or {}
         name = max(axes, key=lambda a: axes[a]["origin_across"]) if axes else None
-        what = f"the {name} axis" if name else "the axes"
-        return (f"moves {what} {loo['shift']:.2f} {s.units.length} across and turns the axes up to "
-                f"{loo['rotation']:.3f} {s.units.angle}")
+        if name:
+            return tr("moves the {0} axis {1:.2f} {2} across and turns the axes up to {3:.3f} {4}").format(
+                name, loo["shift"], s.units.length, loo["rotation"], s.units.angle)
+        return tr("moves the axes {0:.2f} {1} across and turns the axes up to {2:.3f} {3}").format(
+            loo["shift"], s.units.length, loo["rotation"], s.units.angle)
 
     def residual(self, row: int) -> float | None:
         res = self.ctl.results
@@ -129,9 +131,9 @@ class PairTableModel(PointTableModel):
         try:
             slave = s.pairs[self.ref.index].slave
         except IndexError:
-            slave = "the slave"
-        return (f"moves {slave}'s base {loo['shift']:.2f} {s.units.length} (at the touch centroid) and turns it "
-                f"{loo['rotation']:.3f} {s.units.angle}")
+            slave = tr("the slave")
+        return tr("moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}").format(
+            slave, loo["shift"], s.units.length, loo["rotation"], s.units.angle)
 
     def residual(self, row: int) -> float | None:
         res = self.ctl.results

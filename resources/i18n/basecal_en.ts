@@ -1032,7 +1032,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="42" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="106" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="108" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
         <source>Label</source>
@@ -1040,27 +1040,47 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="109" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
         <source>Alignment</source>
         <translation>Alignment</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="109" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
         <source>Enabled</source>
         <translation>Enabled</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="46" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="110" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="112" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <source>Residual</source>
         <translation>Residual</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="120" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="79" />
+        <source>moves the {0} axis {1:.2f} {2} across and turns the axes up to {3:.3f} {4}</source>
+        <translation>moves the {0} axis {1:.2f} {2} across and turns the axes up to {3:.3f} {4}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="81" />
+        <source>moves the axes {0:.2f} {1} across and turns the axes up to {2:.3f} {3}</source>
+        <translation>moves the axes {0:.2f} {1} across and turns the axes up to {2:.3f} {3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="122" />
         <source>P1</source>
         <translation>P1</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="134" />
+        <source>the slave</source>
+        <translation>the slave</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="135" />
+        <source>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</source>
+        <translation>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/alignment.py" line="96" />
@@ -4062,6 +4082,141 @@ The record is in {1}, without controller files. Export again with the controller
         <location filename="../../calib_gui/session/document.py" line="105" />
         <source>pair {0}-{1}</source>
         <translation>pair {0}-{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="115" />
+        <source>The file's value is bad ({0}): type a new one (the file is unchanged until you save)</source>
+        <translation>The file's value is bad ({0}): type a new one (the file is unchanged until you save)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="118" />
+        <source>Missing: type a number in {0} (this touch is left out until then)</source>
+        <translation>Missing: type a number in {0} (this touch is left out until then)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="119" />
+        <source>Missing: type a number (this touch is left out until then)</source>
+        <translation>Missing: type a number (this touch is left out until then)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="128" />
+        <source>Not used: this touch is disabled</source>
+        <translation>Not used: this touch is disabled</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="130" />
+        <source>Not used: {0}</source>
+        <translation>Not used: {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="130" />
+        <source>its calibration is not solved</source>
+        <translation>its calibration is not solved</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="135" />
+        <source>Residual {0:.3f} {1} = {2:.1f} sigma (touch sigma {3:g} {1}, {4})</source>
+        <translation>Residual {0:.3f} {1} = {2:.1f} sigma (touch sigma {3:g} {1}, {4})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="138" />
+        <source>Unusually large (&gt; {0:g} sigma): re-check this touch or untick 'enabled'</source>
+        <translation>Unusually large (&gt; {0:g} sigma): re-check this touch or untick 'enabled'</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="141" />
+        <source>Laser-confirmed at {0}</source>
+        <translation>Laser-confirmed at {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="146" />
+        <source>not testable (the fit follows this touch exactly)</source>
+        <translation>not testable (the fit follows this touch exactly)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="147" />
+        <source>{0:.1f} sigma (normalised)</source>
+        <translation>{0:.1f} sigma (normalised)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="148" />
+        <source> (approximate: equal leverage assumed)</source>
+        <translation> (approximate: equal leverage assumed)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="150" />
+        <source>{0} Outlier: {1}{2}</source>
+        <translation>{0} Outlier: {1}{2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="152" />
+        <source> once the outliers are left out</source>
+        <translation> once the outliers are left out</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="153" />
+        <source>{0} Suspect: {1:.1f} sigma (normalised){2}{3}</source>
+        <translation>{0} Suspect: {1:.1f} sigma (normalised){2}{3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="154" />
+        <source>(not flagged as an outlier: about 1 touch in 370 is this far by chance)</source>
+        <translation>(not flagged as an outlier: about 1 touch in 370 is this far by chance)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="156" />
+        <source>Normalised residual {0:.1f} sigma with the outliers in the fit, {1:.1f} sigma without them: not an outlier itself{2}</source>
+        <translation>Normalised residual {0:.1f} sigma with the outliers in the fit, {1:.1f} sigma without them: not an outlier itself{2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="159" />
+        <source>Normalised residual {0}{1}</source>
+        <translation>Normalised residual {0}{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="161" />
+        <source>Leaving it out: the fit cannot be solved ({0})</source>
+        <translation>Leaving it out: the fit cannot be solved ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="163" />
+        <source>Leaving it out {0}</source>
+        <translation>Leaving it out {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="166" />
+        <source>Without it the fit is consistent (p {0:.2g})</source>
+        <translation>Without it the fit is consistent (p {0:.2g})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="167" />
+        <source>Without it the fit is still inconsistent (p {0:.2g})</source>
+        <translation>Without it the fit is still inconsistent (p {0:.2g})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="168" />
+        <source>Residual {0:.3f} {1} (touch sigma {2:.3g} {1}, {3})</source>
+        <translation>Residual {0:.3f} {1} (touch sigma {2:.3g} {1}, {3})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="170" />
+        <source>Re-check this touch, or untick 'enabled' to leave it out</source>
+        <translation>Re-check this touch, or untick 'enabled' to leave it out</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="181" />
+        <source>Read from the robot controller (Record touch); typed values can still correct it</source>
+        <translation>Read from the robot controller (Record touch); typed values can still correct it</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="186" />
+        <source>{0}: {1:.1f} sigma (normalised); see its residual</source>
+        <translation>{0}: {1:.1f} sigma (normalised); see its residual</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="187" />
+        <source>Unusually large residual; see its residual</source>
+        <translation>Unusually large residual; see its residual</translation>
     </message>
 </context>
 </TS>

@@ -1032,7 +1032,7 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="42" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="106" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="108" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
         <source>Label</source>
@@ -1040,27 +1040,47 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="109" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
         <source>Alignment</source>
         <translation>对准方式</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="109" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
         <source>Enabled</source>
         <translation>启用</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="46" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="110" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="112" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <source>Residual</source>
         <translation>残差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="120" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="79" />
+        <source>moves the {0} axis {1:.2f} {2} across and turns the axes up to {3:.3f} {4}</source>
+        <translation>{0} 轴横向移动 {1:.2f} {2}，各轴最多转动 {3:.3f} {4}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="81" />
+        <source>moves the axes {0:.2f} {1} across and turns the axes up to {2:.3f} {3}</source>
+        <translation>各轴横向移动 {0:.2f} {1}，最多转动 {2:.3f} {3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="122" />
         <source>P1</source>
         <translation>P1</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="134" />
+        <source>the slave</source>
+        <translation>从机器人</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="135" />
+        <source>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</source>
+        <translation>{0} 的基座移动 {1:.2f} {2}（在触点质心处），转动 {3:.3f} {4}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/alignment.py" line="96" />
@@ -4062,6 +4082,141 @@ The record is in {1}, without controller files. Export again with the controller
         <location filename="../../calib_gui/session/document.py" line="105" />
         <source>pair {0}-{1}</source>
         <translation>机器人对 {0}-{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="115" />
+        <source>The file's value is bad ({0}): type a new one (the file is unchanged until you save)</source>
+        <translation>文件中的值有误（{0}）：请重新输入（保存前文件不变）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="118" />
+        <source>Missing: type a number in {0} (this touch is left out until then)</source>
+        <translation>缺少数值：请输入以 {0} 为单位的数字（在此之前该触点不参与计算）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="119" />
+        <source>Missing: type a number (this touch is left out until then)</source>
+        <translation>缺少数值：请输入数字（在此之前该触点不参与计算）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="128" />
+        <source>Not used: this touch is disabled</source>
+        <translation>未使用：该触点已禁用</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="130" />
+        <source>Not used: {0}</source>
+        <translation>未使用：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="130" />
+        <source>its calibration is not solved</source>
+        <translation>其标定尚未求解</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="135" />
+        <source>Residual {0:.3f} {1} = {2:.1f} sigma (touch sigma {3:g} {1}, {4})</source>
+        <translation>残差 {0:.3f} {1} = {2:.1f}σ（触点 σ {3:g} {1}，{4}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="138" />
+        <source>Unusually large (&gt; {0:g} sigma): re-check this touch or untick 'enabled'</source>
+        <translation>异常偏大（&gt; {0:g}σ）：请复核该触点，或取消勾选“启用”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="141" />
+        <source>Laser-confirmed at {0}</source>
+        <translation>激光确认于 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="146" />
+        <source>not testable (the fit follows this touch exactly)</source>
+        <translation>无法检验（拟合完全跟随该触点）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="147" />
+        <source>{0:.1f} sigma (normalised)</source>
+        <translation>{0:.1f}σ（标准化）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="148" />
+        <source> (approximate: equal leverage assumed)</source>
+        <translation>（近似：按等杠杆计算）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="150" />
+        <source>{0} Outlier: {1}{2}</source>
+        <translation>{0} 离群点：{1}{2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="152" />
+        <source> once the outliers are left out</source>
+        <translation>（去掉离群点后）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="153" />
+        <source>{0} Suspect: {1:.1f} sigma (normalised){2}{3}</source>
+        <translation>{0} 可疑：{1:.1f}σ（标准化）{2}{3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="154" />
+        <source>(not flagged as an outlier: about 1 touch in 370 is this far by chance)</source>
+        <translation>（未判为离群点：约每 370 个触点中有 1 个会偶然偏离这么远）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="156" />
+        <source>Normalised residual {0:.1f} sigma with the outliers in the fit, {1:.1f} sigma without them: not an outlier itself{2}</source>
+        <translation>标准化残差：含离群点拟合时 {0:.1f}σ，去掉离群点后 {1:.1f}σ：本身不是离群点{2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="159" />
+        <source>Normalised residual {0}{1}</source>
+        <translation>标准化残差 {0}{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="161" />
+        <source>Leaving it out: the fit cannot be solved ({0})</source>
+        <translation>去掉它：拟合无法求解（{0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="163" />
+        <source>Leaving it out {0}</source>
+        <translation>去掉它：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="166" />
+        <source>Without it the fit is consistent (p {0:.2g})</source>
+        <translation>去掉它后拟合一致（p {0:.2g}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="167" />
+        <source>Without it the fit is still inconsistent (p {0:.2g})</source>
+        <translation>去掉它后拟合仍不一致（p {0:.2g}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="168" />
+        <source>Residual {0:.3f} {1} (touch sigma {2:.3g} {1}, {3})</source>
+        <translation>残差 {0:.3f} {1}（触点 σ {2:.3g} {1}，{3}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="170" />
+        <source>Re-check this touch, or untick 'enabled' to leave it out</source>
+        <translation>请复核该触点，或取消勾选“启用”以排除它</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="181" />
+        <source>Read from the robot controller (Record touch); typed values can still correct it</source>
+        <translation>从机器人控制器读取（记录触点）；仍可手动输入修正</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="186" />
+        <source>{0}: {1:.1f} sigma (normalised); see its residual</source>
+        <translation>{0}：{1:.1f}σ（标准化）；见其残差</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="187" />
+        <source>Unusually large residual; see its residual</source>
+        <translation>残差异常偏大；见其残差</translation>
     </message>
 </context>
 </TS>
