@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from PySide6.QtCore import QModelIndex, QPersistentModelIndex, Qt
 from PySide6.QtGui import QColor
 
+from calib_gui.tr import QT_TR_NOOP, tr
 from core.model.session import ALIGNMENTS
 
 #: Without diagnostics, a residual larger than this many touch sigmas is highlighted as unusually large.
@@ -61,14 +62,14 @@ def parse_bool(text: str) -> bool:
         return True
     if t in _FALSE:
         return False
-    raise ValueError(f"'{text.strip()}' is not yes/no (use 1/0, true/false, yes/no)")
+    raise ValueError(tr("'{0}' is not yes/no (use 1/0, true/false, yes/no)").format(text.strip()))
 
 
 def parse_alignment(text: str) -> str:
     t = text.strip().lower()
     matches = [a for a in ALIGNMENTS if t and a.startswith(t)]
     if len(matches) != 1:
-        raise ValueError(f"'{text.strip()}' is not an alignment (use {' or '.join(ALIGNMENTS)}; 'l' or 'v' is enough)")
+        raise ValueError(tr("'{0}' is not an alignment (use laser or visual; 'l' or 'v' is enough)").format(text.strip()))
     return matches[0]
 
 
@@ -96,11 +97,11 @@ def split_clipboard(text: str) -> list[list[str]]:
 
 #: Header tooltips by column kind.
 COLUMN_HELP = {
-    "number": "Type a number: decimal comma and \u2212 are accepted; Delete clears",
-    "text": "A name for the touch (free text)",
-    "alignment": "laser (confirmed by the sensor) or visual; type l or v",
-    "enabled": "Untick to leave the touch out of the fit (Space toggles)",
-    "residual": "Distance between the touch and the fitted model",
+    "number": QT_TR_NOOP("Type a number: decimal comma and \u2212 are accepted; Delete clears"),
+    "text": QT_TR_NOOP("A name for the touch (free text)"),
+    "alignment": QT_TR_NOOP("laser (confirmed by the sensor) or visual; type l or v"),
+    "enabled": QT_TR_NOOP("Untick to leave the touch out of the fit (Space toggles)"),
+    "residual": QT_TR_NOOP("Distance between the touch and the fitted model"),
 }
 
 

@@ -36,6 +36,7 @@ from PySide6.QtGui import QBrush
 from PySide6.QtWidgets import QWidget
 
 from calib_gui.core_text import word
+from calib_gui.tr import tr
 from core.model.session import PairTouch, Touch
 
 from ..controller import SessionController
@@ -128,7 +129,8 @@ class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableMod
             if role == Qt.ItemDataRole.DisplayRole:
                 return col.header
             if role == Qt.ItemDataRole.ToolTipRole:
-                return COLUMN_HELP.get(col.kind, "") + (f" (in {col.unit})" if col.unit else "")
+                help_text = tr(COLUMN_HELP[col.kind]) if col.kind in COLUMN_HELP else ""
+                return help_text + (tr(" (in {0})").format(col.unit) if col.unit else "")
         if orientation != Qt.Orientation.Vertical or role not in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.ToolTipRole):
             return None  # the vertical header's size hint asks ~10 roles of 200 rows: the others answered at once
         if 0 <= section < len(self.touches):

@@ -4218,5 +4218,47 @@ The record is in {1}, without controller files. Export again with the controller
         <source>Unusually large residual; see its residual</source>
         <translation>Unusually large residual; see its residual</translation>
     </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="65" />
+        <source>'{0}' is not yes/no (use 1/0, true/false, yes/no)</source>
+        <extracomment>Without diagnostics, a residual larger than this many touch sigmas is highlighted as unusually large. Marks in the residual cell (never colour alone). ``data(index, SOURCE_ROLE)``: ``"controller"`` (recorded from the robot) or ``"typed"``; the mark beside its row number.</extracomment>
+        <translation>'{0}' is not yes/no (use 1/0, true/false, yes/no)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="72" />
+        <source>'{0}' is not an alignment (use laser or visual; 'l' or 'v' is enough)</source>
+        <translation>'{0}' is not an alignment (use laser or visual; 'l' or 'v' is enough)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="100" />
+        <source>Type a number: decimal comma and − are accepted; Delete clears</source>
+        <extracomment>Header tooltips by column kind.</extracomment>
+        <translation>Type a number: decimal comma and − are accepted; Delete clears</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="101" />
+        <source>A name for the touch (free text)</source>
+        <translation>A name for the touch (free text)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="102" />
+        <source>laser (confirmed by the sensor) or visual; type l or v</source>
+        <translation>laser (confirmed by the sensor) or visual; type l or v</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="103" />
+        <source>Untick to leave the touch out of the fit (Space toggles)</source>
+        <translation>Untick to leave the touch out of the fit (Space toggles)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="104" />
+        <source>Distance between the touch and the fitted model</source>
+        <translation>Distance between the touch and the fitted model</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/point_tables.py" line="133" />
+        <source> (in {0})</source>
+        <translation> (in {0})</translation>
+    </message>
 </context>
 </TS>

@@ -4218,5 +4218,47 @@ The record is in {1}, without controller files. Export again with the controller
         <source>Unusually large residual; see its residual</source>
         <translation>残差异常偏大；见其残差</translation>
     </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="65" />
+        <source>'{0}' is not yes/no (use 1/0, true/false, yes/no)</source>
+        <extracomment>Without diagnostics, a residual larger than this many touch sigmas is highlighted as unusually large. Marks in the residual cell (never colour alone). ``data(index, SOURCE_ROLE)``: ``"controller"`` (recorded from the robot) or ``"typed"``; the mark beside its row number.</extracomment>
+        <translation>“{0}”不是是/否（可用 1/0、true/false、yes/no）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="72" />
+        <source>'{0}' is not an alignment (use laser or visual; 'l' or 'v' is enough)</source>
+        <translation>“{0}”不是对准方式（可用 laser 或 visual；输入 l 或 v 即可）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="100" />
+        <source>Type a number: decimal comma and − are accepted; Delete clears</source>
+        <extracomment>Header tooltips by column kind.</extracomment>
+        <translation>输入数字：可用小数逗号和 −；Delete 清除</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="101" />
+        <source>A name for the touch (free text)</source>
+        <translation>触点名称（任意文字）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="102" />
+        <source>laser (confirmed by the sensor) or visual; type l or v</source>
+        <translation>laser（由传感器确认）或 visual；输入 l 或 v</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="103" />
+        <source>Untick to leave the touch out of the fit (Space toggles)</source>
+        <translation>取消勾选则该触点不参与拟合（空格键切换）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/cells.py" line="104" />
+        <source>Distance between the touch and the fitted model</source>
+        <translation>触点与拟合模型之间的距离</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/point_tables.py" line="133" />
+        <source> (in {0})</source>
+        <translation>（单位 {0}）</translation>
+    </message>
 </context>
 </TS>
