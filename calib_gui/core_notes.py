@@ -146,9 +146,13 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("'{0}': typed {1} into the {2} column"),
         QT_TR_NOOP("mixed length units in one pose"),
         QT_TR_NOOP("no [x,y,z] in the robtarget"),
+        QT_TR_NOOP("orientation quaternion"),
         QT_TR_NOOP("pose: unknown value '{0}' (expected X Y Z and rotation A B C)"),
         QT_TR_NOOP("pose: {0} missing"),
+        QT_TR_NOOP("rotation"),
+        QT_TR_NOOP("rotation A B C"),
         QT_TR_NOOP("the robtarget's position has {0} values, expected 3"),
+        QT_TR_NOOP("{0} ({1}) ignored: a touch is a position only"),
         QT_TR_NOOP("{0} appears twice"),
     ),
     "core/io/point_csv.py": (

@@ -14,7 +14,8 @@ from typing import Any
 
 from PySide6.QtCore import QModelIndex, Qt
 
-from calib_gui.core_text import error_text
+from calib_gui.core_text import error_text, shown
+from calib_gui.tr import tr
 from core.io.pendant import parse_value
 
 from ..session.document import get_field
@@ -48,8 +49,9 @@ class CellEditing:
         if col.kind == "enabled" and role == Qt.ItemDataRole.CheckStateRole:
             checked = value in (Qt.CheckState.Checked, Qt.CheckState.Checked.value, 2, True)
             if checked != touch.enabled:
-                what = touch.label or f"row {row + 1}"
-                self.ctl.set_fields(self.ref, [(row, "enabled", checked)], f"{'Enable' if checked else 'Disable'} {what}")
+                what = touch.label or tr("row {0}").format(row + 1)
+                self.ctl.set_fields(self.ref, [(row, "enabled", checked)],
+                                    (tr("Enable {0}") if checked else tr("Disable {0}")).format(what))
             return True
         if role != Qt.ItemDataRole.EditRole or not col.editable:
             return False
@@ -57,13 +59,13 @@ class CellEditing:
         try:
             changes, notice = self.edit_changes(row, index.column(), text)
         except ValueError as exc:
-            self.editRejected.emit(f"{col.header}, row {row + 1}: {error_text(exc)}")
+            self.editRejected.emit(tr("{0}, row {1}: {2}").format(col.header, row + 1, error_text(exc)))
             return False
         MARKS.clear(touch, [k for _, k, _ in changes])
         changes = [(r, k, v) for r, k, v in changes if v != get_field(touch, k)]
         if changes:
             what = col.title if len(changes) == 1 else "X Y Z"
-            self.ctl.set_fields(self.ref, changes, f"Edit {what} of {touch.label or f'row {row + 1}'}")
+            self.ctl.set_fields(self.ref, changes, tr("Edit {0} of {1}").format(what, touch.label or tr("row {0}").format(row + 1)))
         if notice:
             self.editNotice.emit(notice)
         return True
@@ -84,7 +86,8 @@ class CellEditing:
             if pose is None:
                 raise exc from None
         ignored = pose.ignored_text()
-        return self.pose_changes(row, column, pose), f"Took X Y Z from the pose{'; ' + ignored if ignored else ''}"
+        notice = tr("Took X Y Z from the pose; {0}").format(shown(ignored)) if ignored else tr("Took X Y Z from the pose")
+        return self.pose_changes(row, column, pose), notice
 
     def validate(self, index: Index, text: str) -> str:
         """Why typed ``text`` cannot go in the cell at ``index`` ('' when it can): for an editor that stays open."""
@@ -117,19 +120,19 @@ class CellEditing:
         new = []
         for i in range(count):
             new.append(self.template(row + i, new))
-        self.ctl.insert_touches(self.ref, row, new, "Add row" if count == 1 else f"Add {count} rows")
+        self.ctl.insert_touches(self.ref, row, new, tr("Add row") if count == 1 else tr("Add {0} rows").format(count))
         return True
 
     def removeRows(self, row: int, count: int, parent: Index = QModelIndex()) -> bool:
         if parent.isValid() or count <= 0 or row < 0 or row + count > self.rowCount():
             return False
-        self.ctl.remove_touches(self.ref, list(range(row, row + count)), "Remove row" if count == 1 else f"Remove {count} rows")
+        self.ctl.remove_touches(self.ref, list(range(row, row + count)), tr("Remove row") if count == 1 else tr("Remove {0} rows").format(count))
         return True
 
     def remove_rows(self, rows: Sequence[int]) -> None:
         rows = sorted({r for r in rows if 0 <= r < self.rowCount()})
         if rows:
-            self.ctl.remove_touches(self.ref, rows, "Remove row" if len(rows) == 1 else f"Remove {len(rows)} rows")
+            self.ctl.remove_touches(self.ref, rows, tr("Remove row") if len(rows) == 1 else tr("Remove {0} rows").format(len(rows)))
 
     def template(self, row: int, pending: list[Any]) -> Any:
         """A new touch for position ``row``, following the row above (which may be pending)."""
@@ -152,4 +155,4 @@ class CellEditing:
             elif col.kind == "text" and get_field(self.touches[ix.row()], col.key):
                 changes.append((ix.row(), col.key, ""))
         if changes:
-            self.ctl.set_fields(self.ref, changes, f"Clear {len(changes)} cell{'s' if len(changes) > 1 else ''}")
+            self.ctl.set_fields(self.ref, changes, tr("Clear {0} cells").format(len(changes)) if len(changes) > 1 else tr("Clear 1 cell"))

@@ -14,6 +14,8 @@ from typing import Any
 
 from PySide6.QtCore import Qt
 
+from calib_gui.core_text import error_text, shown
+from calib_gui.tr import tr
 from core.io.pendant import PendantPose, parse_pose
 from core.io.point_csv import parse_number
 
@@ -87,9 +89,9 @@ class PasteMixin:
             try:
                 pose = self.pose_in(line)
             except ValueError as exc:
-                raise ValueError(f"line {i}: {exc}") from None
+                raise ValueError(tr("line {0}: {1}").format(i, error_text(exc))) from None
             if pose is None:
-                raise ValueError(f"line {i}: '{line.strip()[:40]}' is not a pose like the first line")
+                raise ValueError(tr("line {0}: '{1}' is not a pose like the first line").format(i, line.strip()[:40]))
             poses.append(pose)
         return poses
 
@@ -102,7 +104,7 @@ class PasteMixin:
         try:
             poses = self._pose_lines(text)
         except ValueError as exc:
-            return f"Paste refused, nothing was changed: {exc}"
+            return tr("Paste refused, nothing was changed: {0}").format(error_text(exc))
         if poses is not None:
             return self._paste_poses(poses, top, left)
         rows = split_clipboard(text)
@@ -117,20 +119,20 @@ class PasteMixin:
         changes: list[tuple[int, str, Any]] = []
         width = max(len(r) for r in rows)
         if width > len(targets):
-            return (f"{width} columns pasted, but only {len(targets)} fit from '{self.columns[left].header}' "
-                    f"({', '.join(self.columns[c].header for c in targets)})")
+            return tr("{0} columns pasted, but only {1} fit from '{2}' ({3})").format(
+                width, len(targets), self.columns[left].header, ", ".join(self.columns[c].header for c in targets))
         for i, cells in enumerate(rows):
             for j, cell in enumerate(cells):
                 col = self.columns[targets[j]]
                 try:
                     value = self.parse(col, cell)
                 except ValueError as exc:
-                    errors.append(f"row {top + i + 1}, {col.header}: {exc}")
+                    errors.append(tr("row {0}, {1}: {2}").format(top + i + 1, col.header, error_text(exc)))
                     continue
                 changes.append((top + i, col.key, value))
         if errors:
-            more = f" (and {len(errors) - 3} more)" if len(errors) > 3 else ""
-            return "Paste refused, nothing was changed: " + "; ".join(errors[:3]) + more
+            more = tr(" (and {0} more)").format(len(errors) - 3) if len(errors) > 3 else ""
+            return tr("Paste refused, nothing was changed: {0}").format("; ".join(errors[:3]) + more)
         self._apply_paste(top, len(rows), changes)
         return None
 
@@ -138,11 +140,12 @@ class PasteMixin:
         try:
             changes = [ch for i, p in enumerate(poses) for ch in self.pose_changes(top + i, left, p)]
         except ValueError as exc:
-            return f"Paste refused, nothing was changed: {exc}"
+            return tr("Paste refused, nothing was changed: {0}").format(error_text(exc))
         self._apply_paste(top, len(poses), changes)
         ignored = poses[0].ignored_text()
         n = len(poses)
-        self.editNotice.emit(f"Pasted X Y Z of {n} pose{'s' if n > 1 else ''}" + (f"; {ignored}" if ignored else ""))
+        pasted = tr("Pasted X Y Z of {0} poses").format(n) if n > 1 else tr("Pasted X Y Z of 1 pose")
+        self.editNotice.emit(pasted + (f"; {shown(ignored)}" if ignored else ""))
         return None
 
     def _apply_paste(self, top: int, n_rows: int, changes: list[tuple[int, str, Any]]) -> None:
@@ -157,7 +160,7 @@ class PasteMixin:
                 new.append(self.template(self.rowCount() + k, new))
             parts.append(self.ctl.insert_touches_command(self.ref, self.rowCount(), new, "add rows"))
         parts.append(self.ctl.set_fields_command(self.ref, changes, "set cells"))
-        self.ctl.compound(f"Paste {n_rows} row{'s' if n_rows > 1 else ''}", parts)
+        self.ctl.compound(tr("Paste {0} rows").format(n_rows) if n_rows > 1 else tr("Paste 1 row"), parts)
 
     def _is_header(self, cells: list[str]) -> bool:
         titles = {c.title.lower() for c in self.columns} | {c.header.lower() for c in self.columns} | {"x", "y", "z", "label"}

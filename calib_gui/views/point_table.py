@@ -75,7 +75,7 @@ class PointDelegate(QStyledItemDelegate):
             return ""
         ix = model.index(int(row), int(col))
         problem = model.validate(ix, editor.text())
-        return f"{model.columns[ix.column()].header}, row {ix.row() + 1}: {problem}" if problem else ""
+        return tr("{0}, row {1}: {2}").format(model.columns[ix.column()].header, ix.row() + 1, problem) if problem else ""
 
     def eventFilter(self, editor: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt name
         if (isinstance(editor, QLineEdit) and event.type() == QEvent.Type.KeyPress
@@ -234,11 +234,11 @@ class PointTableView(QTableView):
         self._tab_start = None
         if row + 1 >= m.rowCount():
             if m.rowCount() and m.is_blank(m.rowCount() - 1):
-                self.message.emit("The last row is still empty: type its values first")
+                self.message.emit(tr("The last row is still empty: type its values first"))
                 return
             self.append_column = col
             self.clearSelection()
-            self.message.emit("End of the table: type to start a new row")
+            self.message.emit(tr("End of the table: type to start a new row"))
             self.pastLastRow.emit()
             return
         self.set_cell(row + 1, col)

@@ -59,8 +59,8 @@ class PendantPose:
         """What was left out, for a status message ('' when nothing was)."""
         if not self.rotation:
             return ""
-        names = {"letters": "rotation", "krl": "rotation A B C", "rapid": "orientation quaternion"}[self.form]
-        return f"{names} ({', '.join(f'{v:g}' for v in self.rotation)}) ignored: a touch is a position only"
+        names = {"letters": Note("rotation"), "krl": Note("rotation A B C"), "rapid": Note("orientation quaternion")}[self.form]
+        return Note("{0} ({1}) ignored: a touch is a position only", names, ', '.join(f'{v:g}' for v in self.rotation))
 
 
 def _number(text: str) -> float:

@@ -1124,7 +1124,7 @@ and guide the touches one by one</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308" />
+        <location filename="../../calib_gui/core_notes.py" line="312" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1484,12 +1484,73 @@ and guide the touches one by one</source>
         <translation>  ✔ 已记录</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/models/editing.py" line="52" />
+        <location filename="../../calib_gui/models/editing.py" line="68" />
         <location filename="../../calib_gui/panels/guide.py" line="76" />
         <location filename="../../calib_gui/session/document.py" line="102" />
         <location filename="../../calib_gui/session/document.py" line="108" />
         <location filename="../../calib_gui/session/recording.py" line="162" />
         <source>row {0}</source>
         <translation>第 {0} 行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="54" />
+        <source>Enable {0}</source>
+        <translation>启用 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="54" />
+        <source>Disable {0}</source>
+        <translation>禁用 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="62" />
+        <location filename="../../calib_gui/views/point_table.py" line="78" />
+        <source>{0}, row {1}: {2}</source>
+        <extracomment>Rows (the first and last halves) whose values set the number columns' widths. Style of an editor holding a value the cell refuses.</extracomment>
+        <translation>{0}，第 {1} 行：{2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="68" />
+        <source>Edit {0} of {1}</source>
+        <translation>编辑 {1} 的 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="89" />
+        <source>Took X Y Z from the pose; {0}</source>
+        <translation>已从位姿取 X Y Z；{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="89" />
+        <source>Took X Y Z from the pose</source>
+        <translation>已从位姿取 X Y Z</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="123" />
+        <source>Add {0} rows</source>
+        <translation>添加 {0} 行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="129" />
+        <location filename="../../calib_gui/models/editing.py" line="135" />
+        <source>Remove row</source>
+        <translation>删除行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="129" />
+        <location filename="../../calib_gui/models/editing.py" line="135" />
+        <source>Remove {0} rows</source>
+        <translation>删除 {0} 行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="158" />
+        <source>Clear {0} cells</source>
+        <translation>清除 {0} 个单元格</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/editing.py" line="158" />
+        <source>Clear 1 cell</source>
+        <translation>清除 1 个单元格</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="77" />
@@ -1735,7 +1796,7 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="75" />
-        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <location filename="../../calib_gui/core_notes.py" line="259" />
         <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
@@ -2167,6 +2228,7 @@ frame the touches' X Y Z are in</source>
         <translation>轴 {0} 名称</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/models/editing.py" line="123" />
         <location filename="../../calib_gui/views/point_table.py" line="132" />
         <source>Add row</source>
         <extracomment>The column a new row starts in once a key is typed (Enter on the last row), else None.</extracomment>
@@ -2186,6 +2248,16 @@ frame the touches' X Y Z are in</source>
         <location filename="../../calib_gui/views/point_table.py" line="135" />
         <source>Copy</source>
         <translation>复制</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/views/point_table.py" line="237" />
+        <source>The last row is still empty: type its values first</source>
+        <translation>最后一行仍为空：请先输入其数值</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/views/point_table.py" line="241" />
+        <source>End of the table: type to start a new row</source>
+        <translation>已到表格末尾：输入即开始新行</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/device_texts.py" line="41" />
@@ -3150,901 +3222,921 @@ frame the touches' X Y Z are in</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="149" />
+        <source>orientation quaternion</source>
+        <translation>姿态四元数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="150" />
         <source>pose: unknown value '{0}' (expected X Y Z and rotation A B C)</source>
         <translation>位姿：未知值“{0}”（应为 X Y Z 及旋转 A B C）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="150" />
+        <location filename="../../calib_gui/core_notes.py" line="151" />
         <source>pose: {0} missing</source>
         <translation>位姿：缺少 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="151" />
+        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <source>rotation</source>
+        <translation>旋转</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="153" />
+        <source>rotation A B C</source>
+        <translation>旋转 A B C</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="154" />
         <source>the robtarget's position has {0} values, expected 3</source>
         <translation>robtarget 的位置有 {0} 个值，应为 3 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <source>{0} ({1}) ignored: a touch is a position only</source>
+        <translation>已忽略{0}（{1}）：触点只记录位置</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="156" />
         <source>{0} appears twice</source>
         <translation>{0} 出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <location filename="../../calib_gui/core_notes.py" line="159" />
         <source>'{0}' is not a finite number</source>
         <translation>“{0}”不是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="156" />
+        <location filename="../../calib_gui/core_notes.py" line="160" />
         <source>'{0}' is not a number</source>
         <translation>“{0}”不是数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="157" />
+        <location filename="../../calib_gui/core_notes.py" line="161" />
         <source>'{0}' is not a number (use one decimal mark, no thousands separators)</source>
         <translation>“{0}”不是数字（只用一个小数点，不要千位分隔符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="158" />
-        <location filename="../../calib_gui/core_notes.py" line="181" />
+        <location filename="../../calib_gui/core_notes.py" line="162" />
+        <location filename="../../calib_gui/core_notes.py" line="185" />
         <source>cannot read: {0}</source>
         <translation>无法读取：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="159" />
+        <location filename="../../calib_gui/core_notes.py" line="163" />
         <source>column '{0}' takes no unit</source>
         <translation>列“{0}”不带单位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="160" />
+        <location filename="../../calib_gui/core_notes.py" line="164" />
         <source>expected true or false, got '{0}'</source>
         <translation>应为 true 或 false，输入为“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="161" />
+        <location filename="../../calib_gui/core_notes.py" line="165" />
         <source>expected {0} columns ({1!r}-separated), got {2}</source>
         <translation>应有 {0} 列（以 {1!r} 分隔），实际 {2} 列</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="162" />
+        <location filename="../../calib_gui/core_notes.py" line="166" />
         <source>expected {0}, got '{1}'</source>
         <translation>应为 {0}，输入为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="163" />
+        <location filename="../../calib_gui/core_notes.py" line="167" />
         <source>file is empty (expected a header line label,joint...,x,y,z)</source>
         <translation>文件为空（应有表头行 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="164" />
+        <location filename="../../calib_gui/core_notes.py" line="168" />
         <source>header: column '{0}' appears twice</source>
         <translation>表头：列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="165" />
+        <location filename="../../calib_gui/core_notes.py" line="169" />
         <source>header: columns x, y, z not found (expected label,joint...,x,y,z)</source>
         <translation>表头：找不到 x、y、z 列（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="166" />
+        <location filename="../../calib_gui/core_notes.py" line="170" />
         <source>header: expected {0} joint columns (one per axis), got {1} ({2})</source>
         <translation>表头：应有 {0} 个关节列（每轴一列），实际 {1} 个（{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="167" />
+        <location filename="../../calib_gui/core_notes.py" line="171" />
         <source>header: joint column '{0}' appears twice</source>
         <translation>表头：关节列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="168" />
+        <location filename="../../calib_gui/core_notes.py" line="172" />
         <source>header: the first column must be 'label' (expected label,joint...,x,y,z)</source>
         <translation>表头：第一列必须是 label（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="169" />
+        <location filename="../../calib_gui/core_notes.py" line="173" />
         <source>header: unknown column '{0}' after x, y, z (allowed: {1})</source>
         <translation>表头：x、y、z 之后有未知列“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="170" />
+        <location filename="../../calib_gui/core_notes.py" line="174" />
         <source>is a folder, not a point file</source>
         <translation>是文件夹，不是点位文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="171" />
+        <location filename="../../calib_gui/core_notes.py" line="175" />
         <source>missing value</source>
         <translation>缺少数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="172" />
+        <location filename="../../calib_gui/core_notes.py" line="176" />
         <source>no such file</source>
         <translation>文件不存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="173" />
+        <location filename="../../calib_gui/core_notes.py" line="177" />
         <source>no touches after the header</source>
         <translation>表头之后没有触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="174" />
+        <location filename="../../calib_gui/core_notes.py" line="178" />
         <source>unit '{0}' contradicts the header's '{1}'</source>
         <translation>单位“{0}”与表头的“{1}”矛盾</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="175" />
+        <location filename="../../calib_gui/core_notes.py" line="179" />
         <source>unknown angle unit '{0}' (use {1})</source>
         <translation>未知角度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="176" />
+        <location filename="../../calib_gui/core_notes.py" line="180" />
         <source>unknown length unit '{0}' (use {1})</source>
         <translation>未知长度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="179" />
+        <location filename="../../calib_gui/core_notes.py" line="183" />
         <source>UTF-16 text (byte order mark at the start): save the session as UTF-8</source>
         <translation>UTF-16 文本（开头有字节顺序标记）：请将会话另存为 UTF-8</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="180" />
+        <location filename="../../calib_gui/core_notes.py" line="184" />
         <source>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</source>
         <translation>是二进制数据而非文本（第 {0} 字节为 NUL；UTF-16 文本也有）：请将会话另存为 UTF-8 文本</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="182" />
+        <location filename="../../calib_gui/core_notes.py" line="186" />
         <source>document is larger than the limit of {0} ({1})</source>
         <translation>文档超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <location filename="../../calib_gui/core_notes.py" line="187" />
         <source>file is larger than the limit of {0}</source>
         <translation>文件超过 {0} 的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <location filename="../../calib_gui/core_notes.py" line="188" />
         <source>file is larger than the limit of {0} ({1})</source>
         <translation>文件超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <location filename="../../calib_gui/core_notes.py" line="189" />
         <source>is a folder, not a session file</source>
         <translation>是文件夹，不是会话文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <location filename="../../calib_gui/core_notes.py" line="190" />
         <source>nested more than {0} levels deep in brackets ([ and {{), the limit</source>
         <translation>嵌套超过 {0} 层括号（[ 和 {{）的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <location filename="../../calib_gui/core_notes.py" line="191" />
         <source>nested more than {0} levels deep in indentation, the limit</source>
         <translation>缩进嵌套超过 {0} 层的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <location filename="../../calib_gui/core_notes.py" line="192" />
         <source>not UTF-8 text (byte {0})</source>
         <translation>不是 UTF-8 文本（第 {0} 字节）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="189" />
+        <location filename="../../calib_gui/core_notes.py" line="193" />
         <source>not a regular file ({0}): read sessions from ordinary files</source>
         <translation>不是普通文件（{0}）：请从普通文件读取会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192" />
+        <location filename="../../calib_gui/core_notes.py" line="196" />
         <source>anchors and aliases (&amp;, *) are not allowed in session files</source>
         <translation>会话文件中不允许使用锚点和别名（&amp;、*）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="193" />
+        <location filename="../../calib_gui/core_notes.py" line="197" />
         <source>file is empty (expected a BaseCal session)</source>
         <translation>文件为空（应为 BaseCal 会话）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <location filename="../../calib_gui/core_notes.py" line="198" />
         <source>file is empty (expected {0})</source>
         <translation>文件为空（应为 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <location filename="../../calib_gui/core_notes.py" line="199" />
         <source>invalid YAML: nested too deeply</source>
         <translation>YAML 无效：嵌套过深</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="196" />
+        <location filename="../../calib_gui/core_notes.py" line="200" />
         <source>invalid YAML: {0}</source>
         <translation>YAML 无效：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="197" />
+        <location filename="../../calib_gui/core_notes.py" line="201" />
         <source>no migration from version {0}</source>
         <translation>无法从版本 {0} 迁移</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <location filename="../../calib_gui/core_notes.py" line="204" />
         <source>duplicate key</source>
         <translation>键重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <location filename="../../calib_gui/core_notes.py" line="205" />
         <source>expected a list of {0}, got {1}</source>
         <translation>应为由{0}组成的列表，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <location filename="../../calib_gui/core_notes.py" line="206" />
         <source>expected a list, got {0}</source>
         <translation>应为列表，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <location filename="../../calib_gui/core_notes.py" line="207" />
         <source>expected a mapping (key: value), got {0}</source>
         <translation>应为映射（键: 值），实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <location filename="../../calib_gui/core_notes.py" line="208" />
         <source>expected a number, got {0}</source>
         <translation>应为数字，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="205" />
+        <location filename="../../calib_gui/core_notes.py" line="209" />
         <source>expected a whole number &gt;= 1, got {0}</source>
         <translation>应为 &gt;= 1 的整数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="206" />
+        <location filename="../../calib_gui/core_notes.py" line="210" />
         <source>expected one of {0}, got '{1}'</source>
         <translation>应为 {0} 之一，实际为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="211" />
         <source>expected text, got {0}</source>
         <translation>应为文本，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <location filename="../../calib_gui/core_notes.py" line="212" />
         <source>expected true or false, got {0}</source>
         <translation>应为 true 或 false，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="209" />
+        <location filename="../../calib_gui/core_notes.py" line="213" />
         <source>expected {0} {1}, got {2}</source>
         <translation>应为 {0} 个{1}，实际为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <location filename="../../calib_gui/core_notes.py" line="214" />
         <source>expected {0}, got {1}</source>
         <translation>应为{0}，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <location filename="../../calib_gui/core_notes.py" line="215" />
         <source>give exactly one of {0}, got {1}</source>
         <translation>请恰好给出 {0} 之一，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <location filename="../../calib_gui/core_notes.py" line="216" />
         <source>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</source>
         <translation>无效文本：孤立代理项 \u{0:04x}（不是 Unicode 字符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <location filename="../../calib_gui/core_notes.py" line="217" />
         <source>joint values</source>
         <translation>关节值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <location filename="../../calib_gui/core_notes.py" line="218" />
         <source>keys must be plain names</source>
         <translation>键必须是普通名称</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <location filename="../../calib_gui/core_notes.py" line="219" />
         <source>missing required key 'version'</source>
         <translation>缺少必需的键 version</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <location filename="../../calib_gui/core_notes.py" line="220" />
         <source>missing required key '{0}'</source>
         <translation>缺少必需的键“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <location filename="../../calib_gui/core_notes.py" line="221" />
         <source>must be a finite number, got {0}</source>
         <translation>必须是有限数值，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="218" />
+        <location filename="../../calib_gui/core_notes.py" line="222" />
         <source>must be a positive number, got {0}</source>
         <translation>必须为正数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="219" />
+        <location filename="../../calib_gui/core_notes.py" line="223" />
         <source>must not be empty</source>
         <translation>不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <location filename="../../calib_gui/core_notes.py" line="224" />
         <source>not a BaseCal session (expected 'format: {0}')</source>
         <translation>不是 BaseCal 会话（应有 format: {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="225" />
         <source>numbers</source>
         <translation>数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <location filename="../../calib_gui/core_notes.py" line="227" />
         <source>unknown rotation convention '{0}' (use one of {1})</source>
         <translation>未知旋转约定“{0}”（可用 {1} 之一）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <location filename="../../calib_gui/core_notes.py" line="228" />
         <source>unknown unit kind (units has length and angle)</source>
         <translation>未知单位类别（units 只有 length 和 angle）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <location filename="../../calib_gui/core_notes.py" line="229" />
         <source>value {0} must be a finite number, got {1}</source>
         <translation>第 {0} 个值必须是有限数值，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <location filename="../../calib_gui/core_notes.py" line="230" />
         <source>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</source>
         <translation>版本 {0} 由更新的 BaseCal 生成（本程序最高读取 {1}）；请升级 BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="229" />
+        <location filename="../../calib_gui/core_notes.py" line="233" />
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>公差 {0}：必须为正数，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="230" />
+        <location filename="../../calib_gui/core_notes.py" line="234" />
         <source>a pair needs two robots: add a robot first</source>
         <translation>机器人对需要两台机器人：请先添加机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <location filename="../../calib_gui/core_notes.py" line="235" />
         <source>a positioner has at most {0} axes</source>
         <translation>变位机最多有 {0} 个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <location filename="../../calib_gui/core_notes.py" line="236" />
         <source>a positioner needs at least one axis</source>
         <translation>变位机至少需要一个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <location filename="../../calib_gui/core_notes.py" line="237" />
         <source>axis</source>
         <translation>轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <location filename="../../calib_gui/core_notes.py" line="238" />
         <source>every robot is already paired with {0}</source>
         <translation>每台机器人都已与 {0} 组成机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <location filename="../../calib_gui/core_notes.py" line="239" />
         <source>master and slave must be different robots</source>
         <translation>主、从机器人必须不同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <location filename="../../calib_gui/core_notes.py" line="240" />
         <source>positioner</source>
         <translation>变位机</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <location filename="../../calib_gui/core_notes.py" line="241" />
         <source>robot</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <location filename="../../calib_gui/core_notes.py" line="242" />
         <source>robot '{0}' is used by {1}: change or remove that first</source>
         <translation>机器人“{0}”被 {1} 使用：请先修改或删除</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <location filename="../../calib_gui/core_notes.py" line="243" />
         <source>the {0} name must not be empty</source>
         <translation>{0}名称不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <location filename="../../calib_gui/core_notes.py" line="244" />
         <source>there is already a {0} (or robot) named '{1}'</source>
         <translation>已有名为“{1}”的{0}（或机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <location filename="../../calib_gui/core_notes.py" line="245" />
         <source>unknown fit '{0}'</source>
         <translation>未知拟合“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="242" />
+        <location filename="../../calib_gui/core_notes.py" line="246" />
         <source>unknown method '{0}'</source>
         <translation>未知方法“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="243" />
+        <location filename="../../calib_gui/core_notes.py" line="247" />
         <source>unknown robot '{0}'</source>
         <translation>未知机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <location filename="../../calib_gui/core_notes.py" line="250" />
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>名称必须是一行可见文字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <location filename="../../calib_gui/core_notes.py" line="251" />
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>变位机有 1 到 {0} 个轴，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="248" />
+        <location filename="../../calib_gui/core_notes.py" line="252" />
         <source>duplicate axis name '{0}'</source>
         <translation>轴名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="249" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
         <source>duplicate positioner '{0}' measured by '{1}'</source>
         <translation>由“{1}”测量的变位机“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="250" />
+        <location filename="../../calib_gui/core_notes.py" line="254" />
         <source>duplicate robot name '{0}'</source>
         <translation>机器人名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="251" />
+        <location filename="../../calib_gui/core_notes.py" line="255" />
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>应有 {0} 个关节值（每轴一个），实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <location filename="../../calib_gui/core_notes.py" line="256" />
         <source>expected {0} joint values, got {1}</source>
         <translation>应有 {0} 个关节值，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <location filename="../../calib_gui/core_notes.py" line="257" />
         <source>master and slave are the same robot '{0}'</source>
         <translation>主、从机器人是同一台机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <location filename="../../calib_gui/core_notes.py" line="258" />
         <source>must be a positive number, got {0!r}</source>
         <translation>必须为正数，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="256" />
+        <location filename="../../calib_gui/core_notes.py" line="260" />
         <source>positioner name '{0}' is also a robot name</source>
         <translation>变位机名称“{0}”与机器人名称相同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="257" />
+        <location filename="../../calib_gui/core_notes.py" line="261" />
         <source>robot '{0}' is on two tracks</source>
         <translation>机器人“{0}”在两条导轨上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="262" />
         <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>机器人“{0}”在导轨上：请将其设为该机器人对的从机器人（导轨位置按从机器人记录）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222" />
-        <location filename="../../calib_gui/core_notes.py" line="259" />
+        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <location filename="../../calib_gui/core_notes.py" line="263" />
         <source>unknown alignment method '{0}' (use laser or visual)</source>
         <translation>未知对准方式“{0}”（可用 laser 或 visual）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="260" />
+        <location filename="../../calib_gui/core_notes.py" line="264" />
         <source>unknown angle unit '{0}' (use deg or rad)</source>
         <translation>未知角度单位“{0}”（可用 deg 或 rad）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="261" />
+        <location filename="../../calib_gui/core_notes.py" line="265" />
         <source>unknown axis type '{0}' (use rotary or linear)</source>
         <translation>未知轴类型“{0}”（可用 rotary 或 linear）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="262" />
+        <location filename="../../calib_gui/core_notes.py" line="266" />
         <source>unknown fit '{0}' (use {1})</source>
         <translation>未知拟合“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="263" />
+        <location filename="../../calib_gui/core_notes.py" line="267" />
         <source>unknown length unit '{0}' (use mm or m)</source>
         <translation>未知长度单位“{0}”（可用 mm 或 m）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="264" />
+        <location filename="../../calib_gui/core_notes.py" line="268" />
         <source>unknown method '{0}' (use {1})</source>
         <translation>未知方法“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="265" />
+        <location filename="../../calib_gui/core_notes.py" line="269" />
         <source>unknown robot '{0}' ({1}; robots are: {2})</source>
         <translation>未知机器人“{0}”（{1}；现有机器人：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="268" />
+        <location filename="../../calib_gui/core_notes.py" line="272" />
         <source>{0} or {1}</source>
         <translation>{0} 或 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <location filename="../../calib_gui/core_notes.py" line="273" />
         <source>{0}, {1}</source>
         <translation>{0}，{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="270" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>{0}; {1}</source>
         <translation>{0}；{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="273" />
+        <location filename="../../calib_gui/core_notes.py" line="277" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274" />
+        <location filename="../../calib_gui/core_notes.py" line="278" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS 错误 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="275" />
+        <location filename="../../calib_gui/core_notes.py" line="279" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS 拒绝登录（用户名/密码？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="276" />
+        <location filename="../../calib_gui/core_notes.py" line="280" />
         <source>RWS: {0}</source>
         <translation>RWS：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="277" />
+        <location filename="../../calib_gui/core_notes.py" line="281" />
         <source>expected an abb:// URL</source>
         <translation>应为 abb:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="278" />
+        <location filename="../../calib_gui/core_notes.py" line="282" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>Robot Web Services 是否可达（WAN 口）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279" />
+        <location filename="../../calib_gui/core_notes.py" line="283" />
         <source>malformed robtarget answer: {0}</source>
         <translation>robtarget 应答格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="280" />
+        <location filename="../../calib_gui/core_notes.py" line="284" />
         <source>malformed robtarget: {0}</source>
         <translation>robtarget 格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281" />
+        <location filename="../../calib_gui/core_notes.py" line="285" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="284" />
-        <location filename="../../calib_gui/core_notes.py" line="369" />
+        <location filename="../../calib_gui/core_notes.py" line="288" />
+        <location filename="../../calib_gui/core_notes.py" line="373" />
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285" />
+        <location filename="../../calib_gui/core_notes.py" line="289" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>{0:g} s 无应答（控制器死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="286" />
+        <location filename="../../calib_gui/core_notes.py" line="290" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>{0:g} s 内无读数（状态 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="287" />
-        <location filename="../../calib_gui/core_notes.py" line="342" />
+        <location filename="../../calib_gui/core_notes.py" line="291" />
+        <location filename="../../calib_gui/core_notes.py" line="346" />
         <source>robot URL must not be empty</source>
         <translation>机器人地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290" />
+        <location filename="../../calib_gui/core_notes.py" line="294" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="293" />
+        <location filename="../../calib_gui/core_notes.py" line="297" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY 关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294" />
+        <location filename="../../calib_gui/core_notes.py" line="298" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY 立即关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="295" />
+        <location filename="../../calib_gui/core_notes.py" line="299" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="296" />
+        <location filename="../../calib_gui/core_notes.py" line="300" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="297" />
+        <location filename="../../calib_gui/core_notes.py" line="301" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="298" />
+        <location filename="../../calib_gui/core_notes.py" line="302" />
         <source>expected a kuka:// URL</source>
         <translation>应为 kuka:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299" />
+        <location filename="../../calib_gui/core_notes.py" line="303" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300" />
+        <location filename="../../calib_gui/core_notes.py" line="304" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301" />
+        <location filename="../../calib_gui/core_notes.py" line="305" />
         <source>{0}: {1}</source>
         <translation>{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="304" />
+        <location filename="../../calib_gui/core_notes.py" line="308" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>无法连接端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="305" />
-        <location filename="../../calib_gui/core_notes.py" line="330" />
+        <location filename="../../calib_gui/core_notes.py" line="309" />
+        <location filename="../../calib_gui/core_notes.py" line="334" />
         <source>connection refused on port {0}</source>
         <translation>端口 {0} 拒绝连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="306" />
+        <location filename="../../calib_gui/core_notes.py" line="310" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="307" />
+        <location filename="../../calib_gui/core_notes.py" line="311" />
         <source>unknown host name</source>
         <translation>未知主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311" />
+        <location filename="../../calib_gui/core_notes.py" line="315" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="312" />
+        <location filename="../../calib_gui/core_notes.py" line="316" />
         <source>connection lost (simulated)</source>
         <translation>连接中断（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="313" />
+        <location filename="../../calib_gui/core_notes.py" line="317" />
         <source>connection refused (simulated)</source>
         <translation>拒绝连接（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="314" />
+        <location filename="../../calib_gui/core_notes.py" line="318" />
         <source>expected a sim:// URL</source>
         <translation>应为 sim:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315" />
+        <location filename="../../calib_gui/core_notes.py" line="319" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="316" />
+        <location filename="../../calib_gui/core_notes.py" line="320" />
         <source>option 'seed': must be a whole number</source>
         <translation>选项 seed：必须为整数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="317" />
+        <location filename="../../calib_gui/core_notes.py" line="321" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="324" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>该控制器未使用外部轴 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <location filename="../../calib_gui/core_notes.py" line="325" />
         <source>no external axis '{0}' (the controller reports {1})</source>
         <translation>没有外部轴“{0}”（控制器报告的是 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="322" />
+        <location filename="../../calib_gui/core_notes.py" line="326" />
         <source>the controller reports no external axes, so there is no '{0}'</source>
         <translation>控制器未报告外部轴，因此没有“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <location filename="../../calib_gui/core_notes.py" line="327" />
         <source>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</source>
         <translation>控制器未报告外部轴，因此没有“{0}”（UR 机械臂没有外部轴：请手动输入变位机关节值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="326" />
+        <location filename="../../calib_gui/core_notes.py" line="330" />
         <source>RTDE connection lost</source>
         <translation>RTDE 连接中断</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="327" />
+        <location filename="../../calib_gui/core_notes.py" line="331" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE 读取失败（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="328" />
+        <location filename="../../calib_gui/core_notes.py" line="332" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="329" />
+        <location filename="../../calib_gui/core_notes.py" line="333" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="331" />
+        <location filename="../../calib_gui/core_notes.py" line="335" />
         <source>expected a ur:// URL</source>
         <translation>应为 ur:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="332" />
+        <location filename="../../calib_gui/core_notes.py" line="336" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>控制器是否开机，RTDE 是否可达？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="333" />
+        <location filename="../../calib_gui/core_notes.py" line="337" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336" />
+        <location filename="../../calib_gui/core_notes.py" line="340" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="337" />
+        <location filename="../../calib_gui/core_notes.py" line="341" />
         <source>missing host name</source>
         <translation>缺少主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="338" />
+        <location filename="../../calib_gui/core_notes.py" line="342" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="339" />
+        <location filename="../../calib_gui/core_notes.py" line="343" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340" />
+        <location filename="../../calib_gui/core_notes.py" line="344" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="345" />
         <source>port must be a number 0-65535</source>
         <translation>端口必须是 0-65535 的数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="343" />
+        <location filename="../../calib_gui/core_notes.py" line="347" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>未知控制器协议“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344" />
+        <location filename="../../calib_gui/core_notes.py" line="348" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>未知选项“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="347" />
+        <location filename="../../calib_gui/core_notes.py" line="351" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="348" />
+        <location filename="../../calib_gui/core_notes.py" line="352" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 实例 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="349" />
+        <location filename="../../calib_gui/core_notes.py" line="353" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>无法访问 UDP 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="350" />
+        <location filename="../../calib_gui/core_notes.py" line="354" />
         <source>expected a yaskawa:// URL</source>
         <translation>应为 yaskawa:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="351" />
+        <location filename="../../calib_gui/core_notes.py" line="355" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352" />
+        <location filename="../../calib_gui/core_notes.py" line="356" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353" />
+        <location filename="../../calib_gui/core_notes.py" line="357" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>选项 ppu：1 到 8 个正数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354" />
+        <location filename="../../calib_gui/core_notes.py" line="358" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355" />
+        <location filename="../../calib_gui/core_notes.py" line="359" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356" />
+        <location filename="../../calib_gui/core_notes.py" line="360" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357" />
+        <location filename="../../calib_gui/core_notes.py" line="361" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360" />
+        <location filename="../../calib_gui/core_notes.py" line="364" />
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <location filename="../../calib_gui/core_notes.py" line="365" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="362" />
+        <location filename="../../calib_gui/core_notes.py" line="366" />
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="363" />
+        <location filename="../../calib_gui/core_notes.py" line="367" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="364" />
+        <location filename="../../calib_gui/core_notes.py" line="368" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="365" />
+        <location filename="../../calib_gui/core_notes.py" line="369" />
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="368" />
+        <location filename="../../calib_gui/core_notes.py" line="372" />
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="370" />
+        <location filename="../../calib_gui/core_notes.py" line="374" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="371" />
+        <location filename="../../calib_gui/core_notes.py" line="375" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="374" />
+        <location filename="../../calib_gui/core_notes.py" line="378" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>
@@ -4259,6 +4351,58 @@ The record is in {1}, without controller files. Export again with the controller
         <location filename="../../calib_gui/models/point_tables.py" line="133" />
         <source> (in {0})</source>
         <translation>（单位 {0}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="92" />
+        <source>line {0}: {1}</source>
+        <translation>第 {0} 行：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="94" />
+        <source>line {0}: '{1}' is not a pose like the first line</source>
+        <translation>第 {0} 行：“{1}”不是与第一行相同格式的位姿</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="107" />
+        <location filename="../../calib_gui/models/paste.py" line="135" />
+        <location filename="../../calib_gui/models/paste.py" line="143" />
+        <source>Paste refused, nothing was changed: {0}</source>
+        <translation>拒绝粘贴，未作任何修改：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="122" />
+        <source>{0} columns pasted, but only {1} fit from '{2}' ({3})</source>
+        <translation>粘贴了 {0} 列，但从“{2}”起只能放下 {1} 列（{3}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="130" />
+        <source>row {0}, {1}: {2}</source>
+        <translation>第 {0} 行，{1}：{2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="134" />
+        <source> (and {0} more)</source>
+        <translation>（另有 {0} 处）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="147" />
+        <source>Pasted X Y Z of {0} poses</source>
+        <translation>已粘贴 {0} 个位姿的 X Y Z</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="147" />
+        <source>Pasted X Y Z of 1 pose</source>
+        <translation>已粘贴 1 个位姿的 X Y Z</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="163" />
+        <source>Paste {0} rows</source>
+        <translation>粘贴 {0} 行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/paste.py" line="163" />
+        <source>Paste 1 row</source>
+        <translation>粘贴 1 行</translation>
     </message>
 </context>
 </TS>
