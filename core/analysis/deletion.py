@@ -8,7 +8,12 @@ remaining touches is tested against its :data:`QUANTILE` quantile:
 * the whole fit is consistent: nothing to name;
 * exactly one touch's removal makes the rest consistent: it is THE outlier;
 * several could each explain it: they are named together ("B3 or B4: touch
-  one of them again"), never one guessed;
+  one of them again"), never one guessed by the chi-square alone; but when
+  a single slip of one typed value (:mod:`core.analysis.typos`) explains
+  exactly one of them and none of the others, that one is the outlier
+  (:func:`resolved_by_slip`): a corrected digit that brings a touch back to
+  within 3 sigma of where the others put it is evidence the chi-square
+  cannot give, since any 3 of 4 points on a circle (or in a plane) agree;
 * none does: more than one touch is bad (the iterative data snooping of
   :func:`core.analysis.statistics.snoop` then names the worst ones).
 
@@ -25,8 +30,8 @@ The chi-square values come from the leave-one-out entries of
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
 from typing import Any
 
 from core.analysis.statistics import TouchDiagnostic
@@ -77,6 +82,7 @@ class BlockDeletion:
     dof: int
     limit: float | None
     touches: tuple[TouchDeletion, ...]
+    slip: str | None = None  # among several candidates, the only one a typing slip explains (see resolved_by_slip)
 
     @property
     def consistent(self) -> bool | None:
@@ -92,9 +98,18 @@ class BlockDeletion:
 
     @property
     def outlier(self) -> TouchDeletion | None:
-        """THE outlier: the only touch whose removal makes the rest consistent."""
+        """THE outlier: the only touch whose removal makes the rest consistent, or among several
+        the only one a typing slip explains."""
         c = self.candidates
-        return c[0] if len(c) == 1 else None
+        if len(c) == 1:
+            return c[0]
+        return next((t for t in c if t.where == self.slip), None)
+
+    @property
+    def suspects(self) -> tuple[TouchDeletion, ...]:
+        """The touch(es) to look at: the outlier, else every candidate (empty when consistent or none explains it)."""
+        o = self.outlier
+        return (o,) if o is not None else self.candidates
 
     @property
     def unchecked(self) -> tuple[TouchDeletion, ...]:
@@ -108,7 +123,7 @@ class BlockDeletion:
         if self.consistent:
             return "consistent"
         n = len(self.candidates)
-        return "outlier" if n == 1 else "ambiguous" if n > 1 else "several bad touches"
+        return "outlier" if self.outlier is not None else "ambiguous" if n > 1 else "several bad touches"
 
     def message(self) -> str:
         """One line for people, e.g. ``B3 or B4: touch one of them again``."""
@@ -121,6 +136,10 @@ class BlockDeletion:
         if f == "outlier":
             t = self.outlier
             assert t is not None
+            if len(self.candidates) > 1:
+                others = " or ".join(c.label for c in self.candidates if c is not t)
+                return (f"{head}: {t.label} is the outlier: a typing slip explains it (without {others} the rest "
+                        f"would fit too, but no slip explains them)")
             return f"{head}: {t.label} is the outlier (without it chi2 {t.chi2:.1f} / {t.dof} dof)"
         if f == "ambiguous":
             return f"{head}: {' or '.join(t.label for t in self.candidates)}: touch one of them again"
@@ -129,7 +148,7 @@ class BlockDeletion:
     def to_dict(self) -> dict[str, Any]:
         return {"where": self.where, "name": self.name, "chi2": self.chi2, "dof": self.dof, "limit": self.limit,
                 "consistent": self.consistent, "finding": self.finding, "message": self.message(),
-                "candidates": [t.where for t in self.candidates], "outlier": None if self.outlier is None else self.outlier.where,
+                "candidates": [t.where for t in self.candidates], "slip": self.slip, "outlier": None if self.outlier is None else self.outlier.where,
                 "unchecked": [t.where for t in self.unchecked], "touches": [t.to_dict() for t in self.touches]}
 
 
@@ -154,3 +173,20 @@ def block_deletion(where: str, name: str, chi2: float, dof: int, touches: Sequen
             c2 = None
         out.append(TouchDeletion(t.where, t.label, None if c2 is None else float(c2), d2, chi2_limit(d2), exact, t.loo_error))
     return BlockDeletion(where, name, float(chi2), int(dof), chi2_limit(dof), tuple(out))
+
+
+def resolved_by_slip(block: BlockDeletion, explained: Iterable[str], telling: Iterable[str]) -> BlockDeletion:
+    """``block`` with its outlier named when it is ambiguous and a slip explains exactly one candidate.
+
+    ``explained`` are the session paths of the touches a "did you mean"
+    suggestion exists for (:func:`core.analysis.typos.suggestions_for`),
+    ``telling`` those whose suggestion is evidence enough to name the touch
+    (:attr:`core.analysis.typos.Suggestion.telling`).  When several
+    candidates are explained, or the only one is not telling, the block is
+    returned as it is.
+    """
+    if block.finding != "ambiguous":
+        return block
+    wheres = set(explained)
+    hits = [t.where for t in block.candidates if t.where in wheres]
+    return replace(block, slip=hits[0]) if len(hits) == 1 and hits[0] in set(telling) else block

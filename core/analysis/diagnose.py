@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from core.analysis.checks import CheckResult, pair_checks, positioner_checks
-from core.analysis.deletion import BlockDeletion, block_deletion
+from core.analysis.deletion import BlockDeletion, block_deletion, resolved_by_slip
 from core.analysis.geometry_warnings import GeometryWarning, pair_warnings, positioner_warnings
 from core.analysis.nominal import nominal_checks
 from core.analysis.outliers import pair_touches, positioner_touches
@@ -141,7 +141,7 @@ def _flagged(touches: list[TouchDiagnostic], block: BlockDeletion) -> list[Touch
     explaining it the data-snooping flags stay; a consistent fit flags nothing.
     """
     f = block.finding
-    cands = {t.where for t in block.candidates}
+    cands = {t.where for t in block.suspects}
     if f == "several bad touches":
         return touches
     out = []
@@ -164,9 +164,11 @@ def findings(session: Session, results: Any, touches: list[TouchDiagnostic], con
     for c in cons:
         mine = [t for t in touches if t.where.startswith(c.where + ".")]
         block = block_deletion(c.where, c.name, c.chi2, c.dof, mine)
+        sug = suggestions_for(session, results, [t.where for t in block.candidates])
+        block = resolved_by_slip(block, [x.where for x in sug], [x.where for x in sug if x.telling])
+        sug = [x for x in sug if x.where in {t.where for t in block.suspects}]
         deletions.append(block)
         out_t += _flagged(mine, block)
-        sug = suggestions_for(session, results, [t.where for t in block.candidates])
         suggestions += sug
         name = c.name
         verdicts.append(calibration_verdict(block, [n for n in nominal if c.where.startswith("positioners") and n.positioner == name], sug))

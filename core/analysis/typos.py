@@ -61,6 +61,9 @@ EXPLAINED_CHI2 = float(chi2_dist.isf(2 * 0.0013498980316301035, 3))
 MARGIN_CHI2 = 8.0
 #: Digit and swap slips are tried only in decimal places worth at least this many sigma (see :func:`_explaining`).
 MIN_SPACING_SIGMA = 4.0
+#: A digit or swap slip names one touch among several candidates only in a decimal place worth this many sigma
+#: (a coarser place than MIN_SPACING_SIGMA: a touch wrong in another way is then seldom explained by chance).
+TELLING_SPACING_SIGMA = 20.0
 #: At most this many alternatives are offered with a suggestion (more: no suggestion).
 MAX_ALTERNATIVES = 2
 #: Slip kinds in the order preferred when two explain a touch equally well.
@@ -87,6 +90,23 @@ class Suggestion:
     chi2: float  # 3-D chi-square of the corrected touch against the prediction
     text: str
     alternatives: tuple[Suggestion, ...] = ()  # other slips that explain the touch almost as well (best first)
+
+    @property
+    def telling(self) -> bool:
+        """Whether this slip is evidence enough to name its touch among several candidates.
+
+        A sign, a shifted decimal point or swapped columns is one candidate
+        value, which a touch wrong in another way (a bad contact, a wrong
+        pose) seldom meets; a digit or swap slip is one of many values a
+        place apart, so it tells only in a place worth
+        :data:`TELLING_SPACING_SIGMA` sigma or more.  A suggestion with
+        alternatives does not tell.
+        """
+        if self.alternatives:
+            return False
+        if self.kind not in ("digit", "swap"):
+            return True
+        return all(_place(v - t) >= TELLING_SPACING_SIGMA * sg for v, t, sg in zip(self.suggested, self.typed, self.sigma))
 
     def to_dict(self) -> dict[str, Any]:
         return {"where": self.where, "label": self.label, "field": self.field, "indices": list(self.indices),

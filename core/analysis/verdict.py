@@ -77,7 +77,7 @@ class SessionVerdict:
 def calibration_verdict(block: BlockDeletion, nominal: Sequence[NominalCheck], suggestions: Sequence[Suggestion]) -> CalibrationVerdict:
     """The verdict of one solved calibration from its deletion diagnostics."""
     f = block.finding
-    cands = block.candidates if f in ("outlier", "ambiguous") else ()
+    cands = block.suspects if f in ("outlier", "ambiguous") else ()
     state = "inconsistent" if f in ("outlier", "ambiguous", "several bad touches") else "consistent"
     mine = [s for s in suggestions if any(s.where == c.where for c in cands)]
     msg = block.message()

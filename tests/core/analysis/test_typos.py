@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import copy
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -11,11 +12,11 @@ from scipy.spatial.transform import Rotation
 from scipy.stats import chi2
 
 import core
-from core.analysis.deletion import QUANTILE
+from core.analysis.deletion import QUANTILE, BlockDeletion, TouchDeletion, resolved_by_slip
 from core.analysis.diagnostics import diagnose
 from core.analysis.solutions import MAX_SOLUTIONS, solution_triples
 from core.analysis.statistics import chi2_z
-from core.analysis.typos import slips, typed_text
+from core.analysis.typos import Suggestion, slips, typed_text
 from core.calibration.positioner import AxisModel, KnownAngleModel, collect_observations, feature_links
 from core.calibration.robust_start import MAX_TRIPLES, candidate_triples
 from core.cli.main import EXIT_INCONSISTENT, EXIT_OK, run
@@ -161,6 +162,65 @@ def test_a_slip_along_the_turn_axis_is_ambiguous_among_its_four_touches():
     assert block.message().endswith("H1 or H2 or H3 or H4: touch one of them again")
     assert not d.outliers and {t.label for t in d.touches if t.flag == "one of"} == {"H1", "H2", "H3", "H4"}
     assert d.verdict.state == "inconsistent"
+
+
+def test_a_tens_digit_slip_along_the_turn_axis_is_named_when_only_its_touch_is_explained_by_a_slip():
+    """H2's Z typed 10 mm high (17.361 -> 27.361): without H1 or without H2 the rest fit, so the chi-square
+    cannot choose; the other touches put H2's Z at 17.36, one tens digit from what was typed, while no
+    single slip of H1's values reaches where they put H1: H2 is named, and the fit H2's correction gives is
+    the clean one."""
+    def session():
+        return positioner_session(np.random.default_rng(3), 0.1)
+
+    s = session()
+    t = s.positioners[0].axes[1].touches[1]
+    meant = round(t.xyz[2], 3)
+    assert f"{meant:.3f}" == "17.361"
+    t.xyz = [t.xyz[0], t.xyz[1], meant + 10.0]
+    d = diagnose(s, core.solve(s))
+    block = d.deletions[0]
+    assert {c.label for c in block.candidates} == {"H1", "H2"}  # the chi-square alone: either
+    assert block.finding == "outlier" and block.outlier.label == "H2"
+    assert block.message().endswith("H2 is the outlier: a typing slip explains it (without H1 the rest would fit too, "
+                                    "but no slip explains them)")
+    assert [o.label for o in d.outliers] == ["H2"] and not any(x.candidate for x in d.touches)
+    assert d.verdict.calibrations[0].suspect_labels == ("H2",)
+    (sug,) = d.suggestions
+    assert sug.label == "H2" and sug.kind == "digit" and sug.suggested == pytest.approx((meant,)) and sug.telling
+    fixed = session()
+    fixed.positioners[0].axes[1].touches[1].xyz[2] = meant  # the correction, as the GUI's button applies it
+    clean = session()
+    clean.positioners[0].axes[1].touches[1].xyz[2] = meant
+    a, b = core.solve(fixed).positioners[0][1], core.solve(clean).positioners[0][1]
+    assert np.allclose([x.origin for x in a.axes], [x.origin for x in b.axes], atol=1e-9)
+
+
+def _suggestion(kind: str, typed: float, suggested: float, sigma: float, alternatives: tuple = ()) -> Suggestion:
+    return Suggestion("p", "B1", "xyz", (2,), (typed,), (suggested,), (suggested,), (sigma,), kind, 1.0, "", alternatives)
+
+
+def test_only_a_coarse_slip_tells_which_of_several_candidates_is_meant():
+    """A units-digit change is one of ten values 1 mm apart: at 0.2 mm sigma a touch off by 4-8 mm for
+    another reason meets one of them by chance; a tens digit (10 mm apart: 50 sigma) seldom does."""
+    assert not _suggestion("digit", 23.4, 27.4, 0.2).telling  # place 1 mm = 5 sigma
+    assert _suggestion("digit", 23.4, 33.4, 0.2).telling  # place 10 mm = 50 sigma
+    assert not _suggestion("digit", 23.4, 33.4, 0.6).telling  # 10 mm = 17 sigma
+    assert _suggestion("sign", -23.4, 23.4, 5.0).telling  # one candidate value, whatever the sigma
+    assert not _suggestion("sign", -23.4, 23.4, 0.2, (_suggestion("sign", 1.0, -1.0, 0.2),)).telling  # with an alternative
+
+
+def test_a_slip_resolves_an_ambiguous_block_only_when_it_explains_exactly_one_telling_candidate():
+    def td(i: int) -> TouchDeletion:
+        return TouchDeletion(f"t{i}", f"H{i}", 5.0, 7, 24.3, True)
+
+    block = BlockDeletion("positioners[0]", "P", 900.0, 10, 29.6, tuple(td(i) for i in range(1, 5)))
+    assert block.finding == "ambiguous"
+    assert resolved_by_slip(block, ["t2"], ["t2"]).outlier.label == "H2"
+    assert resolved_by_slip(block, ["t2"], []) == block  # explained, but by a slip that does not tell
+    assert resolved_by_slip(block, ["t2", "t3"], ["t2", "t3"]) == block  # two explained: still either
+    assert resolved_by_slip(block, ["x"], ["x"]) == block  # not a candidate
+    one = BlockDeletion("positioners[0]", "P", 900.0, 10, 29.6, (td(1), replace(td(2), chi2=100.0)))
+    assert resolved_by_slip(one, ["t2"], ["t2"]).outlier.label == "H1"  # already named by the chi-square: unchanged
 
 
 def test_a_touch_nothing_else_checks_is_unchecked_not_inf_sigma():
