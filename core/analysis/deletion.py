@@ -10,10 +10,11 @@ remaining touches is tested against its :data:`QUANTILE` quantile:
 * several could each explain it: they are named together ("B3 or B4: touch
   one of them again"), never one guessed by the chi-square alone; but when
   a single slip of one typed value (:mod:`core.analysis.typos`) explains
-  exactly one of them and none of the others, that one is the outlier
-  (:func:`resolved_by_slip`): a corrected digit that brings a touch back to
-  within 3 sigma of where the others put it is evidence the chi-square
-  cannot give, since any 3 of 4 points on a circle (or in a plane) agree;
+  one of them clearly better than any slip explains the others, that one is
+  the outlier (:func:`resolved_by_slip`): a corrected digit that brings a
+  touch back to within 3 sigma of where the others put it is evidence the
+  chi-square cannot give, since any 3 of 4 points on a circle (or in a
+  plane) agree;
 * none does: more than one touch is bad (the iterative data snooping of
   :func:`core.analysis.statistics.snoop` then names the worst ones).
 
@@ -30,7 +31,7 @@ The chi-square values come from the leave-one-out entries of
 """
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -82,7 +83,7 @@ class BlockDeletion:
     dof: int
     limit: float | None
     touches: tuple[TouchDeletion, ...]
-    slip: str | None = None  # among several candidates, the only one a typing slip explains (see resolved_by_slip)
+    slip: str | None = None  # among several candidates, the one a typing slip explains best (see resolved_by_slip)
 
     @property
     def consistent(self) -> bool | None:
@@ -139,7 +140,7 @@ class BlockDeletion:
             if len(self.candidates) > 1:
                 others = " or ".join(c.label for c in self.candidates if c is not t)
                 return (f"{head}: {t.label} is the outlier: a typing slip explains it (without {others} the rest "
-                        f"would fit too, but no slip explains them)")
+                        f"would fit too, but no slip explains them as well)")
             return f"{head}: {t.label} is the outlier (without it chi2 {t.chi2:.1f} / {t.dof} dof)"
         if f == "ambiguous":
             return f"{head}: {' or '.join(t.label for t in self.candidates)}: touch one of them again"
@@ -175,18 +176,23 @@ def block_deletion(where: str, name: str, chi2: float, dof: int, touches: Sequen
     return BlockDeletion(where, name, float(chi2), int(dof), chi2_limit(dof), tuple(out))
 
 
-def resolved_by_slip(block: BlockDeletion, explained: Iterable[str], telling: Iterable[str]) -> BlockDeletion:
-    """``block`` with its outlier named when it is ambiguous and a slip explains exactly one candidate.
+def resolved_by_slip(block: BlockDeletion, slips: Mapping[str, tuple[float, bool]], margin: float) -> BlockDeletion:
+    """``block`` with its outlier named when it is ambiguous and a slip explains one candidate clearly best.
 
-    ``explained`` are the session paths of the touches a "did you mean"
-    suggestion exists for (:func:`core.analysis.typos.suggestions_for`),
-    ``telling`` those whose suggestion is evidence enough to name the touch
-    (:attr:`core.analysis.typos.Suggestion.telling`).  When several
-    candidates are explained, or the only one is not telling, the block is
-    returned as it is.
+    ``slips`` maps the session path of each touch a "did you mean"
+    suggestion exists for (:func:`core.analysis.typos.suggestions_for`) to
+    (the suggestion's chi-square, whether it tells:
+    :attr:`core.analysis.typos.Suggestion.telling`).  Each explained
+    candidate's hypothesis "this touch was mistyped so" costs the
+    chi-square of the others without it plus that of its corrected value;
+    the cheapest is named when its slip tells and every other explained
+    candidate costs at least ``margin`` more (a likelihood ratio of
+    exp(margin / 2)).  Candidates no slip explains do not compete.
+    Otherwise the block is returned as it is.
     """
     if block.finding != "ambiguous":
         return block
-    wheres = set(explained)
-    hits = [t.where for t in block.candidates if t.where in wheres]
-    return replace(block, slip=hits[0]) if len(hits) == 1 and hits[0] in set(telling) else block
+    cost = sorted((t.chi2 + slips[t.where][0], t.where) for t in block.candidates if t.where in slips and t.chi2 is not None)
+    if not cost or not slips[cost[0][1]][1] or (len(cost) > 1 and cost[1][0] - cost[0][0] < margin):
+        return block
+    return replace(block, slip=cost[0][1])

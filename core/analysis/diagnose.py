@@ -23,7 +23,7 @@ from core.analysis.nominal import nominal_checks
 from core.analysis.outliers import pair_touches, positioner_touches
 from core.analysis.solutions import AxisSolutions, LinkSolutions, solution_tables
 from core.analysis.statistics import Consistency, TouchDiagnostic, consistency, pair_used, positioner_consistency, rms_sigma
-from core.analysis.typos import Suggestion, suggestions_for
+from core.analysis.typos import MARGIN_CHI2, Suggestion, suggestions_for
 from core.analysis.verdict import CalibrationVerdict, SessionVerdict, calibration_verdict, failed_verdict, session_verdict
 from core.calibration.pairs import point_sigma
 from core.model.session import Session
@@ -165,7 +165,7 @@ def findings(session: Session, results: Any, touches: list[TouchDiagnostic], con
         mine = [t for t in touches if t.where.startswith(c.where + ".")]
         block = block_deletion(c.where, c.name, c.chi2, c.dof, mine)
         sug = suggestions_for(session, results, [t.where for t in block.candidates])
-        block = resolved_by_slip(block, [x.where for x in sug], [x.where for x in sug if x.telling])
+        block = resolved_by_slip(block, {x.where: (x.chi2, x.telling) for x in sug}, MARGIN_CHI2)
         sug = [x for x in sug if x.where in {t.where for t in block.suspects}]
         deletions.append(block)
         out_t += _flagged(mine, block)

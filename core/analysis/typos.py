@@ -99,14 +99,13 @@ class Suggestion:
         value, which a touch wrong in another way (a bad contact, a wrong
         pose) seldom meets; a digit or swap slip is one of many values a
         place apart, so it tells only in a place worth
-        :data:`TELLING_SPACING_SIGMA` sigma or more.  A suggestion with
-        alternatives does not tell.
+        :data:`TELLING_SPACING_SIGMA` sigma or more.  With alternatives
+        (the master's or the slave's reading, say), each must tell.
         """
-        if self.alternatives:
+        if self.kind in ("digit", "swap") and not all(_place(v - t) >= TELLING_SPACING_SIGMA * sg
+                                                      for v, t, sg in zip(self.suggested, self.typed, self.sigma)):
             return False
-        if self.kind not in ("digit", "swap"):
-            return True
-        return all(_place(v - t) >= TELLING_SPACING_SIGMA * sg for v, t, sg in zip(self.suggested, self.typed, self.sigma))
+        return all(a.telling for a in self.alternatives)
 
     def to_dict(self) -> dict[str, Any]:
         return {"where": self.where, "label": self.label, "field": self.field, "indices": list(self.indices),

@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import copy
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -151,10 +150,11 @@ def test_large_pair_uses_the_one_step_update_and_still_names_the_touch():
 
 
 def test_a_slip_along_the_turn_axis_is_ambiguous_among_its_four_touches():
-    """Any 3 of 4 touches define the plane the 4th is off: the data cannot say which one is bad."""
+    """Any 3 of 4 touches define the plane the 4th is off: the data cannot say which one is bad.  (7.3 mm is
+    no slip that tells: a units digit of H2 comes within 3 sigma, but such digits are 1 mm apart.)"""
     s = positioner_session(np.random.default_rng(3), 0.1)
     t = s.positioners[0].axes[1].touches[3]
-    t.xyz = [t.xyz[0], t.xyz[1], t.xyz[2] + 10.0]  # the turn axis is nearly Z
+    t.xyz = [t.xyz[0], t.xyz[1], t.xyz[2] + 7.3]  # the turn axis is nearly Z
     d = diagnose(s, core.solve(s))
     block = d.deletions[1] if len(d.deletions) > 1 else d.deletions[0]
     assert block.finding == "ambiguous"
@@ -167,8 +167,8 @@ def test_a_slip_along_the_turn_axis_is_ambiguous_among_its_four_touches():
 def test_a_tens_digit_slip_along_the_turn_axis_is_named_when_only_its_touch_is_explained_by_a_slip():
     """H2's Z typed 10 mm high (17.361 -> 27.361): without H1 or without H2 the rest fit, so the chi-square
     cannot choose; the other touches put H2's Z at 17.36, one tens digit from what was typed, while no
-    single slip of H1's values reaches where they put H1: H2 is named, and the fit H2's correction gives is
-    the clean one."""
+    single slip of H1's values comes as close to where they put H1: H2 is named, and the suggested
+    correction gives the clean fit back."""
     def session():
         return positioner_session(np.random.default_rng(3), 0.1)
 
@@ -182,16 +182,15 @@ def test_a_tens_digit_slip_along_the_turn_axis_is_named_when_only_its_touch_is_e
     assert {c.label for c in block.candidates} == {"H1", "H2"}  # the chi-square alone: either
     assert block.finding == "outlier" and block.outlier.label == "H2"
     assert block.message().endswith("H2 is the outlier: a typing slip explains it (without H1 the rest would fit too, "
-                                    "but no slip explains them)")
+                                    "but no slip explains them as well)")
     assert [o.label for o in d.outliers] == ["H2"] and not any(x.candidate for x in d.touches)
     assert d.verdict.calibrations[0].suspect_labels == ("H2",)
     (sug,) = d.suggestions
     assert sug.label == "H2" and sug.kind == "digit" and sug.suggested == pytest.approx((meant,)) and sug.telling
-    fixed = session()
-    fixed.positioners[0].axes[1].touches[1].xyz[2] = meant  # the correction, as the GUI's button applies it
+    s.positioners[0].axes[1].touches[1].xyz[2] = sug.suggested[0]  # the correction, as the GUI's button applies it
     clean = session()
     clean.positioners[0].axes[1].touches[1].xyz[2] = meant
-    a, b = core.solve(fixed).positioners[0][1], core.solve(clean).positioners[0][1]
+    a, b = core.solve(s).positioners[0][1], core.solve(clean).positioners[0][1]
     assert np.allclose([x.origin for x in a.axes], [x.origin for x in b.axes], atol=1e-9)
 
 
@@ -206,21 +205,27 @@ def test_only_a_coarse_slip_tells_which_of_several_candidates_is_meant():
     assert _suggestion("digit", 23.4, 33.4, 0.2).telling  # place 10 mm = 50 sigma
     assert not _suggestion("digit", 23.4, 33.4, 0.6).telling  # 10 mm = 17 sigma
     assert _suggestion("sign", -23.4, 23.4, 5.0).telling  # one candidate value, whatever the sigma
-    assert not _suggestion("sign", -23.4, 23.4, 0.2, (_suggestion("sign", 1.0, -1.0, 0.2),)).telling  # with an alternative
+    assert _suggestion("sign", -23.4, 23.4, 0.2, (_suggestion("digit", 23.4, 33.4, 0.2),)).telling  # an alternative that tells
+    assert not _suggestion("sign", -23.4, 23.4, 0.2, (_suggestion("digit", 23.4, 27.4, 0.2),)).telling  # one that does not
 
 
-def test_a_slip_resolves_an_ambiguous_block_only_when_it_explains_exactly_one_telling_candidate():
-    def td(i: int) -> TouchDeletion:
-        return TouchDeletion(f"t{i}", f"H{i}", 5.0, 7, 24.3, True)
+def test_a_slip_resolves_an_ambiguous_block_only_when_it_explains_one_candidate_clearly_best():
+    def td(i: int, chi2: float = 5.0) -> TouchDeletion:
+        return TouchDeletion(f"t{i}", f"H{i}", chi2, 7, 24.3, True)
 
     block = BlockDeletion("positioners[0]", "P", 900.0, 10, 29.6, tuple(td(i) for i in range(1, 5)))
     assert block.finding == "ambiguous"
-    assert resolved_by_slip(block, ["t2"], ["t2"]).outlier.label == "H2"
-    assert resolved_by_slip(block, ["t2"], []) == block  # explained, but by a slip that does not tell
-    assert resolved_by_slip(block, ["t2", "t3"], ["t2", "t3"]) == block  # two explained: still either
-    assert resolved_by_slip(block, ["x"], ["x"]) == block  # not a candidate
-    one = BlockDeletion("positioners[0]", "P", 900.0, 10, 29.6, (td(1), replace(td(2), chi2=100.0)))
-    assert resolved_by_slip(one, ["t2"], ["t2"]).outlier.label == "H1"  # already named by the chi-square: unchanged
+    assert resolved_by_slip(block, {"t2": (1.0, True)}, 8.0).outlier.label == "H2"
+    assert resolved_by_slip(block, {"t2": (1.0, False)}, 8.0) == block  # explained, but by a slip that does not tell
+    assert resolved_by_slip(block, {"t2": (1.0, True), "t3": (8.5, True)}, 8.0) == block  # H3 only 7.5 worse: either
+    assert resolved_by_slip(block, {"t2": (1.0, True), "t3": (9.5, True)}, 8.0).outlier.label == "H2"  # 8.5 worse
+    assert resolved_by_slip(block, {"t2": (1.0, True), "t3": (9.5, False)}, 8.0).outlier.label == "H2"
+    assert resolved_by_slip(block, {"t2": (9.5, True), "t3": (1.0, False)}, 8.0) == block  # the best does not tell
+    assert resolved_by_slip(block, {"x": (1.0, True)}, 8.0) == block  # not a candidate
+    uneven = BlockDeletion("positioners[0]", "P", 900.0, 10, 29.6, (td(1, 1.0), td(2, 12.0)))  # the rest's chi-square counts
+    assert resolved_by_slip(uneven, {"t1": (4.0, True), "t2": (1.0, True)}, 8.0).outlier.label == "H1"
+    one = BlockDeletion("positioners[0]", "P", 900.0, 10, 29.6, (td(1), td(2, 100.0)))
+    assert resolved_by_slip(one, {"t2": (1.0, True)}, 8.0).outlier.label == "H1"  # named by the chi-square: unchanged
 
 
 def test_a_touch_nothing_else_checks_is_unchecked_not_inf_sigma():
