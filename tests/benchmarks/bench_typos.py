@@ -42,6 +42,7 @@ sys.path.insert(0, str(ROOT))
 import core  # noqa: E402
 from core.analysis.diagnostics import diagnose  # noqa: E402
 from core.analysis.typos import typed_text  # noqa: E402
+from core.calibration.pairs import point_sigma  # noqa: E402
 from tests.support.synthetic import spread_points  # noqa: E402
 from tests.support.synthetic_extra import dual_session, positioner_session  # noqa: E402
 
@@ -172,7 +173,9 @@ def _compare(r, r_wo, r_clean) -> tuple[bool, bool]:
     dragged = np.linalg.norm(D[:3, 3] + D[:3, :3] @ g.centroid - g.centroid) > 1e-3
     E = g.transform @ np.linalg.inv(c.transform)
     moved = np.linalg.norm(E[:3, :3] @ c.centroid + E[:3, 3] - c.centroid)
-    return dragged, bool(moved <= 3 * g.sigma["translation"])
+    # the sigma where the shift is measured: g.sigma["translation"] is at g's own centroid, and 3 of the paper's
+    # 4 points leave a rotation sigma of about 0.7 deg, which doubles the sigma at the 4 points' centroid
+    return dragged, bool(moved <= 3 * point_sigma(g.covariance, c.centroid))
 
 
 def _across(a, b) -> float:
