@@ -21,7 +21,6 @@ from PySide6.QtWidgets import (
     QListWidget,
     QListWidgetItem,
     QSplitter,
-    QStyle,
     QTabWidget,
     QVBoxLayout,
     QWidget,
@@ -154,14 +153,8 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         view = self.views[max(self.index, 0)] if self.views else None
         if view is None:
             return 0
-        bar = view.style().pixelMetric(QStyle.PixelMetric.PM_ScrollBarExtent)
-        frame = self.pair_tabs.width() - view.width()  # the pair tabs' frame around the table
-        header, last = view.horizontalHeader(), view.model().columnCount() - 1
-        if last < 0:
-            return 0
-        # the last column stretches to fill the row: count its natural width, not its stretched one
-        columns = sum(view.columnWidth(c) for c in range(last)) + max(view.sizeHintForColumn(last), header.sectionSizeHint(last))
-        return columns + view.verticalHeader().width() + 2 * view.frameWidth() + bar + frame
+        need = view.needed_width()
+        return need + self.pair_tabs.width() - view.width() if need else 0  # the pair tabs' frame around the table
 
     def _arrange(self) -> None:
         """Results beside the pair table when the tab is wide enough for both, else under it (no horizontal scrolling)."""

@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QSettings, Qt, Signal
+from PySide6.QtCore import QSettings, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
     QComboBox,
@@ -49,6 +49,10 @@ def _touch_path(where: str) -> SessionPath | None:
     except ValueError:
         return None
     return path if path.touch is not None else None
+
+
+#: The results column keeps at least this width when the touch tables take what they need.
+SIDE_MIN_WIDTH = 260
 
 
 class PositionerTab(GuidedMode, DiagnosticsSide, QWidget):
@@ -145,8 +149,26 @@ class PositionerTab(GuidedMode, DiagnosticsSide, QWidget):
         split.setStretchFactor(0, 5)  # the touch tables show every column at 1280 px; the results wrap
         split.setStretchFactor(1, 2)
         split.setSizes([740, 360])
+        self.work_split = split
         self._finish_setup(split, table_shortcuts=3)
         self._follow_guide()
+
+    def _arrange(self) -> None:
+        """Give the touch tables the width that shows every column whole, while the results beside them
+        (which wrap) keep :data:`SIDE_MIN_WIDTH`."""
+        views = [v for v in self.views if v.isVisible()]
+        if not views:
+            return
+        left = self.work_split.widget(0)
+        need = max(v.needed_width() + left.width() - v.width() for v in views)
+        sizes = self.work_split.sizes()
+        room = sum(sizes)
+        if sizes[0] < need and room - need >= SIDE_MIN_WIDTH:
+            self.work_split.setSizes([need, room - need])
+
+    def resizeEvent(self, event: Any) -> None:  # noqa: N802 - Qt name
+        super().resizeEvent(event)
+        QTimer.singleShot(0, self._arrange)  # after the splitter has its new size
 
     def _diagnostics_prefix(self) -> str | None:
         return str(SessionPath(self.index)) if 0 <= self.index < len(self.ctl.session.positioners) else None
@@ -312,6 +334,7 @@ class PositionerTab(GuidedMode, DiagnosticsSide, QWidget):
             v.addWidget(view)
             self.axes_splitter.addWidget(box)
             self.views.append(view)
+            view.horizontalHeader().sectionResized.connect(lambda *_: QTimer.singleShot(0, self._arrange))
             self.name_edits.append(edit)
             self._watch_view(k, view)
             self.viewCreated.emit(view)

@@ -181,6 +181,16 @@ class PointTableView(QTableView):
         # room for an outlier mark beside the row number: the columns do not jump when one appears
         self.verticalHeader().setMinimumWidth(fm.horizontalAdvance(f"{OUTLIER_MARK} 99") + 6)
 
+    def needed_width(self) -> int:
+        """The width this table needs to show every column whole, with room for a vertical scroll bar."""
+        header, last = self.horizontalHeader(), self.model().columnCount() - 1 if self.model() is not None else -1
+        if last < 0:
+            return 0
+        bar = self.style().pixelMetric(QStyle.PixelMetric.PM_ScrollBarExtent)
+        # the last column stretches to fill the row: count its natural width, not its stretched one
+        columns = sum(self.columnWidth(c) for c in range(last)) + max(self.sizeHintForColumn(last), header.sectionSizeHint(last))
+        return columns + self.verticalHeader().width() + 2 * self.frameWidth() + bar
+
     # -- keyboard
     def keyPressEvent(self, event: Any) -> None:  # noqa: N802 - Qt name
         key = event.key()

@@ -21,6 +21,17 @@ from PySide6.QtWidgets import QApplication, QFileDialog, QMessageBox
 SAMPLES = Path(__file__).resolve().parents[2] / "sample_sessions"
 
 
+@pytest.fixture(scope="session", autouse=True)
+def application_look(qapp: QApplication) -> None:
+    """The look the application gives itself (Fusion, its palette, the font with its CJK fallback), so text
+    widths, and so what fits on a screen, are what the user sees."""
+    from calib_gui import i18n
+    from calib_gui.app import apply_style
+
+    apply_style(qapp)
+    i18n.setup_fonts(qapp)
+
+
 @pytest.fixture(autouse=True)
 def isolated_qsettings(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     """Every QSettings a test (or the code under test) opens lives in a temp folder, never the user's."""

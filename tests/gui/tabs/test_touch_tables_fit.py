@@ -79,3 +79,24 @@ def test_positioner_touch_tables_show_every_number_without_scrolling(main_window
     assert views
     for v in views:
         assert_fits(v)
+
+
+@pytest.mark.parametrize("name", ["hbs150_paper.yaml", "track_positioner.yaml"])
+def test_touch_tables_fit_when_the_window_opens_at_1280_and_the_session_arrives_later(main_window, qtbot, name):
+    """The application's own start: the window sized to the screen and shown with its 3-D dock at the
+    first-start share (300 px at 1280), then the file read on a worker: the tables take the width
+    their columns need from the results beside them (before, a 300-px dock left them 1 px short)."""
+    w = main_window(None, show=False)
+    w.resize(1280, 800)
+    w.show()
+    qtbot.waitExposed(w)
+    w.open_path(sample(name))
+    qtbot.waitUntil(lambda: w.ctl.path is not None and not w.ctl.loading and w.ctl.results is not None, timeout=30_000)
+    w.ctl.wait_idle()
+    settle(w)
+    assert w.view3d_dock.isVisible() and w.view3d_dock.width() >= 300
+    views = [v for v in w.positioner_tab.views if v.isVisible() and v.model().rowCount()]
+    assert views
+    for v in views:
+        assert_fits(v)
+    assert w.positioner_tab.side_tabs.width() >= 260  # the results keep their column
