@@ -2040,73 +2040,73 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>Plan '{0}': {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="65" />
         <source>Add &amp;robot</source>
         <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>Add &amp;robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="69" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="68" />
         <source>Remove robot</source>
         <translation>Remove robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="71" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="70" />
         <source>Add p&amp;air</source>
         <translation>Add p&amp;air</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="74" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="73" />
         <source>Remove pair</source>
         <translation>Remove pair</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="76" />
         <source>Robots</source>
         <translation>Robots</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="83" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="82" />
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>Type or F2 to rename a robot; its pairs and positioners follow</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="101" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="100" />
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="106" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="105" />
         <source>Mas&amp;ter</source>
         <translation>Mas&amp;ter</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="107" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="106" />
         <source>S&amp;lave</source>
         <translation>S&amp;lave</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="111" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="110" />
         <source>Met&amp;hod</source>
         <translation>Met&amp;hod</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="117" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="116" />
         <source>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</source>
         <translation>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="131" />
-        <location filename="../../calib_gui/tabs/positioner.py" line="139" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="130" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="143" />
         <source>Results</source>
         <translation>Results</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="69" />
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="133" />
-        <location filename="../../calib_gui/tabs/positioner.py" line="141" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="132" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="145" />
         <source>Diagnostics</source>
         <translation>Diagnostics</translation>
     </message>
@@ -2126,28 +2126,28 @@ paper: circle P1..P3 + direction P4</translation>
         <translation>No diagnostics: this part is not solved (see Results).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="69" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="73" />
         <source>Add &amp;positioner</source>
-        <extracomment>Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
+        <extracomment>The results column keeps at least this width when the touch tables take what they need. Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>Add &amp;positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="72" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="76" />
         <source>Remove positioner</source>
         <translation>Remove positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="74" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="78" />
         <source>Add a&amp;xis</source>
         <translation>Add a&amp;xis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="77" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="81" />
         <source>Plan &amp;touches…</source>
         <translation>Plan &amp;touches…</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="78" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="82" />
         <source>Predict and compare the uncertainty of touch plans for this positioner</source>
         <translation>Predict and compare the uncertainty of touch plans for this positioner</translation>
     </message>
@@ -2163,7 +2163,7 @@ paper: circle P1..P3 + direction P4</translation>
         <translation>circle</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="99" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="103" />
         <source>known angles: maximum-likelihood fit using the joint values (default);
 circle: plane + circle per axis, as in the paper</source>
         <extracomment>The plan dialog last opened (non-modal), if still open.</extracomment>
@@ -2171,59 +2171,59 @@ circle: plane + circle per axis, as in the paper</source>
 circle: plane + circle per axis, as in the paper</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="102" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="106" />
         <source>The positioner whose axes are shown below (a cell can have several; Ctrl+Shift+P adds one)</source>
         <translation>The positioner whose axes are shown below (a cell can have several; Ctrl+Shift+P adds one)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="103" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="107" />
         <source>The positioner's name: used in results, exports and controller files</source>
         <translation>The positioner's name: used in results, exports and controller files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="104" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="108" />
         <source>The robot whose TCP touched this positioner's features: its base frame is the
 frame the touches' X Y Z are in</source>
         <translation>The robot whose TCP touched this positioner's features: its base frame is the
 frame the touches' X Y Z are in</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="108" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="112" />
         <source>Posi&amp;tioner</source>
         <translation>Posi&amp;tioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="109" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="113" />
         <source>&amp;Name</source>
         <translation>&amp;Name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="113" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="117" />
         <source>&amp;Measured by</source>
         <translation>&amp;Measured by</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="114" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="118" />
         <source>F&amp;it</source>
         <translation>F&amp;it</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="122" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="126" />
         <source>No positioner yet. Add one with 'Add positioner' (Ctrl+Shift+P).</source>
         <translation>No positioner yet. Add one with 'Add positioner' (Ctrl+Shift+P).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="292" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="314" />
         <source>Axis {0}  (Alt+{0}: its table)</source>
         <translation>Axis {0}  (Alt+{0}: its table)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="301" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="323" />
         <source>Remove axis</source>
         <translation>Remove axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="304" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="326" />
         <source>Axis {0} name</source>
         <translation>Axis {0} name</translation>
     </message>
@@ -2250,12 +2250,12 @@ frame the touches' X Y Z are in</translation>
         <translation>Copy</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="237" />
+        <location filename="../../calib_gui/views/point_table.py" line="247" />
         <source>The last row is still empty: type its values first</source>
         <translation>The last row is still empty: type its values first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="241" />
+        <location filename="../../calib_gui/views/point_table.py" line="251" />
         <source>End of the table: type to start a new row</source>
         <translation>End of the table: type to start a new row</translation>
     </message>

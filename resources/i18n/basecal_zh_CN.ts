@@ -2040,73 +2040,73 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="65" />
         <source>Add &amp;robot</source>
         <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>添加机器人(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="69" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="68" />
         <source>Remove robot</source>
         <translation>删除机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="71" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="70" />
         <source>Add p&amp;air</source>
         <translation>添加机器人对(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="74" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="73" />
         <source>Remove pair</source>
         <translation>删除机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="76" />
         <source>Robots</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="83" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="82" />
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>直接输入或按 F2 重命名机器人；其机器人对和变位机随之更新</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="101" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="100" />
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares：对全部触碰点做刚体拟合（默认）；
 paper：圆 P1..P3 + 方向 P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="106" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="105" />
         <source>Mas&amp;ter</source>
         <translation>主机器人(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="107" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="106" />
         <source>S&amp;lave</source>
         <translation>从机器人(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="111" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="110" />
         <source>Met&amp;hod</source>
         <translation>方法(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="117" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="116" />
         <source>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</source>
         <translation>还没有机器人对。请添加第二台机器人，然后“添加机器人对”（Ctrl+Shift+A）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="131" />
-        <location filename="../../calib_gui/tabs/positioner.py" line="139" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="130" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="143" />
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="69" />
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="133" />
-        <location filename="../../calib_gui/tabs/positioner.py" line="141" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="132" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="145" />
         <source>Diagnostics</source>
         <translation>诊断</translation>
     </message>
@@ -2126,28 +2126,28 @@ paper：圆 P1..P3 + 方向 P4</translation>
         <translation>无诊断：这部分尚未求解（见“结果”）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="69" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="73" />
         <source>Add &amp;positioner</source>
-        <extracomment>Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
+        <extracomment>The results column keeps at least this width when the touch tables take what they need. Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>添加变位机(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="72" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="76" />
         <source>Remove positioner</source>
         <translation>删除变位机</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="74" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="78" />
         <source>Add a&amp;xis</source>
         <translation>添加轴(&amp;X)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="77" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="81" />
         <source>Plan &amp;touches…</source>
         <translation>规划触碰点(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="78" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="82" />
         <source>Predict and compare the uncertainty of touch plans for this positioner</source>
         <translation>预测并比较此变位机各触碰计划的不确定度</translation>
     </message>
@@ -2163,7 +2163,7 @@ paper：圆 P1..P3 + 方向 P4</translation>
         <translation>圆</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="99" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="103" />
         <source>known angles: maximum-likelihood fit using the joint values (default);
 circle: plane + circle per axis, as in the paper</source>
         <extracomment>The plan dialog last opened (non-modal), if still open.</extracomment>
@@ -2171,59 +2171,59 @@ circle: plane + circle per axis, as in the paper</source>
 circle：每轴平面 + 圆拟合，与论文相同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="102" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="106" />
         <source>The positioner whose axes are shown below (a cell can have several; Ctrl+Shift+P adds one)</source>
         <translation>下方显示其轴的变位机（一个工作站可有多个；Ctrl+Shift+P 添加）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="103" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="107" />
         <source>The positioner's name: used in results, exports and controller files</source>
         <translation>变位机名称：用于结果、导出和控制器文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="104" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="108" />
         <source>The robot whose TCP touched this positioner's features: its base frame is the
 frame the touches' X Y Z are in</source>
         <translation>用 TCP 触碰此变位机特征的机器人：触碰点的 X Y Z
 位于该机器人的基坐标系中</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="108" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="112" />
         <source>Posi&amp;tioner</source>
         <translation>变位机(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="109" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="113" />
         <source>&amp;Name</source>
         <translation>名称(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="113" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="117" />
         <source>&amp;Measured by</source>
         <translation>测量机器人(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="114" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="118" />
         <source>F&amp;it</source>
         <translation>拟合(&amp;I)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="122" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="126" />
         <source>No positioner yet. Add one with 'Add positioner' (Ctrl+Shift+P).</source>
         <translation>还没有变位机。请用“添加变位机”（Ctrl+Shift+P）添加。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="292" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="314" />
         <source>Axis {0}  (Alt+{0}: its table)</source>
         <translation>轴 {0}（Alt+{0}：跳到其表格）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="301" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="323" />
         <source>Remove axis</source>
         <translation>删除轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="304" />
+        <location filename="../../calib_gui/tabs/positioner.py" line="326" />
         <source>Axis {0} name</source>
         <translation>轴 {0} 名称</translation>
     </message>
@@ -2250,12 +2250,12 @@ frame the touches' X Y Z are in</source>
         <translation>复制</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="237" />
+        <location filename="../../calib_gui/views/point_table.py" line="247" />
         <source>The last row is still empty: type its values first</source>
         <translation>最后一行仍为空：请先输入其数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="241" />
+        <location filename="../../calib_gui/views/point_table.py" line="251" />
         <source>End of the table: type to start a new row</source>
         <translation>已到表格末尾：输入即开始新行</translation>
     </message>
