@@ -14,10 +14,13 @@ The language is chosen in View > Language and remembered in QSettings
 (``language``); it applies at the next start, and the menu's title says so
 (the window is built once, so a live switch would have to rebuild every tab).
 
-Device docks show a device fault as a translated heading chosen by the
-core's error class over the core's one-line detail, which stays as the core
-wrote it (it quotes ports, addresses and the controller's words):
-:mod:`calib_gui.panels.device_texts`.
+Texts the core makes (problems, warnings, verdicts, suggestions, device
+faults) arrive as :class:`core.note.Note`; :mod:`calib_gui.core_text` shows
+them translated (their templates are listed in :mod:`calib_gui.core_notes`,
+which lupdate reads like any other GUI module).  Device docks show a device
+fault as a translated heading chosen by the core's error class over the
+core's one-line detail, translated the same way while ports, addresses and
+the controller's own words stay as they are: :mod:`calib_gui.panels.device_texts`.
 
 Chinese names (a positioner called 左变位机) need a font with CJK glyphs:
 Debian's ``fonts-noto-cjk`` ("Noto Sans CJK SC").  :func:`setup_fonts` puts the
