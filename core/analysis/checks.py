@@ -11,6 +11,7 @@ from core.analysis.statistics import chi2_z
 from core.calibration import chi2 as chi2_dist
 from core.calibration.pairs import PairFit
 from core.calibration.positioner import PositionerFit, batch_jacobian, feature_links
+from core.calibration.track import slave_at_track_zero
 from core.geometry.transforms import rotation_about_line, skew
 from core.model.session import Positioner, Session
 
@@ -158,7 +159,7 @@ def pair_checks(pair: Any, fit: PairFit, session: Session) -> list[CheckResult]:
         if not (t.enabled and t.is_complete()):
             continue
         where = f"pairs[{fit.index}].checks[{c}]"
-        s = np.asarray(t.slave, float)
+        s = slave_at_track_zero(fit, np.asarray(t.slave, float), t.track)  # a check on a track: at its track value
         m = np.asarray(t.master, float)
         pred = fit.transform[:3, :3] @ s + fit.transform[:3, 3]
         J = np.hstack([-skew(pred), np.eye(3)])

@@ -28,8 +28,9 @@ from core.analysis.statistics import (
     touch_statistics,
 )
 from core.calibration import chi2 as chi2_dist
-from core.calibration.pairs import PairFit, calibrate_pair
+from core.calibration.pairs import PairFit
 from core.calibration.positioner import DerivedLayout, PositionerFit, calibrate_positioner, derived_batch
+from core.calibration.track import refit_pair, slave_at_track_zero, track_pair_rows
 from core.geometry.fitting import fit_rigid
 from core.geometry.transforms import make_transform, rotation_about_line, rotation_angle, skew, unit
 from core.model.session import Positioner, Session
@@ -104,10 +105,11 @@ def _ml_chi2(fit: PositionerFit, chi2: float, dof: int) -> float:
     return min(chi2, 2 * float(sol.cost))
 
 
-def _ml_pair_chi2(trial: Any, session: Session, chi2: float, dof: int) -> float:
-    """As :func:`_ml_chi2` for a pair: the weighted Kabsch fit of all its touches is the unique minimum."""
+def _ml_pair_chi2(trial: Any, session: Session, chi2: float, dof: int, tracked: bool = False) -> float:
+    """As :func:`_ml_chi2` for a pair: the weighted Kabsch fit of all its touches is the unique minimum
+    (``tracked``: the slave rides a track, whose Gauss-Newton fit is taken as it is)."""
     limit = chi2_limit(dof)
-    if limit is None or chi2 <= limit or trial.method == "paper":
+    if limit is None or chi2 <= limit or trial.method == "paper" or tracked:
         return chi2
     used = pair_used(trial)
     m = np.array([trial.touches[i].master for i in used], float)
@@ -175,33 +177,43 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
 
 
 def _pair_stats(pair: Any, fit: PairFit, session: Session) -> tuple[list[TouchStat], float, int]:
-    used = pair_used(pair)
+    """Per-touch statistics of ``pair`` under ``fit``'s model: the rigid transform, or with the slave's track
+    (its travel and the track touches in the fit: every touch's leverage counts them)."""
     T = fit.transform
+    if fit.slave_track is not None:
+        used, r, J = track_pair_rows(pair, fit, session)
+        chi2, dof = float(r @ r), fit.dof
+    else:
+        used = pair_used(pair)
+        sig = np.array([session.sigma(pair.touches[i].alignment) for i in used])
+        w = 1.0 / np.sqrt(2 * sig**2)
+        x = np.array([pair.touches[i].slave for i in used], float) @ T[:3, :3].T + T[:3, 3]
+        J = np.zeros((len(used), 3, 6))
+        J[:, :, :3] = -np.array([skew(p) for p in x])
+        J[:, :, 3:] = np.eye(3)
+        J = (J * w[:, None, None]).reshape(-1, 6)
+        r = ((x - np.array([pair.touches[i].master for i in used], float)) * w[:, None]).ravel()
+        chi2, dof = float(np.sum(r * r)), 3 * len(used) - 6
     m = np.array([pair.touches[i].master for i in used], float)
-    s = np.array([pair.touches[i].slave for i in used], float)
-    sig = np.array([session.sigma(pair.touches[i].alignment) for i in used])
-    w = 1.0 / np.sqrt(2 * sig**2)
+    s = slave_at_track_zero(fit, np.array([pair.touches[i].slave for i in used], float).reshape(-1, 3),
+                            np.array([pair.touches[i].track if pair.touches[i].track is not None else 0.0 for i in used], float))
     x = s @ T[:3, :3].T + T[:3, 3]
-    J = np.zeros((len(used), 3, 6))
-    J[:, :, :3] = -np.array([skew(p) for p in x])
-    J[:, :, 3:] = np.eye(3)
-    J = (J * w[:, None, None]).reshape(-1, 6)
-    r = ((x - m) * w[:, None]).ravel()
     cov = np.linalg.pinv(J.T @ J)
     out = []
     for n, (i, (stat, rank, p, Sr, Ji)) in enumerate(zip(used, touch_statistics(J, r, cov))):
+        # the one-step update moves the transform only (its first 6 parameters; a track's travel is not reported here)
+        step = None if fit.method == "paper" else (cov @ Ji.T @ Sr)[:6]
         out.append(TouchStat((0, i), f"pairs[{fit.index}].touches[{i}]", pair.touches[i].label or f"touch {i + 1}",
-                         float(np.linalg.norm(x[n] - m[n])), stat, rank, p, None if fit.method == "paper" else cov @ Ji.T @ Sr,
-                         approximate=fit.method == "paper"))
-    return out, float(np.sum(r * r)), 3 * len(used) - 6
+                             float(np.linalg.norm(x[n] - m[n])), stat, rank, p, step, approximate=fit.method == "paper"))
+    return out, chi2, dof
 
 
 def _refit_pair(pair: Any, fit: PairFit, session: Session, left_out: Sequence[tuple[int, int]]) -> tuple[PairFit | None, Any, str | None]:
-    """The pair refitted without ``left_out``: (fit or None, the reduced pair, error)."""
+    """The pair refitted without ``left_out`` (with the model of ``fit``): (fit or None, the reduced pair, error)."""
     trial = copy.deepcopy(pair)
     for _, i in left_out:
         trial.touches[i].enabled = False
-    new, errors, _ = calibrate_pair(trial, session, f"pairs[{fit.index}]", fit.index)
+    new, errors = refit_pair(trial, fit, session, f"pairs[{fit.index}]", fit.index)
     if new is None:
         return None, trial, (errors[0].message if errors else "cannot be solved")
     return new, trial, None
@@ -232,7 +244,7 @@ def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[To
                 loo_out[st.key] = (None, err)
                 continue
             _, c2, d2 = _pair_stats(trial, new, session)
-            c2 = _ml_pair_chi2(trial, session, c2, d2)
+            c2 = _ml_pair_chi2(trial, session, c2, d2, new.slave_track is not None)
             loo_out[st.key] = ({**_pair_change(new.transform, T, fit.centroid, ang), **loo_fit_stats(c2, d2)}, None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 

@@ -50,6 +50,7 @@ from core.analysis.checks import feature_predictor
 from core.calibration import chi2 as chi2_dist
 from core.calibration.pairs import PairFit, calibrate_pair
 from core.calibration.positioner import PositionerFit, batch_jacobian, calibrate_positioner
+from core.calibration.track import refit_pair, slave_at_track_zero
 from core.geometry.transforms import skew
 from core.model.session import Positioner, Session
 
@@ -300,12 +301,19 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
 # -- pairs -------------------------------------------------------------------------------------
 
 
-def pair_suggestion(pair: Any, q_index: int, i: int, session: Session) -> Suggestion | None:
-    """The slip that explains touch ``i`` of pair ``q_index`` (master or slave reading), or None."""
+def pair_suggestion(pair: Any, q_index: int, i: int, session: Session, solved: PairFit | None = None) -> Suggestion | None:
+    """The slip that explains touch ``i`` of pair ``q_index`` (master or slave reading), or None.
+
+    ``solved`` is the pair's fit with every touch: the fit without touch ``i`` uses its model (the
+    slave's track when it has one).
+    """
     t = pair.touches[i]
     trial = copy.deepcopy(pair)
     trial.touches[i].enabled = False
-    fit, _, _ = calibrate_pair(trial, session, f"pairs[{q_index}]", q_index)
+    if solved is not None:
+        fit, _ = refit_pair(trial, solved, session, f"pairs[{q_index}]", q_index)
+    else:
+        fit, _, _ = calibrate_pair(trial, session, f"pairs[{q_index}]", q_index)
     if fit is None or fit.dof < 0:
         return None
     return _pair_slip(fit, t, f"pairs[{q_index}].touches[{i}]", t.label or f"touch {i + 1}", session.sigma(t.alignment))
@@ -316,7 +324,8 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
     R, p = T[:3, :3], T[:3, 3]
     m = np.asarray(t.master, float)
     s = np.asarray(t.slave, float)
-    pred_m = R @ s + p
+    shift = slave_at_track_zero(fit, np.zeros(3), t.track)  # the slave's travel to its base at track zero (0 without a track)
+    pred_m = R @ (s + shift) + p
     J = np.hstack([-skew(pred_m), np.eye(3)])
     Cp = J @ fit.covariance @ J.T
     C = Cp + 2 * sig**2 * np.eye(3)
@@ -333,7 +342,7 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
     def e_slave(idx: tuple[int, ...], vals: tuple[float, ...]) -> Array:
         new = s.copy()
         new[list(idx)] = vals
-        return m - (R @ new + p)
+        return m - (R @ (new + shift) + p)
 
     sd_m = np.sqrt(np.maximum(np.diag(Cp) + sig**2, 0.0))
     sd_s = np.sqrt(np.maximum(np.diag(R.T @ Cp @ R) + sig**2, 0.0))
@@ -342,7 +351,7 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
     ranked = _ranked(found)
     if ranked is None:
         return None
-    pred_s = R.T @ (m - p)
+    pred_s = R.T @ (m - p) - shift
 
     def make(c: tuple[float, str, Any]) -> Suggestion:
         if c[1] == "master":
@@ -378,7 +387,8 @@ def suggestions_for(session: Session, results: Any, wheres: list[str]) -> list[S
                     out.append(s)
         elif head[0] == "pairs" and len(parts) == 2:
             q = int(head[1])
-            s = pair_suggestion(session.pairs[q], q, int(parts[1].split("[")[1]), session)
+            solved = next((f for f in results.pairs if f.index == q), None)
+            s = pair_suggestion(session.pairs[q], q, int(parts[1].split("[")[1]), session, solved)
             if s is not None:
                 out.append(s)
     return out

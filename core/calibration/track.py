@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
-from core.calibration.pairs import PairFit, usable_touches
+from core.calibration.pairs import PairFit, calibrate_pair, usable_touches
 from core.errors import CalibrationError, Problem
 from core.geometry.covariance import point_sigma, rotation_sigma, trace_sigma
 from core.geometry.fitting import fit_rigid
@@ -238,9 +238,13 @@ class TrackGain:
     pair_rows: int
 
 
-def track_pair_gain(fit: PairFit, session: Session) -> TrackGain:
-    """The :class:`TrackGain` of a pair fitted with its slave's track (:func:`calibrate_track_pair`), at its solution."""
-    pair = session.pairs[fit.index]
+def track_pair_rows(pair: Pair, fit: PairFit, session: Session) -> tuple[list[int], NDArray[np.float64], NDArray[np.float64]]:
+    """(used touches, whitened residuals, Jacobian) of ``pair`` under the model of ``fit`` (fitted with its
+    slave's track by :func:`calibrate_track_pair`), at the fit's solution.
+
+    Rows: 3 per used pair touch (in the master's base, in ``used`` order),
+    then 3 per used track touch; columns (omega, v, d[, P]).
+    """
     used, _ = usable_touches(pair, "")
     d0 = np.asarray(fit.slave_track, float)
     m = np.array([pair.touches[i].master for i in used], float)
@@ -258,8 +262,34 @@ def track_pair_gain(fit: PairFit, session: Session) -> TrackGain:
         P = np.average(xk + tk[:, None] * d0, axis=0, weights=wk**2)  # the fixed point at the fitted travel
     else:
         tk = np.zeros(0)
-    _, J = _residuals_jacobian(fit.transform, d0, P, m, s, tq, ws, tk, xk, wk, has_point)
+    r, J = _residuals_jacobian(fit.transform, d0, P, m, s, tq, ws, tk, xk, wk, has_point)
+    return used, r, J
+
+
+def track_pair_gain(fit: PairFit, session: Session) -> TrackGain:
+    """The :class:`TrackGain` of a pair fitted with its slave's track (:func:`calibrate_track_pair`), at its solution."""
+    pair = session.pairs[fit.index]
+    used, _, J = track_pair_rows(pair, fit, session)
     return TrackGain(pair.slave, -np.linalg.pinv(J)[6:9], 3 * len(used))
+
+
+def slave_at_track_zero(fit: PairFit, slave: NDArray[np.float64], track: NDArray[np.float64] | float | None) -> NDArray[np.float64]:
+    """Slave readings (..., 3) taken at track values ``track`` moved to the slave's base at track zero (as is
+    without a track: ``fit.slave_track`` None)."""
+    if fit.slave_track is None:
+        return slave
+    t = np.nan_to_num(np.asarray(track if track is not None else 0.0, dtype=float))
+    return slave + t[..., None] * np.asarray(fit.slave_track, float)
+
+
+def refit_pair(pair: Pair, fit: PairFit, session: Session, where: str, index: int) -> tuple[PairFit | None, list[Problem]]:
+    """``pair`` (a changed copy of the one ``fit`` solved) fitted with the same model: with the slave's
+    track when ``fit`` has one, else the rigid fit: (fit or None, errors)."""
+    if fit.slave_track is not None:
+        new, _, errors, _ = calibrate_track_pair(pair, session, where, index)
+    else:
+        new, errors, _ = calibrate_pair(pair, session, where, index)
+    return new, errors
 
 
 def track_pair_draws(fit: PairFit, session: Session, n: int, rng: np.random.Generator,

@@ -9,6 +9,7 @@ import io
 
 import numpy as np
 
+from core.calibration.track import slave_at_track_zero
 from core.geometry.covariance import point_sigma, rotation_sigma
 from core.geometry.poses import convention_from_matrix
 from core.geometry.transforms import Transform, apply
@@ -55,7 +56,8 @@ def touches_csv(results: Results) -> str:
                 if kind == "pair":
                     r = fit.residuals[i] if fit is not None and i < len(fit.residuals) else None
                 elif fit is not None and t.is_complete():
-                    r = float(np.linalg.norm(apply(fit.transform, np.asarray(t.slave, float)) - np.asarray(t.master, float)))
+                    r = float(np.linalg.norm(apply(fit.transform, slave_at_track_zero(fit, np.asarray(t.slave, float), t.track))
+                                             - np.asarray(t.master, float)))
                 else:
                     r = None
                 rows.append([kind, f"{pair.master}-{pair.slave}", f"{pair.master} (master) / {pair.slave} (slave)", str(i + 1),
