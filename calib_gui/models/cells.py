@@ -45,6 +45,11 @@ class Column:
     def editable(self) -> bool:
         return self.kind in ("number", "text", "alignment")
 
+    @property
+    def coordinate(self) -> bool:
+        """An X, Y or Z of a point (``xyz.1``, ``master.0``...), not a joint value or a track value."""
+        return self.kind == "number" and self.key.split(".")[0] in ("xyz", "master", "slave")
+
 
 def format_number(value: float | None) -> str:
     """A stored value as the operator typed it: ``30``, ``1053.92``, ``-0.5``; ``""`` for missing."""

@@ -77,7 +77,7 @@ class CellEditing:
             return [(row, col.key, self.parse(col, text))], ""
         except ValueError as exc:
             try:
-                pose = self.pose_in(text) if col.kind == "number" and not col.key.startswith("joints.") else None
+                pose = self.pose_in(text) if col.coordinate else None
             except ValueError as bad_pose:
                 raise ValueError(str(bad_pose)) from None
             if pose is None:
@@ -102,7 +102,7 @@ class CellEditing:
         converted to the column's unit), see :func:`core.io.pendant.parse_value`.
         """
         if col.kind == "number":
-            axis = "XYZ"[int(col.key[-1])] if not col.key.startswith("joints.") else None
+            axis = "XYZ"[int(col.key[-1])] if col.coordinate else None
             return None if not text.strip() else parse_value(text, col.unit or None, axis)
         if col.kind == "alignment":
             return parse_alignment(text)
@@ -139,7 +139,7 @@ class CellEditing:
     def is_blank(self, row: int) -> bool:
         """True for a row with no coordinate typed yet (a fresh template)."""
         touch = self.touches[row]
-        return all(get_field(touch, c.key) is None for c in self.columns if c.kind == "number" and not c.key.startswith("joints."))
+        return all(get_field(touch, c.key) is None for c in self.columns if c.coordinate)
 
     def clear_cells(self, indexes: Sequence[Index]) -> None:
         """Delete key: numbers become missing, labels empty (one undo step)."""

@@ -42,7 +42,7 @@ class PasteMixin:
         (the first group when ``column`` is before every group: label, joints); None after them."""
         groups: dict[str, list[int]] = {}
         for i, c in enumerate(self.columns):
-            if c.kind == "number" and not c.key.startswith("joints."):
+            if c.coordinate:
                 groups.setdefault(c.key.split(".")[0], []).append(i)
         for cols in groups.values():
             if column <= cols[-1]:

@@ -106,9 +106,21 @@ class PairTableModel(PointTableModel):
         cols = [Column("label", tr("Label"), kind="text")]
         cols += [Column(f"master.{i}", f"{pair.master} {n}", L) for i, n in enumerate("XYZ")]
         cols += [Column(f"slave.{i}", f"{pair.slave} {n}", L) for i, n in enumerate("XYZ")]
+        if self.slave_on_track():
+            cols.append(Column("track", tr("{0} track").format(pair.slave), L))
         cols += [Column("alignment", tr("Alignment"), kind="alignment"), Column("enabled", tr("Enabled"), kind="enabled"),
                  Column("residual", tr("Residual"), L, kind="residual")]
         return cols
+
+    def slave_on_track(self) -> bool:
+        """Whether the slave rides a track (the session has a track for it, or a touch records a track value):
+        the table then has the slave's track value column."""
+        s = self.ctl.session
+        try:
+            pair = s.pairs[self.ref.index]
+        except IndexError:
+            return False
+        return s.track_of(pair.slave) is not None or any(t.track is not None for t in pair.touches)
 
     def touch_sigma(self, touch: Any) -> float:
         return math.sqrt(2.0) * self.ctl.session.sigma(touch.alignment)  # read on both pendants
@@ -121,8 +133,9 @@ class PairTableModel(PointTableModel):
 
     def new_touch_after(self, above: PairTouch) -> PairTouch:
         alignment = "visual" if self.ctl.sensor_connected else above.alignment
+        # the track stays where it was until it is moved: the row above's track value
         return PairTouch(master=[None, None, None], slave=[None, None, None], alignment=alignment,
-                         label=_next_label(above.label, f"P{len(self.touches) + 1}"))
+                         label=_next_label(above.label, f"P{len(self.touches) + 1}"), track=above.track)
 
     def loo_text(self, loo: dict[str, Any]) -> str:
         s = self.ctl.session

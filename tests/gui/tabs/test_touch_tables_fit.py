@@ -32,7 +32,7 @@ def assert_fits(view) -> None:
         assert 0 <= x and x + view.columnWidth(c) <= view.viewport().width(), f"{view.objectName()}: column {header} is cut"
 
 
-@pytest.mark.parametrize("name", ["dual_rb08.yaml", "cell4_six_pairs.yaml"])
+@pytest.mark.parametrize("name", ["dual_rb08.yaml", "cell4_six_pairs.yaml", "track_positioner.yaml"])
 @pytest.mark.parametrize("size", SIZES)
 def test_pair_tables_show_every_number_without_scrolling(main_window, name, size):
     w = main_window(sample(name))
