@@ -37,6 +37,7 @@ from typing import Any
 
 from core.analysis.statistics import TouchDiagnostic
 from core.calibration import chi2 as chi2_dist
+from core.note import Note, join_notes
 
 #: A fit is consistent when its chi-square is within this quantile (false-alarm rate 1 - QUANTILE per fit).
 QUANTILE = 0.999
@@ -130,21 +131,21 @@ class BlockDeletion:
         """One line for people, e.g. ``B3 or B4: touch one of them again``."""
         f = self.finding
         if f == "consistent":
-            return f"{self.name}: consistent (chi2 {self.chi2:.1f} / {self.dof} dof, limit {self.limit:.1f})"
+            return Note("{0}: consistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})", self.name, self.chi2, self.dof, self.limit)
         if f == "untestable":
-            return f"{self.name}: no redundant touches: the fit cannot be tested"
-        head = f"{self.name}: inconsistent (chi2 {self.chi2:.1f} / {self.dof} dof, limit {self.limit:.1f})"
+            return Note("{0}: no redundant touches: the fit cannot be tested", self.name)
+        head = Note("{0}: inconsistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})", self.name, self.chi2, self.dof, self.limit)
         if f == "outlier":
             t = self.outlier
             assert t is not None
             if len(self.candidates) > 1:
-                others = " or ".join(c.label for c in self.candidates if c is not t)
-                return (f"{head}: {t.label} is the outlier: a typing slip explains it (without {others} the rest "
-                        f"would fit too, but no slip explains them as well)")
-            return f"{head}: {t.label} is the outlier (without it chi2 {t.chi2:.1f} / {t.dof} dof)"
+                others = join_notes([c.label for c in self.candidates if c is not t], " or ")
+                return Note("{0}: {1} is the outlier: a typing slip explains it (without {2} the rest would fit too, but no slip "
+                            "explains them as well)", head, t.label, others)
+            return Note("{0}: {1} is the outlier (without it chi2 {2:.1f} / {3} dof)", head, t.label, t.chi2, t.dof)
         if f == "ambiguous":
-            return f"{head}: {' or '.join(t.label for t in self.candidates)}: touch one of them again"
-        return f"{head}: no single touch explains it (more than one bad touch, or touch_sigma too small)"
+            return Note("{0}: {1}: touch one of them again", head, join_notes([t.label for t in self.candidates], " or "))
+        return Note("{0}: no single touch explains it (more than one bad touch, or touch_sigma too small)", head)
 
     def to_dict(self) -> dict[str, Any]:
         return {"where": self.where, "name": self.name, "chi2": self.chi2, "dof": self.dof, "limit": self.limit,

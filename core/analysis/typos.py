@@ -53,6 +53,7 @@ from core.calibration.positioner import PositionerFit, batch_jacobian, calibrate
 from core.calibration.track import refit_pair, slave_at_track_zero
 from core.geometry.transforms import skew
 from core.model.session import Positioner, Session
+from core.note import Note, join_notes
 
 Array = NDArray[np.float64]
 
@@ -70,8 +71,8 @@ MAX_ALTERNATIVES = 2
 #: Slip kinds in the order preferred when two explain a touch equally well.
 KINDS = ("sign", "swap", "digit", "decimal", "columns")
 #: How each kind is said in a suggestion's text.
-KIND_TEXT = {"sign": "sign slip", "swap": "two digits swapped", "digit": "one digit off", "decimal": "decimal point shifted",
-             "columns": "columns swapped"}
+KIND_TEXT = {"sign": Note("sign slip"), "swap": Note("two digits swapped"), "digit": Note("one digit off"),
+             "decimal": Note("decimal point shifted"), "columns": Note("columns swapped")}
 AXES = "XYZ"
 
 
@@ -175,9 +176,9 @@ def _number_text(v: float, sigma: float) -> tuple[str, str]:
 
 def _text(label: str, field_name: str, typed: tuple[float, ...], predicted: tuple[float, ...], sigma: tuple[float, ...], kind: str) -> str:
     parts = [_number_text(p, s) for p, s in zip(predicted, sigma)]
-    said = ", ".join(f"{v} +- {s}" for v, s in parts)
-    return (f"{label} {field_name}: typed {', '.join(typed_text(t) for t in typed)}, the other touches say {said}: "
-            f"{KIND_TEXT[kind]}?")
+    said = join_notes([Note("{0} +- {1}", v, s) for v, s in parts], ", ")
+    return Note("{0} {1}: typed {2}, the other touches say {3}: {4}?", label, field_name, ", ".join(typed_text(t) for t in typed),
+                said, KIND_TEXT[kind])
 
 
 def _explaining(e_of: Any, cands: list[tuple[str, tuple[int, ...], tuple[float, ...]]], Cinv: Array,
@@ -228,8 +229,8 @@ def _ranked(found: list[Any]) -> tuple[Any, list[Any]] | None:
 def _with_alternatives(best: Suggestion, others: list[Suggestion]) -> Suggestion:
     if not others:
         return best
-    text = best.text + " (or " + "; ".join(o.text.split(": typed ", 1)[0].removeprefix(best.label + " ") + " "
-                                          + typed_text(o.suggested[0]) + ("" if len(o.suggested) == 1 else "...") for o in others) + ")"
+    text = Note("{0} (or {1})", best.text, "; ".join(o.text.split(": typed ", 1)[0].removeprefix(best.label + " ") + " "
+                                                  + typed_text(o.suggested[0]) + ("" if len(o.suggested) == 1 else "...") for o in others))
     return Suggestion(best.where, best.label, best.field, best.indices, best.typed, best.suggested, best.predicted, best.sigma,
                       best.kind, best.chi2, text, tuple(others))
 
@@ -294,8 +295,8 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
     c2, kind, idx, vals = ranked[0]
     j = idx[0]
     return Suggestion(where, label, "joints", idx, (float(q[j]),), vals, (float("nan"),), (float("nan"),), kind, c2,
-                      f"{label} {pos.axes[j].name}: typed {typed_text(q[j])} {session.units.angle}, the touched point fits "
-                      f"{typed_text(vals[0])} {session.units.angle}: {KIND_TEXT[kind]}?")
+                      Note("{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?", label, pos.axes[j].name, typed_text(q[j]),
+                           session.units.angle, typed_text(vals[0]), KIND_TEXT[kind]))
 
 
 # -- pairs -------------------------------------------------------------------------------------
@@ -365,7 +366,9 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
 def _point_suggestion(where: str, label: str, field: str, prefix: str, typed: Array, pred: Array, sd: Array, cand: Any) -> Suggestion:
     """The suggestion of one explaining slip ``cand`` = (chi2, kind, indices, values) of a typed point."""
     c2, kind, idx, vals = cand
-    name = prefix + ("/".join(AXES[c] for c in idx) if kind == "columns" else AXES[idx[0]])
+    axes = "/".join(AXES[c] for c in idx) if kind == "columns" else AXES[idx[0]]
+    side = {"master ": Note("master"), "slave ": Note("slave")}.get(prefix)  # "master Y": the side translated too
+    name = Note("{0} {1}", side, axes) if side else prefix + axes
     ty = tuple(float(typed[c]) for c in idx)
     pr = tuple(float(pred[c]) for c in idx)
     sg = tuple(float(sd[c]) for c in idx)

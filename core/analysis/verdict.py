@@ -23,6 +23,7 @@ from typing import Any
 from core.analysis.deletion import BlockDeletion
 from core.analysis.nominal import NominalCheck, checks_verdict
 from core.analysis.typos import Suggestion
+from core.note import Note, join_notes
 
 
 @dataclass(frozen=True)
@@ -82,16 +83,16 @@ def calibration_verdict(block: BlockDeletion, nominal: Sequence[NominalCheck], s
     mine = [s for s in suggestions if any(s.where == c.where for c in cands)]
     msg = block.message()
     if mine:
-        msg += "; did you mean: " + "; ".join(s.text for s in mine)
+        msg = Note("{0}; did you mean: {1}", msg, join_notes([s.text for s in mine], "; "))
     nv = checks_verdict(list(nominal))
     if nv == "fail":
-        msg += "; nominal check failed: " + ", ".join(c.key for c in nominal if c.passed is False)
+        msg = Note("{0}; nominal check failed: {1}", msg, ", ".join(c.key for c in nominal if c.passed is False))
     return CalibrationVerdict(block.where, block.name, state, block.chi2, block.dof, block.limit, tuple(c.where for c in cands),
                               tuple(c.label for c in cands), nv, msg, tuple(mine), f != "untestable")
 
 
 def failed_verdict(where: str, name: str, message: str) -> CalibrationVerdict:
-    return CalibrationVerdict(where, name, "failed", None, 0, None, (), (), "no checks defined", f"{name}: failed: {message}")
+    return CalibrationVerdict(where, name, "failed", None, 0, None, (), (), "no checks defined", Note("{0}: failed: {1}", name, message))
 
 
 def session_verdict(calibrations: Sequence[CalibrationVerdict], nominal: Sequence[NominalCheck]) -> SessionVerdict:
@@ -161,17 +162,17 @@ def export_verdict(results: Any, unit_slips: Sequence[Any] = ()) -> ExportVerdic
     bad_loops = [lp for lp in loops.loops if not lp.consistent] if loops is not None else []
     for lp in bad_loops:
         walk = " -> ".join(lp.cycle + (lp.cycle[0],))
-        reasons.append(f"loop {walk} does not close: {_grouped(lp.displacement)} {L} at the working point "
-                       f"(expected {_grouped(lp.expected_displacement)}; chi2 {lp.chi2:.1f} / {lp.dof} dof)")
+        reasons.append(Note("loop {0} does not close: {1} {2} at the working point (expected {3}; chi2 {4:.1f} / {5} dof)",
+                            walk, _grouped(lp.displacement), L, _grouped(lp.expected_displacement), lp.chi2, lp.dof))
     reasons += [s.message for s in unit_slips]
     if not reasons:
         return ExportVerdict("PASS")
     if worst is not None:
-        head = f"inconsistent: residuals {_grouped(worst[0])} {L} against {_grouped(worst[1])} expected; do not load"
+        head = Note("inconsistent: residuals {0} {1} against {2} expected; do not load", _grouped(worst[0]), L, _grouped(worst[1]))
     elif bad_loops:
         lp = max(bad_loops, key=lambda x: x.displacement)
-        head = (f"inconsistent: loop misses by {_grouped(lp.displacement)} {L} against {_grouped(lp.expected_displacement)} "
-                f"expected; do not load")
+        head = Note("inconsistent: loop misses by {0} {1} against {2} expected; do not load", _grouped(lp.displacement), L,
+                    _grouped(lp.expected_displacement))
     else:
-        head = f"inconsistent: {reasons[0]}; do not load"
+        head = Note("inconsistent: {0}; do not load", reasons[0])
     return ExportVerdict("FAIL", tuple(reasons), head, tuple(s.message for s in unit_slips))

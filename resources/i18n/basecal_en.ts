@@ -1040,19 +1040,19 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="113" />
         <source>Alignment</source>
         <translation>Alignment</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="113" />
         <source>Enabled</source>
         <translation>Enabled</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="46" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="112" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="114" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <source>Residual</source>
         <translation>Residual</translation>
@@ -1068,17 +1068,22 @@ and guide the touches one by one</translation>
         <translation>moves the axes {0:.2f} {1} across and turns the axes up to {2:.3f} {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="122" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="112" />
+        <source>{0} track</source>
+        <translation>{0} track</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="134" />
         <source>P1</source>
         <translation>P1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="134" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="147" />
         <source>the slave</source>
         <translation>the slave</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="135" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="148" />
         <source>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</source>
         <translation>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</translation>
     </message>
@@ -1124,7 +1129,7 @@ and guide the touches one by one</translation>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="312" />
+        <location filename="../../calib_gui/core_notes.py" line="344" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1795,8 +1800,8 @@ and guide the touches one by one</translation>
         <translation>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="75" />
-        <location filename="../../calib_gui/core_notes.py" line="259" />
+        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <location filename="../../calib_gui/core_notes.py" line="291" />
         <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
@@ -2732,7 +2737,7 @@ frame the touches' X Y Z are in</translation>
         <translation>unchecked</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="68" />
+        <location filename="../../calib_gui/core_notes.py" line="77" />
         <location filename="../../calib_gui/core_text.py" line="36" />
         <source>consistent</source>
         <translation>consistent</translation>
@@ -2758,11 +2763,13 @@ frame the touches' X Y Z are in</translation>
         <translation>visual</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/core_notes.py" line="86" />
         <location filename="../../calib_gui/core_text.py" line="41" />
         <source>master</source>
         <translation>master</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/core_notes.py" line="89" />
         <location filename="../../calib_gui/core_text.py" line="42" />
         <source>slave</source>
         <translation>slave</translation>
@@ -2800,9 +2807,9 @@ frame the touches' X Y Z are in</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="21" />
-        <location filename="../../calib_gui/core_notes.py" line="41" />
-        <location filename="../../calib_gui/core_notes.py" line="44" />
         <location filename="../../calib_gui/core_notes.py" line="50" />
+        <location filename="../../calib_gui/core_notes.py" line="53" />
+        <location filename="../../calib_gui/core_notes.py" line="59" />
         <source>cannot be solved</source>
         <translation>cannot be solved</translation>
     </message>
@@ -2813,1330 +2820,1450 @@ frame the touches' X Y Z are in</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="25" />
+        <source>{0}: consistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})</source>
+        <translation>{0}: consistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="26" />
+        <source>{0}: inconsistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})</source>
+        <translation>{0}: inconsistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="27" />
+        <source>{0}: no redundant touches: the fit cannot be tested</source>
+        <translation>{0}: no redundant touches: the fit cannot be tested</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="28" />
+        <source>{0}: no single touch explains it (more than one bad touch, or touch_sigma too small)</source>
+        <translation>{0}: no single touch explains it (more than one bad touch, or touch_sigma too small)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="29" />
+        <source>{0}: {1} is the outlier (without it chi2 {2:.1f} / {3} dof)</source>
+        <translation>{0}: {1} is the outlier (without it chi2 {2:.1f} / {3} dof)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="30" />
+        <source>{0}: {1} is the outlier: a typing slip explains it (without {2} the rest would fit too, but no slip explains them as well)</source>
+        <translation>{0}: {1} is the outlier: a typing slip explains it (without {2} the rest would fit too, but no slip explains them as well)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="31" />
+        <source>{0}: {1}: touch one of them again</source>
+        <translation>{0}: {1}: touch one of them again</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="34" />
         <source>(not predictable)</source>
         <translation>(not predictable)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="26" />
+        <location filename="../../calib_gui/core_notes.py" line="35" />
         <source>axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</source>
         <translation>axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="27" />
+        <location filename="../../calib_gui/core_notes.py" line="36" />
         <source>axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</source>
         <translation>axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="28" />
+        <location filename="../../calib_gui/core_notes.py" line="37" />
         <source>axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</source>
         <translation>axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="29" />
+        <location filename="../../calib_gui/core_notes.py" line="38" />
         <source>axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</source>
         <translation>axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="30" />
+        <location filename="../../calib_gui/core_notes.py" line="39" />
         <source>badly spread</source>
         <translation>badly spread</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="31" />
+        <location filename="../../calib_gui/core_notes.py" line="40" />
         <source>nearly on one line</source>
         <translation>nearly on one line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="32" />
+        <location filename="../../calib_gui/core_notes.py" line="41" />
         <source>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}</source>
         <translation>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="35" />
+        <location filename="../../calib_gui/core_notes.py" line="44" />
         <source>no tolerance and no sigma</source>
         <translation>no tolerance and no sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="36" />
+        <location filename="../../calib_gui/core_notes.py" line="45" />
         <source>not computed</source>
         <translation>not computed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="37" />
+        <location filename="../../calib_gui/core_notes.py" line="46" />
         <source>|deviation| &lt;= 3 sigma (no tolerance given)</source>
         <translation>|deviation| &lt;= 3 sigma (no tolerance given)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="38" />
+        <location filename="../../calib_gui/core_notes.py" line="47" />
         <source>|deviation| &lt;= {0:g} (tolerance)</source>
         <translation>|deviation| &lt;= {0:g} (tolerance)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="45" />
-        <location filename="../../calib_gui/core_notes.py" line="55" />
+        <location filename="../../calib_gui/core_notes.py" line="54" />
+        <location filename="../../calib_gui/core_notes.py" line="64" />
         <source>plan '{0}': touch sigma must be positive, got {1:g}</source>
         <translation>plan '{0}': touch sigma must be positive, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="46" />
-        <location filename="../../calib_gui/core_notes.py" line="56" />
+        <location filename="../../calib_gui/core_notes.py" line="55" />
+        <location filename="../../calib_gui/core_notes.py" line="65" />
         <source>plan '{0}': {1}</source>
         <translation>plan '{0}': {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="47" />
+        <location filename="../../calib_gui/core_notes.py" line="56" />
         <source>unknown point pattern '{0}' (use paper, box, plane or line)</source>
         <translation>unknown point pattern '{0}' (use paper, box, plane or line)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="51" />
+        <location filename="../../calib_gui/core_notes.py" line="60" />
         <source>plan '{0}' has {1} axis entries, the layout has {2} axes</source>
         <translation>plan '{0}' has {1} axis entries, the layout has {2} axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="52" />
+        <location filename="../../calib_gui/core_notes.py" line="61" />
         <source>plan '{0}': axis '{1}' feature radius must be positive, got {2:g}</source>
         <translation>plan '{0}': axis '{1}' feature radius must be positive, got {2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="53" />
+        <location filename="../../calib_gui/core_notes.py" line="62" />
         <source>plan '{0}': fit '{1}' reports no uncertainty</source>
         <translation>plan '{0}': fit '{1}' reports no uncertainty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="54" />
+        <location filename="../../calib_gui/core_notes.py" line="63" />
         <source>plan '{0}': only {1} of {2} axes can be solved</source>
         <translation>plan '{0}': only {1} of {2} axes can be solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="59" />
+        <location filename="../../calib_gui/core_notes.py" line="68" />
         <source>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'</source>
         <translation>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="60" />
+        <location filename="../../calib_gui/core_notes.py" line="69" />
         <source>plan '{0}': expected {1} angle lists separated by '/', got {2}</source>
         <translation>plan '{0}': expected {1} angle lists separated by '/', got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="61" />
+        <location filename="../../calib_gui/core_notes.py" line="70" />
         <source>plan '{0}': radius after '@' must be a number, got '{1}'</source>
         <translation>plan '{0}': radius after '@' must be a number, got '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="64" />
+        <location filename="../../calib_gui/core_notes.py" line="73" />
         <source>track plan '{0}': touch sigma must be positive, got {1:g}</source>
         <translation>track plan '{0}': touch sigma must be positive, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="65" />
+        <location filename="../../calib_gui/core_notes.py" line="74" />
         <source>track plan '{0}': {1}</source>
         <translation>track plan '{0}': {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="69" />
+        <location filename="../../calib_gui/core_notes.py" line="78" />
         <source>residuals too large</source>
         <translation>residuals too large</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="70" />
+        <location filename="../../calib_gui/core_notes.py" line="79" />
         <source>residuals too small</source>
         <translation>residuals too small</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="71" />
+        <location filename="../../calib_gui/core_notes.py" line="80" />
         <source>too few redundant touches</source>
         <translation>too few redundant touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="72" />
+        <location filename="../../calib_gui/core_notes.py" line="81" />
         <source>too few redundant touches ({0} at dof {1})</source>
         <translation>too few redundant touches ({0} at dof {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <source>columns swapped</source>
+        <translation>columns swapped</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <source>decimal point shifted</source>
+        <translation>decimal point shifted</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <source>one digit off</source>
+        <translation>one digit off</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <source>sign slip</source>
+        <translation>sign slip</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="90" />
+        <source>two digits swapped</source>
+        <translation>two digits swapped</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <source>{0} (or {1})</source>
+        <translation>{0} (or {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <source>{0} +- {1}</source>
+        <translation>{0} +- {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="93" />
+        <source>{0} {1}</source>
+        <translation>{0} {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="94" />
+        <source>{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?</source>
+        <translation>{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <source>{0} {1}: typed {2}, the other touches say {3}: {4}?</source>
+        <translation>{0} {1}: typed {2}, the other touches say {3}: {4}?</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="98" />
+        <source>inconsistent: loop misses by {0} {1} against {2} expected; do not load</source>
+        <translation>inconsistent: loop misses by {0} {1} against {2} expected; do not load</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="99" />
+        <source>inconsistent: residuals {0} {1} against {2} expected; do not load</source>
+        <translation>inconsistent: residuals {0} {1} against {2} expected; do not load</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="100" />
+        <source>inconsistent: {0}; do not load</source>
+        <translation>inconsistent: {0}; do not load</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <source>loop {0} does not close: {1} {2} at the working point (expected {3}; chi2 {4:.1f} / {5} dof)</source>
+        <translation>loop {0} does not close: {1} {2} at the working point (expected {3}; chi2 {4:.1f} / {5} dof)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="102" />
+        <source>{0}: failed: {1}</source>
+        <translation>{0}: failed: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="103" />
+        <source>{0}; did you mean: {1}</source>
+        <translation>{0}; did you mean: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <source>{0}; nominal check failed: {1}</source>
+        <translation>{0}; nominal check failed: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="108" />
         <source>point: expected 3 finite numbers X Y Z</source>
         <translation>point: expected 3 finite numbers X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="77" />
+        <location filename="../../calib_gui/core_notes.py" line="109" />
         <source>positioner '{0}' has no solved measurement by '{1}' (measured by: {2})</source>
         <translation>positioner '{0}' has no solved measurement by '{1}' (measured by: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="78" />
+        <location filename="../../calib_gui/core_notes.py" line="110" />
         <source>positioner '{0}' has {1} axes, got {2} joint values</source>
         <translation>positioner '{0}' has {1} axes, got {2} joint values</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <location filename="../../calib_gui/core_notes.py" line="111" />
         <source>positioner '{0}' is measured by {1}, not connected to the world '{2}' by any solved pair</source>
         <translation>positioner '{0}' is measured by {1}, not connected to the world '{2}' by any solved pair</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <location filename="../../calib_gui/core_notes.py" line="112" />
         <source>positioner '{0}' is not in the session (positioners: {1})</source>
         <translation>positioner '{0}' is not in the session (positioners: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <location filename="../../calib_gui/core_notes.py" line="113" />
         <source>positioner '{0}' is not solved</source>
         <translation>positioner '{0}' is not solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="82" />
+        <location filename="../../calib_gui/core_notes.py" line="114" />
         <source>positioner '{0}' is not solved ({1})</source>
         <translation>positioner '{0}' is not solved ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="83" />
+        <location filename="../../calib_gui/core_notes.py" line="115" />
         <source>positioner '{0}': joint values must be finite numbers</source>
         <translation>positioner '{0}': joint values must be finite numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <location filename="../../calib_gui/core_notes.py" line="116" />
         <source>positioner '{0}': {1}</source>
         <translation>positioner '{0}': {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <location filename="../../calib_gui/core_notes.py" line="117" />
         <source>robot '{0}' is not connected to the world '{1}' by any solved pair</source>
         <translation>robot '{0}' is not connected to the world '{1}' by any solved pair</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <location filename="../../calib_gui/core_notes.py" line="118" />
         <source>robot '{0}' is not on a solved track: it has no track value</source>
         <translation>robot '{0}' is not on a solved track: it has no track value</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <location filename="../../calib_gui/core_notes.py" line="119" />
         <source>robot TCP: expected 3 finite numbers X Y Z</source>
         <translation>robot TCP: expected 3 finite numbers X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <location filename="../../calib_gui/core_notes.py" line="120" />
         <source>unknown robot '{0}' (robots are: {1})</source>
         <translation>unknown robot '{0}' (robots are: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <location filename="../../calib_gui/core_notes.py" line="123" />
         <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
         <translation>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <location filename="../../calib_gui/core_notes.py" line="124" />
         <source>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</source>
         <translation>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <location filename="../../calib_gui/core_notes.py" line="127" />
         <source>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</source>
         <translation>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="96" />
+        <location filename="../../calib_gui/core_notes.py" line="128" />
         <source>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</source>
         <translation>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="97" />
+        <location filename="../../calib_gui/core_notes.py" line="129" />
         <source>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
         <translation>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="100" />
+        <location filename="../../calib_gui/core_notes.py" line="132" />
         <source>a rigid transform needs 3 non-collinear points</source>
         <translation>a rigid transform needs 3 non-collinear points</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <location filename="../../calib_gui/core_notes.py" line="133" />
         <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
         <translation>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="102" />
+        <location filename="../../calib_gui/core_notes.py" line="134" />
         <source>the paper's method needs P1..P4</source>
         <translation>the paper's method needs P1..P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="103" />
+        <location filename="../../calib_gui/core_notes.py" line="135" />
         <source>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
         <translation>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="104" />
-        <location filename="../../calib_gui/core_notes.py" line="116" />
-        <location filename="../../calib_gui/core_notes.py" line="125" />
+        <location filename="../../calib_gui/core_notes.py" line="136" />
+        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <location filename="../../calib_gui/core_notes.py" line="157" />
         <source>touch is incomplete and was left out of the fit</source>
         <translation>touch is incomplete and was left out of the fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <location filename="../../calib_gui/core_notes.py" line="139" />
         <source>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
         <translation>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="108" />
+        <location filename="../../calib_gui/core_notes.py" line="140" />
         <source>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</source>
         <translation>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="109" />
+        <location filename="../../calib_gui/core_notes.py" line="141" />
         <source>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</source>
         <translation>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="110" />
+        <location filename="../../calib_gui/core_notes.py" line="142" />
         <source>axis '{0}' needs at least 3 enabled touches, got {1}</source>
         <translation>axis '{0}' needs at least 3 enabled touches, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="111" />
+        <location filename="../../calib_gui/core_notes.py" line="143" />
         <source>axis '{0}' needs touches at 3 or more different {1} values, got {2}</source>
         <translation>axis '{0}' needs touches at 3 or more different {1} values, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="112" />
+        <location filename="../../calib_gui/core_notes.py" line="144" />
         <source>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</source>
         <translation>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="113" />
+        <location filename="../../calib_gui/core_notes.py" line="145" />
         <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
         <translation>axis {0} of {1} is not calibrated: its joint value must be 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="114" />
+        <location filename="../../calib_gui/core_notes.py" line="146" />
         <source>fit 'circle' has no linear axes: use known_angles</source>
         <translation>fit 'circle' has no linear axes: use known_angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="115" />
+        <location filename="../../calib_gui/core_notes.py" line="147" />
         <source>positioner '{0}' could not be fitted: {1}</source>
         <translation>positioner '{0}' could not be fitted: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="117" />
+        <location filename="../../calib_gui/core_notes.py" line="149" />
         <source>touches of axis '{0}'</source>
         <translation>touches of axis '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="120" />
+        <location filename="../../calib_gui/core_notes.py" line="152" />
         <source>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</source>
         <translation>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="121" />
+        <location filename="../../calib_gui/core_notes.py" line="153" />
         <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
         <translation>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="122" />
+        <location filename="../../calib_gui/core_notes.py" line="154" />
         <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
         <translation>pair {0}-{1}: a slave on a track needs method least_squares</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="123" />
+        <location filename="../../calib_gui/core_notes.py" line="155" />
         <source>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</source>
         <translation>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="124" />
+        <location filename="../../calib_gui/core_notes.py" line="156" />
         <source>pair {0}-{1}: the touches do not determine the slave's base and its track</source>
         <translation>pair {0}-{1}: the touches do not determine the slave's base and its track</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="126" />
+        <location filename="../../calib_gui/core_notes.py" line="158" />
         <source>track of robot '{0}' needs at least {1} enabled touches, got {2}</source>
         <translation>track of robot '{0}' needs at least {1} enabled touches, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="129" />
+        <location filename="../../calib_gui/core_notes.py" line="161" />
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 lies on the normal through the centre of P1..P3: X is undefined</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="130" />
+        <location filename="../../calib_gui/core_notes.py" line="162" />
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>master and slave point counts differ ({0} vs {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="131" />
+        <location filename="../../calib_gui/core_notes.py" line="163" />
         <source>the three touches</source>
         <translation>the three touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="132" />
+        <location filename="../../calib_gui/core_notes.py" line="164" />
         <source>the touches</source>
         <translation>the touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="133" />
+        <location filename="../../calib_gui/core_notes.py" line="165" />
         <source>touches</source>
         <translation>touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="134" />
+        <location filename="../../calib_gui/core_notes.py" line="166" />
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="137" />
+        <location filename="../../calib_gui/core_notes.py" line="169" />
         <source>cannot save: {0}</source>
         <translation>cannot save: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="140" />
+        <location filename="../../calib_gui/core_notes.py" line="172" />
         <source>no touch of the writer's form at offset {0}</source>
         <translation>no touch of the writer's form at offset {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="143" />
+        <location filename="../../calib_gui/core_notes.py" line="175" />
         <source>'{0}' cannot be converted to {1}</source>
         <translation>'{0}' cannot be converted to {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="144" />
+        <location filename="../../calib_gui/core_notes.py" line="176" />
         <source>'{0}' is not a number (an axis letter only goes in an X, Y or Z column)</source>
         <translation>'{0}' is not a number (an axis letter only goes in an X, Y or Z column)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="145" />
+        <location filename="../../calib_gui/core_notes.py" line="177" />
         <source>'{0}' is not part of a pose</source>
         <translation>'{0}' is not part of a pose</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="146" />
+        <location filename="../../calib_gui/core_notes.py" line="178" />
         <source>'{0}': typed {1} into the {2} column</source>
         <translation>'{0}': typed {1} into the {2} column</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="147" />
+        <location filename="../../calib_gui/core_notes.py" line="179" />
         <source>mixed length units in one pose</source>
         <translation>mixed length units in one pose</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <location filename="../../calib_gui/core_notes.py" line="180" />
         <source>no [x,y,z] in the robtarget</source>
         <translation>no [x,y,z] in the robtarget</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="149" />
+        <location filename="../../calib_gui/core_notes.py" line="181" />
         <source>orientation quaternion</source>
         <translation>orientation quaternion</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="150" />
+        <location filename="../../calib_gui/core_notes.py" line="182" />
         <source>pose: unknown value '{0}' (expected X Y Z and rotation A B C)</source>
         <translation>pose: unknown value '{0}' (expected X Y Z and rotation A B C)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="151" />
+        <location filename="../../calib_gui/core_notes.py" line="183" />
         <source>pose: {0} missing</source>
         <translation>pose: {0} missing</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <location filename="../../calib_gui/core_notes.py" line="184" />
         <source>rotation</source>
         <translation>rotation</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="153" />
+        <location filename="../../calib_gui/core_notes.py" line="185" />
         <source>rotation A B C</source>
         <translation>rotation A B C</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="154" />
+        <location filename="../../calib_gui/core_notes.py" line="186" />
         <source>the robtarget's position has {0} values, expected 3</source>
         <translation>the robtarget's position has {0} values, expected 3</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <location filename="../../calib_gui/core_notes.py" line="187" />
         <source>{0} ({1}) ignored: a touch is a position only</source>
         <translation>{0} ({1}) ignored: a touch is a position only</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="156" />
+        <location filename="../../calib_gui/core_notes.py" line="188" />
         <source>{0} appears twice</source>
         <translation>{0} appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="159" />
+        <location filename="../../calib_gui/core_notes.py" line="191" />
         <source>'{0}' is not a finite number</source>
         <translation>'{0}' is not a finite number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="160" />
+        <location filename="../../calib_gui/core_notes.py" line="192" />
         <source>'{0}' is not a number</source>
         <translation>'{0}' is not a number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="161" />
+        <location filename="../../calib_gui/core_notes.py" line="193" />
         <source>'{0}' is not a number (use one decimal mark, no thousands separators)</source>
         <translation>'{0}' is not a number (use one decimal mark, no thousands separators)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="162" />
-        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <location filename="../../calib_gui/core_notes.py" line="217" />
         <source>cannot read: {0}</source>
         <translation>cannot read: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="163" />
+        <location filename="../../calib_gui/core_notes.py" line="195" />
         <source>column '{0}' takes no unit</source>
         <translation>column '{0}' takes no unit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="164" />
+        <location filename="../../calib_gui/core_notes.py" line="196" />
         <source>expected true or false, got '{0}'</source>
         <translation>expected true or false, got '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="165" />
+        <location filename="../../calib_gui/core_notes.py" line="197" />
         <source>expected {0} columns ({1!r}-separated), got {2}</source>
         <translation>expected {0} columns ({1!r}-separated), got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="166" />
+        <location filename="../../calib_gui/core_notes.py" line="198" />
         <source>expected {0}, got '{1}'</source>
         <translation>expected {0}, got '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="167" />
+        <location filename="../../calib_gui/core_notes.py" line="199" />
         <source>file is empty (expected a header line label,joint...,x,y,z)</source>
         <translation>file is empty (expected a header line label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="168" />
+        <location filename="../../calib_gui/core_notes.py" line="200" />
         <source>header: column '{0}' appears twice</source>
         <translation>header: column '{0}' appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="169" />
+        <location filename="../../calib_gui/core_notes.py" line="201" />
         <source>header: columns x, y, z not found (expected label,joint...,x,y,z)</source>
         <translation>header: columns x, y, z not found (expected label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="170" />
+        <location filename="../../calib_gui/core_notes.py" line="202" />
         <source>header: expected {0} joint columns (one per axis), got {1} ({2})</source>
         <translation>header: expected {0} joint columns (one per axis), got {1} ({2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="171" />
+        <location filename="../../calib_gui/core_notes.py" line="203" />
         <source>header: joint column '{0}' appears twice</source>
         <translation>header: joint column '{0}' appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="172" />
+        <location filename="../../calib_gui/core_notes.py" line="204" />
         <source>header: the first column must be 'label' (expected label,joint...,x,y,z)</source>
         <translation>header: the first column must be 'label' (expected label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="173" />
+        <location filename="../../calib_gui/core_notes.py" line="205" />
         <source>header: unknown column '{0}' after x, y, z (allowed: {1})</source>
         <translation>header: unknown column '{0}' after x, y, z (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="174" />
+        <location filename="../../calib_gui/core_notes.py" line="206" />
         <source>is a folder, not a point file</source>
         <translation>is a folder, not a point file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="175" />
+        <location filename="../../calib_gui/core_notes.py" line="207" />
         <source>missing value</source>
         <translation>missing value</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="176" />
+        <location filename="../../calib_gui/core_notes.py" line="208" />
         <source>no such file</source>
         <translation>no such file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="177" />
+        <location filename="../../calib_gui/core_notes.py" line="209" />
         <source>no touches after the header</source>
         <translation>no touches after the header</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="178" />
+        <location filename="../../calib_gui/core_notes.py" line="210" />
         <source>unit '{0}' contradicts the header's '{1}'</source>
         <translation>unit '{0}' contradicts the header's '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="179" />
+        <location filename="../../calib_gui/core_notes.py" line="211" />
         <source>unknown angle unit '{0}' (use {1})</source>
         <translation>unknown angle unit '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="180" />
+        <location filename="../../calib_gui/core_notes.py" line="212" />
         <source>unknown length unit '{0}' (use {1})</source>
         <translation>unknown length unit '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <location filename="../../calib_gui/core_notes.py" line="215" />
         <source>UTF-16 text (byte order mark at the start): save the session as UTF-8</source>
         <translation>UTF-16 text (byte order mark at the start): save the session as UTF-8</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <location filename="../../calib_gui/core_notes.py" line="216" />
         <source>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</source>
         <translation>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <location filename="../../calib_gui/core_notes.py" line="218" />
         <source>document is larger than the limit of {0} ({1})</source>
         <translation>document is larger than the limit of {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <location filename="../../calib_gui/core_notes.py" line="219" />
         <source>file is larger than the limit of {0}</source>
         <translation>file is larger than the limit of {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <location filename="../../calib_gui/core_notes.py" line="220" />
         <source>file is larger than the limit of {0} ({1})</source>
         <translation>file is larger than the limit of {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="189" />
+        <location filename="../../calib_gui/core_notes.py" line="221" />
         <source>is a folder, not a session file</source>
         <translation>is a folder, not a session file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="190" />
+        <location filename="../../calib_gui/core_notes.py" line="222" />
         <source>nested more than {0} levels deep in brackets ([ and {{), the limit</source>
         <translation>nested more than {0} levels deep in brackets ([ and {{), the limit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="191" />
+        <location filename="../../calib_gui/core_notes.py" line="223" />
         <source>nested more than {0} levels deep in indentation, the limit</source>
         <translation>nested more than {0} levels deep in indentation, the limit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192" />
+        <location filename="../../calib_gui/core_notes.py" line="224" />
         <source>not UTF-8 text (byte {0})</source>
         <translation>not UTF-8 text (byte {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="193" />
+        <location filename="../../calib_gui/core_notes.py" line="225" />
         <source>not a regular file ({0}): read sessions from ordinary files</source>
         <translation>not a regular file ({0}): read sessions from ordinary files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="196" />
+        <location filename="../../calib_gui/core_notes.py" line="228" />
         <source>anchors and aliases (&amp;, *) are not allowed in session files</source>
         <translation>anchors and aliases (&amp;, *) are not allowed in session files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="197" />
+        <location filename="../../calib_gui/core_notes.py" line="229" />
         <source>file is empty (expected a BaseCal session)</source>
         <translation>file is empty (expected a BaseCal session)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <location filename="../../calib_gui/core_notes.py" line="230" />
         <source>file is empty (expected {0})</source>
         <translation>file is empty (expected {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="199" />
+        <location filename="../../calib_gui/core_notes.py" line="231" />
         <source>invalid YAML: nested too deeply</source>
         <translation>invalid YAML: nested too deeply</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <location filename="../../calib_gui/core_notes.py" line="232" />
         <source>invalid YAML: {0}</source>
         <translation>invalid YAML: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <location filename="../../calib_gui/core_notes.py" line="233" />
         <source>no migration from version {0}</source>
         <translation>no migration from version {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <location filename="../../calib_gui/core_notes.py" line="236" />
         <source>duplicate key</source>
         <translation>duplicate key</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="205" />
+        <location filename="../../calib_gui/core_notes.py" line="237" />
         <source>expected a list of {0}, got {1}</source>
         <translation>expected a list of {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="206" />
+        <location filename="../../calib_gui/core_notes.py" line="238" />
         <source>expected a list, got {0}</source>
         <translation>expected a list, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="239" />
         <source>expected a mapping (key: value), got {0}</source>
         <translation>expected a mapping (key: value), got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <location filename="../../calib_gui/core_notes.py" line="240" />
         <source>expected a number, got {0}</source>
         <translation>expected a number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="209" />
+        <location filename="../../calib_gui/core_notes.py" line="241" />
         <source>expected a whole number &gt;= 1, got {0}</source>
         <translation>expected a whole number &gt;= 1, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <location filename="../../calib_gui/core_notes.py" line="242" />
         <source>expected one of {0}, got '{1}'</source>
         <translation>expected one of {0}, got '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <location filename="../../calib_gui/core_notes.py" line="243" />
         <source>expected text, got {0}</source>
         <translation>expected text, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <location filename="../../calib_gui/core_notes.py" line="244" />
         <source>expected true or false, got {0}</source>
         <translation>expected true or false, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <location filename="../../calib_gui/core_notes.py" line="245" />
         <source>expected {0} {1}, got {2}</source>
         <translation>expected {0} {1}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <location filename="../../calib_gui/core_notes.py" line="246" />
         <source>expected {0}, got {1}</source>
         <translation>expected {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <location filename="../../calib_gui/core_notes.py" line="247" />
         <source>give exactly one of {0}, got {1}</source>
         <translation>give exactly one of {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <location filename="../../calib_gui/core_notes.py" line="248" />
         <source>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</source>
         <translation>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <location filename="../../calib_gui/core_notes.py" line="249" />
         <source>joint values</source>
         <translation>joint values</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="218" />
+        <location filename="../../calib_gui/core_notes.py" line="250" />
         <source>keys must be plain names</source>
         <translation>keys must be plain names</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="219" />
+        <location filename="../../calib_gui/core_notes.py" line="251" />
         <source>missing required key 'version'</source>
         <translation>missing required key 'version'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <location filename="../../calib_gui/core_notes.py" line="252" />
         <source>missing required key '{0}'</source>
         <translation>missing required key '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
         <source>must be a finite number, got {0}</source>
         <translation>must be a finite number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <location filename="../../calib_gui/core_notes.py" line="254" />
         <source>must be a positive number, got {0}</source>
         <translation>must be a positive number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <location filename="../../calib_gui/core_notes.py" line="255" />
         <source>must not be empty</source>
         <translation>must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <location filename="../../calib_gui/core_notes.py" line="256" />
         <source>not a BaseCal session (expected 'format: {0}')</source>
         <translation>not a BaseCal session (expected 'format: {0}')</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <location filename="../../calib_gui/core_notes.py" line="257" />
         <source>numbers</source>
         <translation>numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <location filename="../../calib_gui/core_notes.py" line="259" />
         <source>unknown rotation convention '{0}' (use one of {1})</source>
         <translation>unknown rotation convention '{0}' (use one of {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <location filename="../../calib_gui/core_notes.py" line="260" />
         <source>unknown unit kind (units has length and angle)</source>
         <translation>unknown unit kind (units has length and angle)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="229" />
+        <location filename="../../calib_gui/core_notes.py" line="261" />
         <source>value {0} must be a finite number, got {1}</source>
         <translation>value {0} must be a finite number, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="230" />
+        <location filename="../../calib_gui/core_notes.py" line="262" />
         <source>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</source>
         <translation>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <location filename="../../calib_gui/core_notes.py" line="265" />
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>Tolerance {0}: must be a positive number, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <location filename="../../calib_gui/core_notes.py" line="266" />
         <source>a pair needs two robots: add a robot first</source>
         <translation>a pair needs two robots: add a robot first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <location filename="../../calib_gui/core_notes.py" line="267" />
         <source>a positioner has at most {0} axes</source>
         <translation>a positioner has at most {0} axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <location filename="../../calib_gui/core_notes.py" line="268" />
         <source>a positioner needs at least one axis</source>
         <translation>a positioner needs at least one axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <location filename="../../calib_gui/core_notes.py" line="269" />
         <source>axis</source>
         <translation>axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <location filename="../../calib_gui/core_notes.py" line="270" />
         <source>every robot is already paired with {0}</source>
         <translation>every robot is already paired with {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <location filename="../../calib_gui/core_notes.py" line="271" />
         <source>master and slave must be different robots</source>
         <translation>master and slave must be different robots</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <location filename="../../calib_gui/core_notes.py" line="272" />
         <source>positioner</source>
         <translation>positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <location filename="../../calib_gui/core_notes.py" line="273" />
         <source>robot</source>
         <translation>robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="242" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>robot '{0}' is used by {1}: change or remove that first</source>
         <translation>robot '{0}' is used by {1}: change or remove that first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="243" />
+        <location filename="../../calib_gui/core_notes.py" line="275" />
         <source>the {0} name must not be empty</source>
         <translation>the {0} name must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <location filename="../../calib_gui/core_notes.py" line="276" />
         <source>there is already a {0} (or robot) named '{1}'</source>
         <translation>there is already a {0} (or robot) named '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <location filename="../../calib_gui/core_notes.py" line="277" />
         <source>unknown fit '{0}'</source>
         <translation>unknown fit '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <location filename="../../calib_gui/core_notes.py" line="278" />
         <source>unknown method '{0}'</source>
         <translation>unknown method '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <location filename="../../calib_gui/core_notes.py" line="279" />
         <source>unknown robot '{0}'</source>
         <translation>unknown robot '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="250" />
+        <location filename="../../calib_gui/core_notes.py" line="282" />
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>a name must be one line of visible text, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="251" />
+        <location filename="../../calib_gui/core_notes.py" line="283" />
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>a positioner has 1 to {0} axes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <location filename="../../calib_gui/core_notes.py" line="284" />
         <source>duplicate axis name '{0}'</source>
         <translation>duplicate axis name '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <location filename="../../calib_gui/core_notes.py" line="285" />
         <source>duplicate positioner '{0}' measured by '{1}'</source>
         <translation>duplicate positioner '{0}' measured by '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <location filename="../../calib_gui/core_notes.py" line="286" />
         <source>duplicate robot name '{0}'</source>
         <translation>duplicate robot name '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <location filename="../../calib_gui/core_notes.py" line="287" />
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>expected {0} joint values (one per axis), got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="256" />
+        <location filename="../../calib_gui/core_notes.py" line="288" />
         <source>expected {0} joint values, got {1}</source>
         <translation>expected {0} joint values, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="257" />
+        <location filename="../../calib_gui/core_notes.py" line="289" />
         <source>master and slave are the same robot '{0}'</source>
         <translation>master and slave are the same robot '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="290" />
         <source>must be a positive number, got {0!r}</source>
         <translation>must be a positive number, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="260" />
+        <location filename="../../calib_gui/core_notes.py" line="292" />
         <source>positioner name '{0}' is also a robot name</source>
         <translation>positioner name '{0}' is also a robot name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="261" />
+        <location filename="../../calib_gui/core_notes.py" line="293" />
         <source>robot '{0}' is on two tracks</source>
         <translation>robot '{0}' is on two tracks</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="262" />
+        <location filename="../../calib_gui/core_notes.py" line="294" />
         <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="226" />
-        <location filename="../../calib_gui/core_notes.py" line="263" />
+        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="295" />
         <source>unknown alignment method '{0}' (use laser or visual)</source>
         <translation>unknown alignment method '{0}' (use laser or visual)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="264" />
+        <location filename="../../calib_gui/core_notes.py" line="296" />
         <source>unknown angle unit '{0}' (use deg or rad)</source>
         <translation>unknown angle unit '{0}' (use deg or rad)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="265" />
+        <location filename="../../calib_gui/core_notes.py" line="297" />
         <source>unknown axis type '{0}' (use rotary or linear)</source>
         <translation>unknown axis type '{0}' (use rotary or linear)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="266" />
+        <location filename="../../calib_gui/core_notes.py" line="298" />
         <source>unknown fit '{0}' (use {1})</source>
         <translation>unknown fit '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="267" />
+        <location filename="../../calib_gui/core_notes.py" line="299" />
         <source>unknown length unit '{0}' (use mm or m)</source>
         <translation>unknown length unit '{0}' (use mm or m)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="268" />
+        <location filename="../../calib_gui/core_notes.py" line="300" />
         <source>unknown method '{0}' (use {1})</source>
         <translation>unknown method '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <location filename="../../calib_gui/core_notes.py" line="301" />
         <source>unknown robot '{0}' ({1}; robots are: {2})</source>
         <translation>unknown robot '{0}' ({1}; robots are: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="272" />
+        <location filename="../../calib_gui/core_notes.py" line="304" />
         <source>{0} or {1}</source>
         <translation>{0} or {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="273" />
+        <location filename="../../calib_gui/core_notes.py" line="305" />
         <source>{0}, {1}</source>
         <translation>{0}, {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274" />
+        <location filename="../../calib_gui/core_notes.py" line="306" />
         <source>{0}; {1}</source>
         <translation>{0}; {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="277" />
+        <location filename="../../calib_gui/core_notes.py" line="309" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="278" />
+        <location filename="../../calib_gui/core_notes.py" line="310" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS error {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279" />
+        <location filename="../../calib_gui/core_notes.py" line="311" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS refused the login (user/password?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="280" />
+        <location filename="../../calib_gui/core_notes.py" line="312" />
         <source>RWS: {0}</source>
         <translation>RWS: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281" />
+        <location filename="../../calib_gui/core_notes.py" line="313" />
         <source>expected an abb:// URL</source>
         <translation>expected an abb:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="282" />
+        <location filename="../../calib_gui/core_notes.py" line="314" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>is Robot Web Services reachable (WAN port)?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="283" />
+        <location filename="../../calib_gui/core_notes.py" line="315" />
         <source>malformed robtarget answer: {0}</source>
         <translation>malformed robtarget answer: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="284" />
+        <location filename="../../calib_gui/core_notes.py" line="316" />
         <source>malformed robtarget: {0}</source>
         <translation>malformed robtarget: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285" />
+        <location filename="../../calib_gui/core_notes.py" line="317" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="288" />
-        <location filename="../../calib_gui/core_notes.py" line="373" />
+        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="405" />
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="289" />
+        <location filename="../../calib_gui/core_notes.py" line="321" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>no answer for {0:g} s (controller hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290" />
+        <location filename="../../calib_gui/core_notes.py" line="322" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>no reading within {0:g} s (state {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291" />
-        <location filename="../../calib_gui/core_notes.py" line="346" />
+        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <location filename="../../calib_gui/core_notes.py" line="378" />
         <source>robot URL must not be empty</source>
         <translation>robot URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294" />
+        <location filename="../../calib_gui/core_notes.py" line="326" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="297" />
+        <location filename="../../calib_gui/core_notes.py" line="329" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY closed the connection</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="298" />
+        <location filename="../../calib_gui/core_notes.py" line="330" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY closed the connection at once</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299" />
+        <location filename="../../calib_gui/core_notes.py" line="331" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300" />
+        <location filename="../../calib_gui/core_notes.py" line="332" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301" />
+        <location filename="../../calib_gui/core_notes.py" line="333" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302" />
+        <location filename="../../calib_gui/core_notes.py" line="334" />
         <source>expected a kuka:// URL</source>
         <translation>expected a kuka:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303" />
+        <location filename="../../calib_gui/core_notes.py" line="335" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="304" />
+        <location filename="../../calib_gui/core_notes.py" line="336" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>option 'var': not a KRL variable name: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="305" />
+        <location filename="../../calib_gui/core_notes.py" line="337" />
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308" />
+        <location filename="../../calib_gui/core_notes.py" line="340" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>cannot connect to port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309" />
-        <location filename="../../calib_gui/core_notes.py" line="334" />
+        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="366" />
         <source>connection refused on port {0}</source>
         <translation>connection refused on port {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310" />
+        <location filename="../../calib_gui/core_notes.py" line="342" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311" />
+        <location filename="../../calib_gui/core_notes.py" line="343" />
         <source>unknown host name</source>
         <translation>unknown host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315" />
+        <location filename="../../calib_gui/core_notes.py" line="347" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>cell '{0}' already exists with {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="316" />
+        <location filename="../../calib_gui/core_notes.py" line="348" />
         <source>connection lost (simulated)</source>
         <translation>connection lost (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="317" />
+        <location filename="../../calib_gui/core_notes.py" line="349" />
         <source>connection refused (simulated)</source>
         <translation>connection refused (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="318" />
+        <location filename="../../calib_gui/core_notes.py" line="350" />
         <source>expected a sim:// URL</source>
         <translation>expected a sim:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319" />
+        <location filename="../../calib_gui/core_notes.py" line="351" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>option 'robot': cell '{0}' has robots {1}, not {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="352" />
         <source>option 'seed': must be a whole number</source>
         <translation>option 'seed': must be a whole number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <location filename="../../calib_gui/core_notes.py" line="353" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>option 'tol': must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="324" />
+        <location filename="../../calib_gui/core_notes.py" line="356" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>external axis {0} is not in use on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325" />
+        <location filename="../../calib_gui/core_notes.py" line="357" />
         <source>no external axis '{0}' (the controller reports {1})</source>
         <translation>no external axis '{0}' (the controller reports {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="326" />
+        <location filename="../../calib_gui/core_notes.py" line="358" />
         <source>the controller reports no external axes, so there is no '{0}'</source>
         <translation>the controller reports no external axes, so there is no '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="327" />
+        <location filename="../../calib_gui/core_notes.py" line="359" />
         <source>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</source>
         <translation>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="330" />
+        <location filename="../../calib_gui/core_notes.py" line="362" />
         <source>RTDE connection lost</source>
         <translation>RTDE connection lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="331" />
+        <location filename="../../calib_gui/core_notes.py" line="363" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE read failed ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="332" />
+        <location filename="../../calib_gui/core_notes.py" line="364" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="333" />
+        <location filename="../../calib_gui/core_notes.py" line="365" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>cannot connect to RTDE port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335" />
+        <location filename="../../calib_gui/core_notes.py" line="367" />
         <source>expected a ur:// URL</source>
         <translation>expected a ur:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336" />
+        <location filename="../../calib_gui/core_notes.py" line="368" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>is the controller on and RTDE reachable?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="337" />
+        <location filename="../../calib_gui/core_notes.py" line="369" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde always connects to port {0}; remove ':{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340" />
+        <location filename="../../calib_gui/core_notes.py" line="372" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>host name {0!r}: expected one word of visible characters</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="373" />
         <source>missing host name</source>
         <translation>missing host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="342" />
+        <location filename="../../calib_gui/core_notes.py" line="374" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>option '{0}': expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="343" />
+        <location filename="../../calib_gui/core_notes.py" line="375" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>option '{0}': expected at most {1} visible characters, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344" />
+        <location filename="../../calib_gui/core_notes.py" line="376" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>option '{0}': must be &gt;= {1:g}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345" />
+        <location filename="../../calib_gui/core_notes.py" line="377" />
         <source>port must be a number 0-65535</source>
         <translation>port must be a number 0-65535</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="347" />
+        <location filename="../../calib_gui/core_notes.py" line="379" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>unknown controller scheme '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="348" />
+        <location filename="../../calib_gui/core_notes.py" line="380" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>unknown option '{0}' (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="351" />
+        <location filename="../../calib_gui/core_notes.py" line="383" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352" />
+        <location filename="../../calib_gui/core_notes.py" line="384" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 instance {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353" />
+        <location filename="../../calib_gui/core_notes.py" line="385" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>cannot reach UDP port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354" />
+        <location filename="../../calib_gui/core_notes.py" line="386" />
         <source>expected a yaskawa:// URL</source>
         <translation>expected a yaskawa:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355" />
+        <location filename="../../calib_gui/core_notes.py" line="387" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356" />
+        <location filename="../../calib_gui/core_notes.py" line="388" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357" />
+        <location filename="../../calib_gui/core_notes.py" line="389" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>option 'ppu': 1 to 8 positive numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="358" />
+        <location filename="../../calib_gui/core_notes.py" line="390" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>option 'ppu': expected numbers separated by commas, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="359" />
+        <location filename="../../calib_gui/core_notes.py" line="391" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>option '{0}': expected {1}..{2}, got {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360" />
+        <location filename="../../calib_gui/core_notes.py" line="392" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <location filename="../../calib_gui/core_notes.py" line="393" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="364" />
+        <location filename="../../calib_gui/core_notes.py" line="396" />
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="365" />
+        <location filename="../../calib_gui/core_notes.py" line="397" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366" />
+        <location filename="../../calib_gui/core_notes.py" line="398" />
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="367" />
+        <location filename="../../calib_gui/core_notes.py" line="399" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="368" />
+        <location filename="../../calib_gui/core_notes.py" line="400" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="369" />
+        <location filename="../../calib_gui/core_notes.py" line="401" />
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="372" />
+        <location filename="../../calib_gui/core_notes.py" line="404" />
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="374" />
+        <location filename="../../calib_gui/core_notes.py" line="406" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="375" />
+        <location filename="../../calib_gui/core_notes.py" line="407" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="378" />
+        <location filename="../../calib_gui/core_notes.py" line="410" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
     </message>
@@ -4311,39 +4438,39 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>Unusually large residual; see its residual</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="65" />
+        <location filename="../../calib_gui/models/cells.py" line="70" />
         <source>'{0}' is not yes/no (use 1/0, true/false, yes/no)</source>
         <extracomment>Without diagnostics, a residual larger than this many touch sigmas is highlighted as unusually large. Marks in the residual cell (never colour alone). ``data(index, SOURCE_ROLE)``: ``"controller"`` (recorded from the robot) or ``"typed"``; the mark beside its row number.</extracomment>
         <translation>'{0}' is not yes/no (use 1/0, true/false, yes/no)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="72" />
+        <location filename="../../calib_gui/models/cells.py" line="77" />
         <source>'{0}' is not an alignment (use laser or visual; 'l' or 'v' is enough)</source>
         <translation>'{0}' is not an alignment (use laser or visual; 'l' or 'v' is enough)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="100" />
+        <location filename="../../calib_gui/models/cells.py" line="105" />
         <source>Type a number: decimal comma and − are accepted; Delete clears</source>
         <extracomment>Header tooltips by column kind.</extracomment>
         <translation>Type a number: decimal comma and − are accepted; Delete clears</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="101" />
+        <location filename="../../calib_gui/models/cells.py" line="106" />
         <source>A name for the touch (free text)</source>
         <translation>A name for the touch (free text)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="102" />
+        <location filename="../../calib_gui/models/cells.py" line="107" />
         <source>laser (confirmed by the sensor) or visual; type l or v</source>
         <translation>laser (confirmed by the sensor) or visual; type l or v</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="103" />
+        <location filename="../../calib_gui/models/cells.py" line="108" />
         <source>Untick to leave the touch out of the fit (Space toggles)</source>
         <translation>Untick to leave the touch out of the fit (Space toggles)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="104" />
+        <location filename="../../calib_gui/models/cells.py" line="109" />
         <source>Distance between the touch and the fitted model</source>
         <translation>Distance between the touch and the fitted model</translation>
     </message>

@@ -1040,19 +1040,19 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="113" />
         <source>Alignment</source>
         <translation>对准方式</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="111" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="113" />
         <source>Enabled</source>
         <translation>启用</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="46" />
-        <location filename="../../calib_gui/models/touch_tables.py" line="112" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="114" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <source>Residual</source>
         <translation>残差</translation>
@@ -1068,17 +1068,22 @@ and guide the touches one by one</source>
         <translation>各轴横向移动 {0:.2f} {1}，最多转动 {2:.3f} {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="122" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="112" />
+        <source>{0} track</source>
+        <translation>{0} 导轨</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="134" />
         <source>P1</source>
         <translation>P1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="134" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="147" />
         <source>the slave</source>
         <translation>从机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="135" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="148" />
         <source>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</source>
         <translation>{0} 的基座移动 {1:.2f} {2}（在触点质心处），转动 {3:.3f} {4}</translation>
     </message>
@@ -1124,7 +1129,7 @@ and guide the touches one by one</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="312" />
+        <location filename="../../calib_gui/core_notes.py" line="344" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1795,8 +1800,8 @@ and guide the touches one by one</source>
         <translation>名义值与公差保存在会话中；导出给出相同的判定。无公差时：|偏差| ≤ 3σ。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="75" />
-        <location filename="../../calib_gui/core_notes.py" line="259" />
+        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <location filename="../../calib_gui/core_notes.py" line="291" />
         <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
@@ -2732,7 +2737,7 @@ frame the touches' X Y Z are in</source>
         <translation>无法检验</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="68" />
+        <location filename="../../calib_gui/core_notes.py" line="77" />
         <location filename="../../calib_gui/core_text.py" line="36" />
         <source>consistent</source>
         <translation>一致</translation>
@@ -2758,11 +2763,13 @@ frame the touches' X Y Z are in</source>
         <translation>目视</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/core_notes.py" line="86" />
         <location filename="../../calib_gui/core_text.py" line="41" />
         <source>master</source>
         <translation>主机器人</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/core_notes.py" line="89" />
         <location filename="../../calib_gui/core_text.py" line="42" />
         <source>slave</source>
         <translation>从机器人</translation>
@@ -2800,9 +2807,9 @@ frame the touches' X Y Z are in</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="21" />
-        <location filename="../../calib_gui/core_notes.py" line="41" />
-        <location filename="../../calib_gui/core_notes.py" line="44" />
         <location filename="../../calib_gui/core_notes.py" line="50" />
+        <location filename="../../calib_gui/core_notes.py" line="53" />
+        <location filename="../../calib_gui/core_notes.py" line="59" />
         <source>cannot be solved</source>
         <translation>无法求解</translation>
     </message>
@@ -2813,1330 +2820,1450 @@ frame the touches' X Y Z are in</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="25" />
+        <source>{0}: consistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})</source>
+        <translation>{0}：一致（卡方 {1:.1f} / 自由度 {2}，限值 {3:.1f}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="26" />
+        <source>{0}: inconsistent (chi2 {1:.1f} / {2} dof, limit {3:.1f})</source>
+        <translation>{0}：不一致（卡方 {1:.1f} / 自由度 {2}，限值 {3:.1f}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="27" />
+        <source>{0}: no redundant touches: the fit cannot be tested</source>
+        <translation>{0}：没有冗余触点：拟合无法检验</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="28" />
+        <source>{0}: no single touch explains it (more than one bad touch, or touch_sigma too small)</source>
+        <translation>{0}：没有单个触点能解释（不止一个坏触点，或 touch_sigma 太小）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="29" />
+        <source>{0}: {1} is the outlier (without it chi2 {2:.1f} / {3} dof)</source>
+        <translation>{0}：{1} 是离群点（去掉它后卡方 {2:.1f} / 自由度 {3}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="30" />
+        <source>{0}: {1} is the outlier: a typing slip explains it (without {2} the rest would fit too, but no slip explains them as well)</source>
+        <translation>{0}：{1} 是离群点：可用输入错误解释（去掉 {2} 其余触点也能吻合，但没有输入错误能同样好地解释它们）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="31" />
+        <source>{0}: {1}: touch one of them again</source>
+        <translation>{0}：{1}：请重新触碰其中之一</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="34" />
         <source>(not predictable)</source>
         <translation>（无法预测）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="26" />
+        <location filename="../../calib_gui/core_notes.py" line="35" />
         <source>axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</source>
         <translation>轴“{0}”：特征“{1}”距轴仅 {2:.3g} {3}：请用距轴约 {4:.3g} {3} 的特征：方向 σ 由 {5} 降至 {6} {7}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="27" />
+        <location filename="../../calib_gui/core_notes.py" line="36" />
         <source>axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</source>
         <translation>轴“{0}”：触点只覆盖行程的 {1:.3g} {2}：请再在 {3:.3g} {2} 处触碰（若轴能到达）：方向 σ 由 {4} 降至 {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="28" />
+        <location filename="../../calib_gui/core_notes.py" line="37" />
         <source>axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</source>
         <translation>轴“{0}”：触点只覆盖 {1}：请再在 {2} 处触碰（若轴能到达）：原点垂直于轴的 σ 由 {3} 降至 {4} {5}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="29" />
+        <location filename="../../calib_gui/core_notes.py" line="38" />
         <source>axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</source>
         <translation>轴“{0}”：{1} 与 {2} 处的触点关节值几乎相同：把 {2} 处的移到 {3}：原点垂直于轴的 σ 由 {4} 变为 {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="30" />
+        <location filename="../../calib_gui/core_notes.py" line="39" />
         <source>badly spread</source>
         <translation>分布不佳</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="31" />
+        <location filename="../../calib_gui/core_notes.py" line="40" />
         <source>nearly on one line</source>
         <translation>几乎共线</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="32" />
+        <location filename="../../calib_gui/core_notes.py" line="41" />
         <source>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}</source>
         <translation>机器人对 {0}-{1}：触碰点{2}（旋转条件数 {3:.3g}）：请在偏离该直线约 {4:.3g} {5} 处再触碰一点，靠近 {0} 基坐标中的 ({6})：旋转 σ 由 {7} 降至 {8} {9}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="35" />
+        <location filename="../../calib_gui/core_notes.py" line="44" />
         <source>no tolerance and no sigma</source>
         <translation>无公差且无 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="36" />
+        <location filename="../../calib_gui/core_notes.py" line="45" />
         <source>not computed</source>
         <translation>未计算</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="37" />
+        <location filename="../../calib_gui/core_notes.py" line="46" />
         <source>|deviation| &lt;= 3 sigma (no tolerance given)</source>
         <translation>|偏差| &lt;= 3σ（未给公差）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="38" />
+        <location filename="../../calib_gui/core_notes.py" line="47" />
         <source>|deviation| &lt;= {0:g} (tolerance)</source>
         <translation>|偏差| &lt;= {0:g}（公差）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="45" />
-        <location filename="../../calib_gui/core_notes.py" line="55" />
+        <location filename="../../calib_gui/core_notes.py" line="54" />
+        <location filename="../../calib_gui/core_notes.py" line="64" />
         <source>plan '{0}': touch sigma must be positive, got {1:g}</source>
         <translation>规划“{0}”：触点 σ 必须为正，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="46" />
-        <location filename="../../calib_gui/core_notes.py" line="56" />
+        <location filename="../../calib_gui/core_notes.py" line="55" />
+        <location filename="../../calib_gui/core_notes.py" line="65" />
         <source>plan '{0}': {1}</source>
         <translation>规划“{0}”：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="47" />
+        <location filename="../../calib_gui/core_notes.py" line="56" />
         <source>unknown point pattern '{0}' (use paper, box, plane or line)</source>
         <translation>未知点位样式“{0}”（可用 paper、box、plane 或 line）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="51" />
+        <location filename="../../calib_gui/core_notes.py" line="60" />
         <source>plan '{0}' has {1} axis entries, the layout has {2} axes</source>
         <translation>规划“{0}”有 {1} 个轴条目，而布局有 {2} 个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="52" />
+        <location filename="../../calib_gui/core_notes.py" line="61" />
         <source>plan '{0}': axis '{1}' feature radius must be positive, got {2:g}</source>
         <translation>规划“{0}”：轴“{1}”的特征半径必须为正，输入为 {2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="53" />
+        <location filename="../../calib_gui/core_notes.py" line="62" />
         <source>plan '{0}': fit '{1}' reports no uncertainty</source>
         <translation>规划“{0}”：拟合“{1}”不给出不确定度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="54" />
+        <location filename="../../calib_gui/core_notes.py" line="63" />
         <source>plan '{0}': only {1} of {2} axes can be solved</source>
         <translation>规划“{0}”：{2} 个轴中只有 {1} 个可求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="59" />
+        <location filename="../../calib_gui/core_notes.py" line="68" />
         <source>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got '{0}'</source>
         <translation>角度：应为 -30,0,30,60 这样的数值或 -30..60:4 这样的范围，输入为“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="60" />
+        <location filename="../../calib_gui/core_notes.py" line="69" />
         <source>plan '{0}': expected {1} angle lists separated by '/', got {2}</source>
         <translation>规划“{0}”：应有 {1} 组用“/”分隔的角度，实际 {2} 组</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="61" />
+        <location filename="../../calib_gui/core_notes.py" line="70" />
         <source>plan '{0}': radius after '@' must be a number, got '{1}'</source>
         <translation>规划“{0}”：“@”后的半径必须是数字，输入为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="64" />
+        <location filename="../../calib_gui/core_notes.py" line="73" />
         <source>track plan '{0}': touch sigma must be positive, got {1:g}</source>
         <translation>导轨规划“{0}”：触点 σ 必须为正，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="65" />
+        <location filename="../../calib_gui/core_notes.py" line="74" />
         <source>track plan '{0}': {1}</source>
         <translation>导轨规划“{0}”：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="69" />
+        <location filename="../../calib_gui/core_notes.py" line="78" />
         <source>residuals too large</source>
         <translation>残差过大</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="70" />
+        <location filename="../../calib_gui/core_notes.py" line="79" />
         <source>residuals too small</source>
         <translation>残差过小</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="71" />
+        <location filename="../../calib_gui/core_notes.py" line="80" />
         <source>too few redundant touches</source>
         <translation>冗余触点太少</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="72" />
+        <location filename="../../calib_gui/core_notes.py" line="81" />
         <source>too few redundant touches ({0} at dof {1})</source>
         <translation>冗余触点太少（自由度 {1} 时{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="76" />
+        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <source>columns swapped</source>
+        <translation>列填反</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <source>decimal point shifted</source>
+        <translation>小数点错位</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <source>one digit off</source>
+        <translation>一位数字输错</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <source>sign slip</source>
+        <translation>符号输错</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="90" />
+        <source>two digits swapped</source>
+        <translation>两位数字颠倒</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <source>{0} (or {1})</source>
+        <translation>{0}（或 {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <source>{0} +- {1}</source>
+        <translation>{0} ± {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="93" />
+        <source>{0} {1}</source>
+        <translation>{0} {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="94" />
+        <source>{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?</source>
+        <translation>{0} {1}：输入为 {2} {3}，触碰点符合 {4} {3}：{5}？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <source>{0} {1}: typed {2}, the other touches say {3}: {4}?</source>
+        <translation>{0} {1}：输入为 {2}，其他触点表明应为 {3}：{4}？</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="98" />
+        <source>inconsistent: loop misses by {0} {1} against {2} expected; do not load</source>
+        <translation>不一致：闭环偏差 {0} {1}，预期 {2}；请勿载入控制器</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="99" />
+        <source>inconsistent: residuals {0} {1} against {2} expected; do not load</source>
+        <translation>不一致：残差 {0} {1}，预期 {2}；请勿载入控制器</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="100" />
+        <source>inconsistent: {0}; do not load</source>
+        <translation>不一致：{0}；请勿载入控制器</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <source>loop {0} does not close: {1} {2} at the working point (expected {3}; chi2 {4:.1f} / {5} dof)</source>
+        <translation>闭环 {0} 不闭合：工作点处 {1} {2}（预期 {3}；卡方 {4:.1f} / 自由度 {5}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="102" />
+        <source>{0}: failed: {1}</source>
+        <translation>{0}：失败：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="103" />
+        <source>{0}; did you mean: {1}</source>
+        <translation>{0}；是否应为：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="104" />
+        <source>{0}; nominal check failed: {1}</source>
+        <translation>{0}；名义值检查不合格：{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="108" />
         <source>point: expected 3 finite numbers X Y Z</source>
         <translation>点：应为 3 个有限数值 X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="77" />
+        <location filename="../../calib_gui/core_notes.py" line="109" />
         <source>positioner '{0}' has no solved measurement by '{1}' (measured by: {2})</source>
         <translation>变位机“{0}”没有由“{1}”完成的已求解测量（测量者：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="78" />
+        <location filename="../../calib_gui/core_notes.py" line="110" />
         <source>positioner '{0}' has {1} axes, got {2} joint values</source>
         <translation>变位机“{0}”有 {1} 个轴，输入了 {2} 个关节值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="79" />
+        <location filename="../../calib_gui/core_notes.py" line="111" />
         <source>positioner '{0}' is measured by {1}, not connected to the world '{2}' by any solved pair</source>
         <translation>变位机“{0}”由 {1} 测量，未通过任何已求解的机器人对与世界坐标系“{2}”相连</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="80" />
+        <location filename="../../calib_gui/core_notes.py" line="112" />
         <source>positioner '{0}' is not in the session (positioners: {1})</source>
         <translation>会话中没有变位机“{0}”（现有变位机：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="81" />
+        <location filename="../../calib_gui/core_notes.py" line="113" />
         <source>positioner '{0}' is not solved</source>
         <translation>变位机“{0}”未求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="82" />
+        <location filename="../../calib_gui/core_notes.py" line="114" />
         <source>positioner '{0}' is not solved ({1})</source>
         <translation>变位机“{0}”未求解（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="83" />
+        <location filename="../../calib_gui/core_notes.py" line="115" />
         <source>positioner '{0}': joint values must be finite numbers</source>
         <translation>变位机“{0}”：关节值必须是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="84" />
+        <location filename="../../calib_gui/core_notes.py" line="116" />
         <source>positioner '{0}': {1}</source>
         <translation>变位机“{0}”：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="85" />
+        <location filename="../../calib_gui/core_notes.py" line="117" />
         <source>robot '{0}' is not connected to the world '{1}' by any solved pair</source>
         <translation>机器人“{0}”未通过任何已求解的机器人对与世界坐标系“{1}”相连</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="86" />
+        <location filename="../../calib_gui/core_notes.py" line="118" />
         <source>robot '{0}' is not on a solved track: it has no track value</source>
         <translation>机器人“{0}”不在已求解的导轨上：没有导轨位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="87" />
+        <location filename="../../calib_gui/core_notes.py" line="119" />
         <source>robot TCP: expected 3 finite numbers X Y Z</source>
         <translation>机器人 TCP：应为 3 个有限数值 X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="88" />
+        <location filename="../../calib_gui/core_notes.py" line="120" />
         <source>unknown robot '{0}' (robots are: {1})</source>
         <translation>未知机器人“{0}”（现有机器人：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="91" />
+        <location filename="../../calib_gui/core_notes.py" line="123" />
         <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
         <translation>闭环 {0} 不闭合：工作点处 {1:.3g} {2}，预期 {3:.3g} {2}（卡方 {4:.1f}，自由度 {5}）{6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="92" />
+        <location filename="../../calib_gui/core_notes.py" line="124" />
         <source>robot '{0}' is not connected to the world '{1}' by any solved pair: its base is unknown</source>
         <translation>机器人“{0}”未通过任何已求解的机器人对与世界坐标系“{1}”相连：其基坐标未知</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="95" />
+        <location filename="../../calib_gui/core_notes.py" line="127" />
         <source>positioner '{0}' measured by {1} has no covariance (fit '{2}'): left out of the network fit (use fit known_angles)</source>
         <translation>由 {1} 测量的变位机“{0}”没有协方差（拟合“{2}”）：不参与网络拟合（请用 known_angles 拟合）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="96" />
+        <location filename="../../calib_gui/core_notes.py" line="128" />
         <source>positioner '{0}' measured by {1}: axis '{2}' is built on feature '{3}', the measurement by {4} on '{5}': their axis-1 frames differ, so it is left out of the network fit</source>
         <translation>由 {1} 测量的变位机“{0}”：轴“{2}”基于特征“{3}”，而 {4} 的测量基于“{5}”：两者的轴 1 坐标系不同，因此不参与网络拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="97" />
+        <location filename="../../calib_gui/core_notes.py" line="129" />
         <source>positioner '{0}' measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
         <translation>由 {1} 测量的变位机“{0}”：其第一个已求解轴与 {2} 的测量不同：不参与网络拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="100" />
+        <location filename="../../calib_gui/core_notes.py" line="132" />
         <source>a rigid transform needs 3 non-collinear points</source>
         <translation>刚体变换需要 3 个不共线的点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="101" />
+        <location filename="../../calib_gui/core_notes.py" line="133" />
         <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
         <translation>机器人对 {0}-{1} 至少需要 {2} 个启用的触点，实际 {3} 个（{4}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="102" />
+        <location filename="../../calib_gui/core_notes.py" line="134" />
         <source>the paper's method needs P1..P4</source>
         <translation>论文方法需要 P1..P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="103" />
+        <location filename="../../calib_gui/core_notes.py" line="135" />
         <source>the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
         <translation>论文方法只用前 4 个触点（{0}）；least_squares 会用全部 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="104" />
-        <location filename="../../calib_gui/core_notes.py" line="116" />
-        <location filename="../../calib_gui/core_notes.py" line="125" />
+        <location filename="../../calib_gui/core_notes.py" line="136" />
+        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <location filename="../../calib_gui/core_notes.py" line="157" />
         <source>touch is incomplete and was left out of the fit</source>
         <translation>触点不完整，未参与拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="107" />
+        <location filename="../../calib_gui/core_notes.py" line="139" />
         <source>all touches of axis '{0}' are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
         <translation>轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须转动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="108" />
+        <location filename="../../calib_gui/core_notes.py" line="140" />
         <source>all touches of linear axis '{0}' are at one {1} value ({2:g} {3}): the axis must move between touches</source>
         <translation>直线轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须移动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="109" />
+        <location filename="../../calib_gui/core_notes.py" line="141" />
         <source>axis '{0}' cannot be placed at home: its touches are at {1} != 0 and axis '{1}' is not solved</source>
         <translation>轴“{0}”无法放到零位：其触点在 {1} != 0 处，而轴“{1}”未求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="110" />
+        <location filename="../../calib_gui/core_notes.py" line="142" />
         <source>axis '{0}' needs at least 3 enabled touches, got {1}</source>
         <translation>轴“{0}”至少需要 3 个启用的触点，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="111" />
+        <location filename="../../calib_gui/core_notes.py" line="143" />
         <source>axis '{0}' needs touches at 3 or more different {1} values, got {2}</source>
         <translation>轴“{0}”需要在 3 个或更多不同的 {1} 值处触碰，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="112" />
+        <location filename="../../calib_gui/core_notes.py" line="144" />
         <source>axis '{0}': fit 'circle' needs 3 touches of feature '{1}', got {2}</source>
         <translation>轴“{0}”：circle 拟合需要特征“{1}”的 3 个触点，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="113" />
+        <location filename="../../calib_gui/core_notes.py" line="145" />
         <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
         <translation>{1} 的轴 {0} 未标定：其关节值必须为 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="114" />
+        <location filename="../../calib_gui/core_notes.py" line="146" />
         <source>fit 'circle' has no linear axes: use known_angles</source>
         <translation>circle 拟合不支持直线轴：请用 known_angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="115" />
+        <location filename="../../calib_gui/core_notes.py" line="147" />
         <source>positioner '{0}' could not be fitted: {1}</source>
         <translation>变位机“{0}”无法拟合：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="117" />
+        <location filename="../../calib_gui/core_notes.py" line="149" />
         <source>touches of axis '{0}'</source>
         <translation>轴“{0}”的触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="120" />
+        <location filename="../../calib_gui/core_notes.py" line="152" />
         <source>all touches of the track of robot '{0}' are at one track value ({1:g} {2}): the track must move between touches</source>
         <translation>机器人“{0}”导轨的所有触点都在同一导轨位置（{1:g} {2}）：两次触碰之间导轨必须移动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="121" />
+        <location filename="../../calib_gui/core_notes.py" line="153" />
         <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
         <translation>机器人对 {0}-{1} 至少需要 3 个启用的触点，实际 {2} 个（刚体变换需要 3 个不共线的点）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="122" />
+        <location filename="../../calib_gui/core_notes.py" line="154" />
         <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
         <translation>机器人对 {0}-{1}：在导轨上的从机器人需要 least_squares 方法</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="123" />
+        <location filename="../../calib_gui/core_notes.py" line="155" />
         <source>pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a 'tracks' entry for robot '{1}'</source>
         <translation>机器人对 {0}-{1}：从机器人的导轨无法确定：请在 2 个或更多导轨位置触碰，或为机器人“{1}”添加 tracks 条目</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="124" />
+        <location filename="../../calib_gui/core_notes.py" line="156" />
         <source>pair {0}-{1}: the touches do not determine the slave's base and its track</source>
         <translation>机器人对 {0}-{1}：这些触点无法确定从机器人的基坐标及其导轨</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="126" />
+        <location filename="../../calib_gui/core_notes.py" line="158" />
         <source>track of robot '{0}' needs at least {1} enabled touches, got {2}</source>
         <translation>机器人“{0}”的导轨至少需要 {1} 个启用的触点，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="129" />
+        <location filename="../../calib_gui/core_notes.py" line="161" />
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 位于过 P1..P3 圆心的法线上：X 方向无法确定</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="130" />
+        <location filename="../../calib_gui/core_notes.py" line="162" />
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>主、从机器人点数不同（{0} 对 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="131" />
+        <location filename="../../calib_gui/core_notes.py" line="163" />
         <source>the three touches</source>
         <translation>这三个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="132" />
+        <location filename="../../calib_gui/core_notes.py" line="164" />
         <source>the touches</source>
         <translation>这些触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="133" />
+        <location filename="../../calib_gui/core_notes.py" line="165" />
         <source>touches</source>
         <translation>触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="134" />
+        <location filename="../../calib_gui/core_notes.py" line="166" />
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0}共线（在长 {2:.3g} 的直线两侧仅离散 {1:.3g}）：圆或坐标系需要不在直线上的点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="137" />
+        <location filename="../../calib_gui/core_notes.py" line="169" />
         <source>cannot save: {0}</source>
         <translation>无法保存：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="140" />
+        <location filename="../../calib_gui/core_notes.py" line="172" />
         <source>no touch of the writer's form at offset {0}</source>
         <translation>偏移 {0} 处没有写入格式的触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="143" />
+        <location filename="../../calib_gui/core_notes.py" line="175" />
         <source>'{0}' cannot be converted to {1}</source>
         <translation>“{0}”无法换算为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="144" />
+        <location filename="../../calib_gui/core_notes.py" line="176" />
         <source>'{0}' is not a number (an axis letter only goes in an X, Y or Z column)</source>
         <translation>“{0}”不是数字（轴字母只能填在 X、Y 或 Z 列）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="145" />
+        <location filename="../../calib_gui/core_notes.py" line="177" />
         <source>'{0}' is not part of a pose</source>
         <translation>“{0}”不属于位姿</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="146" />
+        <location filename="../../calib_gui/core_notes.py" line="178" />
         <source>'{0}': typed {1} into the {2} column</source>
         <translation>“{0}”：把 {1} 输入到了 {2} 列</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="147" />
+        <location filename="../../calib_gui/core_notes.py" line="179" />
         <source>mixed length units in one pose</source>
         <translation>同一位姿中混用了长度单位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="148" />
+        <location filename="../../calib_gui/core_notes.py" line="180" />
         <source>no [x,y,z] in the robtarget</source>
         <translation>robtarget 中没有 [x,y,z]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="149" />
+        <location filename="../../calib_gui/core_notes.py" line="181" />
         <source>orientation quaternion</source>
         <translation>姿态四元数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="150" />
+        <location filename="../../calib_gui/core_notes.py" line="182" />
         <source>pose: unknown value '{0}' (expected X Y Z and rotation A B C)</source>
         <translation>位姿：未知值“{0}”（应为 X Y Z 及旋转 A B C）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="151" />
+        <location filename="../../calib_gui/core_notes.py" line="183" />
         <source>pose: {0} missing</source>
         <translation>位姿：缺少 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="152" />
+        <location filename="../../calib_gui/core_notes.py" line="184" />
         <source>rotation</source>
         <translation>旋转</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="153" />
+        <location filename="../../calib_gui/core_notes.py" line="185" />
         <source>rotation A B C</source>
         <translation>旋转 A B C</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="154" />
+        <location filename="../../calib_gui/core_notes.py" line="186" />
         <source>the robtarget's position has {0} values, expected 3</source>
         <translation>robtarget 的位置有 {0} 个值，应为 3 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="155" />
+        <location filename="../../calib_gui/core_notes.py" line="187" />
         <source>{0} ({1}) ignored: a touch is a position only</source>
         <translation>已忽略{0}（{1}）：触点只记录位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="156" />
+        <location filename="../../calib_gui/core_notes.py" line="188" />
         <source>{0} appears twice</source>
         <translation>{0} 出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="159" />
+        <location filename="../../calib_gui/core_notes.py" line="191" />
         <source>'{0}' is not a finite number</source>
         <translation>“{0}”不是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="160" />
+        <location filename="../../calib_gui/core_notes.py" line="192" />
         <source>'{0}' is not a number</source>
         <translation>“{0}”不是数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="161" />
+        <location filename="../../calib_gui/core_notes.py" line="193" />
         <source>'{0}' is not a number (use one decimal mark, no thousands separators)</source>
         <translation>“{0}”不是数字（只用一个小数点，不要千位分隔符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="162" />
-        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <location filename="../../calib_gui/core_notes.py" line="217" />
         <source>cannot read: {0}</source>
         <translation>无法读取：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="163" />
+        <location filename="../../calib_gui/core_notes.py" line="195" />
         <source>column '{0}' takes no unit</source>
         <translation>列“{0}”不带单位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="164" />
+        <location filename="../../calib_gui/core_notes.py" line="196" />
         <source>expected true or false, got '{0}'</source>
         <translation>应为 true 或 false，输入为“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="165" />
+        <location filename="../../calib_gui/core_notes.py" line="197" />
         <source>expected {0} columns ({1!r}-separated), got {2}</source>
         <translation>应有 {0} 列（以 {1!r} 分隔），实际 {2} 列</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="166" />
+        <location filename="../../calib_gui/core_notes.py" line="198" />
         <source>expected {0}, got '{1}'</source>
         <translation>应为 {0}，输入为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="167" />
+        <location filename="../../calib_gui/core_notes.py" line="199" />
         <source>file is empty (expected a header line label,joint...,x,y,z)</source>
         <translation>文件为空（应有表头行 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="168" />
+        <location filename="../../calib_gui/core_notes.py" line="200" />
         <source>header: column '{0}' appears twice</source>
         <translation>表头：列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="169" />
+        <location filename="../../calib_gui/core_notes.py" line="201" />
         <source>header: columns x, y, z not found (expected label,joint...,x,y,z)</source>
         <translation>表头：找不到 x、y、z 列（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="170" />
+        <location filename="../../calib_gui/core_notes.py" line="202" />
         <source>header: expected {0} joint columns (one per axis), got {1} ({2})</source>
         <translation>表头：应有 {0} 个关节列（每轴一列），实际 {1} 个（{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="171" />
+        <location filename="../../calib_gui/core_notes.py" line="203" />
         <source>header: joint column '{0}' appears twice</source>
         <translation>表头：关节列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="172" />
+        <location filename="../../calib_gui/core_notes.py" line="204" />
         <source>header: the first column must be 'label' (expected label,joint...,x,y,z)</source>
         <translation>表头：第一列必须是 label（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="173" />
+        <location filename="../../calib_gui/core_notes.py" line="205" />
         <source>header: unknown column '{0}' after x, y, z (allowed: {1})</source>
         <translation>表头：x、y、z 之后有未知列“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="174" />
+        <location filename="../../calib_gui/core_notes.py" line="206" />
         <source>is a folder, not a point file</source>
         <translation>是文件夹，不是点位文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="175" />
+        <location filename="../../calib_gui/core_notes.py" line="207" />
         <source>missing value</source>
         <translation>缺少数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="176" />
+        <location filename="../../calib_gui/core_notes.py" line="208" />
         <source>no such file</source>
         <translation>文件不存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="177" />
+        <location filename="../../calib_gui/core_notes.py" line="209" />
         <source>no touches after the header</source>
         <translation>表头之后没有触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="178" />
+        <location filename="../../calib_gui/core_notes.py" line="210" />
         <source>unit '{0}' contradicts the header's '{1}'</source>
         <translation>单位“{0}”与表头的“{1}”矛盾</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="179" />
+        <location filename="../../calib_gui/core_notes.py" line="211" />
         <source>unknown angle unit '{0}' (use {1})</source>
         <translation>未知角度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="180" />
+        <location filename="../../calib_gui/core_notes.py" line="212" />
         <source>unknown length unit '{0}' (use {1})</source>
         <translation>未知长度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <location filename="../../calib_gui/core_notes.py" line="215" />
         <source>UTF-16 text (byte order mark at the start): save the session as UTF-8</source>
         <translation>UTF-16 文本（开头有字节顺序标记）：请将会话另存为 UTF-8</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <location filename="../../calib_gui/core_notes.py" line="216" />
         <source>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</source>
         <translation>是二进制数据而非文本（第 {0} 字节为 NUL；UTF-16 文本也有）：请将会话另存为 UTF-8 文本</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <location filename="../../calib_gui/core_notes.py" line="218" />
         <source>document is larger than the limit of {0} ({1})</source>
         <translation>文档超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="187" />
+        <location filename="../../calib_gui/core_notes.py" line="219" />
         <source>file is larger than the limit of {0}</source>
         <translation>文件超过 {0} 的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <location filename="../../calib_gui/core_notes.py" line="220" />
         <source>file is larger than the limit of {0} ({1})</source>
         <translation>文件超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="189" />
+        <location filename="../../calib_gui/core_notes.py" line="221" />
         <source>is a folder, not a session file</source>
         <translation>是文件夹，不是会话文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="190" />
+        <location filename="../../calib_gui/core_notes.py" line="222" />
         <source>nested more than {0} levels deep in brackets ([ and {{), the limit</source>
         <translation>嵌套超过 {0} 层括号（[ 和 {{）的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="191" />
+        <location filename="../../calib_gui/core_notes.py" line="223" />
         <source>nested more than {0} levels deep in indentation, the limit</source>
         <translation>缩进嵌套超过 {0} 层的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192" />
+        <location filename="../../calib_gui/core_notes.py" line="224" />
         <source>not UTF-8 text (byte {0})</source>
         <translation>不是 UTF-8 文本（第 {0} 字节）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="193" />
+        <location filename="../../calib_gui/core_notes.py" line="225" />
         <source>not a regular file ({0}): read sessions from ordinary files</source>
         <translation>不是普通文件（{0}）：请从普通文件读取会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="196" />
+        <location filename="../../calib_gui/core_notes.py" line="228" />
         <source>anchors and aliases (&amp;, *) are not allowed in session files</source>
         <translation>会话文件中不允许使用锚点和别名（&amp;、*）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="197" />
+        <location filename="../../calib_gui/core_notes.py" line="229" />
         <source>file is empty (expected a BaseCal session)</source>
         <translation>文件为空（应为 BaseCal 会话）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <location filename="../../calib_gui/core_notes.py" line="230" />
         <source>file is empty (expected {0})</source>
         <translation>文件为空（应为 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="199" />
+        <location filename="../../calib_gui/core_notes.py" line="231" />
         <source>invalid YAML: nested too deeply</source>
         <translation>YAML 无效：嵌套过深</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <location filename="../../calib_gui/core_notes.py" line="232" />
         <source>invalid YAML: {0}</source>
         <translation>YAML 无效：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <location filename="../../calib_gui/core_notes.py" line="233" />
         <source>no migration from version {0}</source>
         <translation>无法从版本 {0} 迁移</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <location filename="../../calib_gui/core_notes.py" line="236" />
         <source>duplicate key</source>
         <translation>键重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="205" />
+        <location filename="../../calib_gui/core_notes.py" line="237" />
         <source>expected a list of {0}, got {1}</source>
         <translation>应为由{0}组成的列表，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="206" />
+        <location filename="../../calib_gui/core_notes.py" line="238" />
         <source>expected a list, got {0}</source>
         <translation>应为列表，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="239" />
         <source>expected a mapping (key: value), got {0}</source>
         <translation>应为映射（键: 值），实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <location filename="../../calib_gui/core_notes.py" line="240" />
         <source>expected a number, got {0}</source>
         <translation>应为数字，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="209" />
+        <location filename="../../calib_gui/core_notes.py" line="241" />
         <source>expected a whole number &gt;= 1, got {0}</source>
         <translation>应为 &gt;= 1 的整数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <location filename="../../calib_gui/core_notes.py" line="242" />
         <source>expected one of {0}, got '{1}'</source>
         <translation>应为 {0} 之一，实际为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <location filename="../../calib_gui/core_notes.py" line="243" />
         <source>expected text, got {0}</source>
         <translation>应为文本，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <location filename="../../calib_gui/core_notes.py" line="244" />
         <source>expected true or false, got {0}</source>
         <translation>应为 true 或 false，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <location filename="../../calib_gui/core_notes.py" line="245" />
         <source>expected {0} {1}, got {2}</source>
         <translation>应为 {0} 个{1}，实际为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <location filename="../../calib_gui/core_notes.py" line="246" />
         <source>expected {0}, got {1}</source>
         <translation>应为{0}，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <location filename="../../calib_gui/core_notes.py" line="247" />
         <source>give exactly one of {0}, got {1}</source>
         <translation>请恰好给出 {0} 之一，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <location filename="../../calib_gui/core_notes.py" line="248" />
         <source>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</source>
         <translation>无效文本：孤立代理项 \u{0:04x}（不是 Unicode 字符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <location filename="../../calib_gui/core_notes.py" line="249" />
         <source>joint values</source>
         <translation>关节值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="218" />
+        <location filename="../../calib_gui/core_notes.py" line="250" />
         <source>keys must be plain names</source>
         <translation>键必须是普通名称</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="219" />
+        <location filename="../../calib_gui/core_notes.py" line="251" />
         <source>missing required key 'version'</source>
         <translation>缺少必需的键 version</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <location filename="../../calib_gui/core_notes.py" line="252" />
         <source>missing required key '{0}'</source>
         <translation>缺少必需的键“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
         <source>must be a finite number, got {0}</source>
         <translation>必须是有限数值，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <location filename="../../calib_gui/core_notes.py" line="254" />
         <source>must be a positive number, got {0}</source>
         <translation>必须为正数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <location filename="../../calib_gui/core_notes.py" line="255" />
         <source>must not be empty</source>
         <translation>不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <location filename="../../calib_gui/core_notes.py" line="256" />
         <source>not a BaseCal session (expected 'format: {0}')</source>
         <translation>不是 BaseCal 会话（应有 format: {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <location filename="../../calib_gui/core_notes.py" line="257" />
         <source>numbers</source>
         <translation>数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <location filename="../../calib_gui/core_notes.py" line="259" />
         <source>unknown rotation convention '{0}' (use one of {1})</source>
         <translation>未知旋转约定“{0}”（可用 {1} 之一）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <location filename="../../calib_gui/core_notes.py" line="260" />
         <source>unknown unit kind (units has length and angle)</source>
         <translation>未知单位类别（units 只有 length 和 angle）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="229" />
+        <location filename="../../calib_gui/core_notes.py" line="261" />
         <source>value {0} must be a finite number, got {1}</source>
         <translation>第 {0} 个值必须是有限数值，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="230" />
+        <location filename="../../calib_gui/core_notes.py" line="262" />
         <source>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</source>
         <translation>版本 {0} 由更新的 BaseCal 生成（本程序最高读取 {1}）；请升级 BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <location filename="../../calib_gui/core_notes.py" line="265" />
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>公差 {0}：必须为正数，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <location filename="../../calib_gui/core_notes.py" line="266" />
         <source>a pair needs two robots: add a robot first</source>
         <translation>机器人对需要两台机器人：请先添加机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <location filename="../../calib_gui/core_notes.py" line="267" />
         <source>a positioner has at most {0} axes</source>
         <translation>变位机最多有 {0} 个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <location filename="../../calib_gui/core_notes.py" line="268" />
         <source>a positioner needs at least one axis</source>
         <translation>变位机至少需要一个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <location filename="../../calib_gui/core_notes.py" line="269" />
         <source>axis</source>
         <translation>轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <location filename="../../calib_gui/core_notes.py" line="270" />
         <source>every robot is already paired with {0}</source>
         <translation>每台机器人都已与 {0} 组成机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <location filename="../../calib_gui/core_notes.py" line="271" />
         <source>master and slave must be different robots</source>
         <translation>主、从机器人必须不同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <location filename="../../calib_gui/core_notes.py" line="272" />
         <source>positioner</source>
         <translation>变位机</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <location filename="../../calib_gui/core_notes.py" line="273" />
         <source>robot</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="242" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>robot '{0}' is used by {1}: change or remove that first</source>
         <translation>机器人“{0}”被 {1} 使用：请先修改或删除</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="243" />
+        <location filename="../../calib_gui/core_notes.py" line="275" />
         <source>the {0} name must not be empty</source>
         <translation>{0}名称不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <location filename="../../calib_gui/core_notes.py" line="276" />
         <source>there is already a {0} (or robot) named '{1}'</source>
         <translation>已有名为“{1}”的{0}（或机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <location filename="../../calib_gui/core_notes.py" line="277" />
         <source>unknown fit '{0}'</source>
         <translation>未知拟合“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <location filename="../../calib_gui/core_notes.py" line="278" />
         <source>unknown method '{0}'</source>
         <translation>未知方法“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <location filename="../../calib_gui/core_notes.py" line="279" />
         <source>unknown robot '{0}'</source>
         <translation>未知机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="250" />
+        <location filename="../../calib_gui/core_notes.py" line="282" />
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>名称必须是一行可见文字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="251" />
+        <location filename="../../calib_gui/core_notes.py" line="283" />
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>变位机有 1 到 {0} 个轴，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <location filename="../../calib_gui/core_notes.py" line="284" />
         <source>duplicate axis name '{0}'</source>
         <translation>轴名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <location filename="../../calib_gui/core_notes.py" line="285" />
         <source>duplicate positioner '{0}' measured by '{1}'</source>
         <translation>由“{1}”测量的变位机“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <location filename="../../calib_gui/core_notes.py" line="286" />
         <source>duplicate robot name '{0}'</source>
         <translation>机器人名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <location filename="../../calib_gui/core_notes.py" line="287" />
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>应有 {0} 个关节值（每轴一个），实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="256" />
+        <location filename="../../calib_gui/core_notes.py" line="288" />
         <source>expected {0} joint values, got {1}</source>
         <translation>应有 {0} 个关节值，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="257" />
+        <location filename="../../calib_gui/core_notes.py" line="289" />
         <source>master and slave are the same robot '{0}'</source>
         <translation>主、从机器人是同一台机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="290" />
         <source>must be a positive number, got {0!r}</source>
         <translation>必须为正数，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="260" />
+        <location filename="../../calib_gui/core_notes.py" line="292" />
         <source>positioner name '{0}' is also a robot name</source>
         <translation>变位机名称“{0}”与机器人名称相同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="261" />
+        <location filename="../../calib_gui/core_notes.py" line="293" />
         <source>robot '{0}' is on two tracks</source>
         <translation>机器人“{0}”在两条导轨上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="262" />
+        <location filename="../../calib_gui/core_notes.py" line="294" />
         <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>机器人“{0}”在导轨上：请将其设为该机器人对的从机器人（导轨位置按从机器人记录）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="226" />
-        <location filename="../../calib_gui/core_notes.py" line="263" />
+        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="295" />
         <source>unknown alignment method '{0}' (use laser or visual)</source>
         <translation>未知对准方式“{0}”（可用 laser 或 visual）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="264" />
+        <location filename="../../calib_gui/core_notes.py" line="296" />
         <source>unknown angle unit '{0}' (use deg or rad)</source>
         <translation>未知角度单位“{0}”（可用 deg 或 rad）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="265" />
+        <location filename="../../calib_gui/core_notes.py" line="297" />
         <source>unknown axis type '{0}' (use rotary or linear)</source>
         <translation>未知轴类型“{0}”（可用 rotary 或 linear）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="266" />
+        <location filename="../../calib_gui/core_notes.py" line="298" />
         <source>unknown fit '{0}' (use {1})</source>
         <translation>未知拟合“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="267" />
+        <location filename="../../calib_gui/core_notes.py" line="299" />
         <source>unknown length unit '{0}' (use mm or m)</source>
         <translation>未知长度单位“{0}”（可用 mm 或 m）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="268" />
+        <location filename="../../calib_gui/core_notes.py" line="300" />
         <source>unknown method '{0}' (use {1})</source>
         <translation>未知方法“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <location filename="../../calib_gui/core_notes.py" line="301" />
         <source>unknown robot '{0}' ({1}; robots are: {2})</source>
         <translation>未知机器人“{0}”（{1}；现有机器人：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="272" />
+        <location filename="../../calib_gui/core_notes.py" line="304" />
         <source>{0} or {1}</source>
         <translation>{0} 或 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="273" />
+        <location filename="../../calib_gui/core_notes.py" line="305" />
         <source>{0}, {1}</source>
         <translation>{0}，{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274" />
+        <location filename="../../calib_gui/core_notes.py" line="306" />
         <source>{0}; {1}</source>
         <translation>{0}；{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="277" />
+        <location filename="../../calib_gui/core_notes.py" line="309" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="278" />
+        <location filename="../../calib_gui/core_notes.py" line="310" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS 错误 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279" />
+        <location filename="../../calib_gui/core_notes.py" line="311" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS 拒绝登录（用户名/密码？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="280" />
+        <location filename="../../calib_gui/core_notes.py" line="312" />
         <source>RWS: {0}</source>
         <translation>RWS：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281" />
+        <location filename="../../calib_gui/core_notes.py" line="313" />
         <source>expected an abb:// URL</source>
         <translation>应为 abb:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="282" />
+        <location filename="../../calib_gui/core_notes.py" line="314" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>Robot Web Services 是否可达（WAN 口）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="283" />
+        <location filename="../../calib_gui/core_notes.py" line="315" />
         <source>malformed robtarget answer: {0}</source>
         <translation>robtarget 应答格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="284" />
+        <location filename="../../calib_gui/core_notes.py" line="316" />
         <source>malformed robtarget: {0}</source>
         <translation>robtarget 格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285" />
+        <location filename="../../calib_gui/core_notes.py" line="317" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="288" />
-        <location filename="../../calib_gui/core_notes.py" line="373" />
+        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="405" />
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="289" />
+        <location filename="../../calib_gui/core_notes.py" line="321" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>{0:g} s 无应答（控制器死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290" />
+        <location filename="../../calib_gui/core_notes.py" line="322" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>{0:g} s 内无读数（状态 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291" />
-        <location filename="../../calib_gui/core_notes.py" line="346" />
+        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <location filename="../../calib_gui/core_notes.py" line="378" />
         <source>robot URL must not be empty</source>
         <translation>机器人地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294" />
+        <location filename="../../calib_gui/core_notes.py" line="326" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="297" />
+        <location filename="../../calib_gui/core_notes.py" line="329" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY 关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="298" />
+        <location filename="../../calib_gui/core_notes.py" line="330" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY 立即关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299" />
+        <location filename="../../calib_gui/core_notes.py" line="331" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300" />
+        <location filename="../../calib_gui/core_notes.py" line="332" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301" />
+        <location filename="../../calib_gui/core_notes.py" line="333" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302" />
+        <location filename="../../calib_gui/core_notes.py" line="334" />
         <source>expected a kuka:// URL</source>
         <translation>应为 kuka:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303" />
+        <location filename="../../calib_gui/core_notes.py" line="335" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="304" />
+        <location filename="../../calib_gui/core_notes.py" line="336" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="305" />
+        <location filename="../../calib_gui/core_notes.py" line="337" />
         <source>{0}: {1}</source>
         <translation>{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308" />
+        <location filename="../../calib_gui/core_notes.py" line="340" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>无法连接端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309" />
-        <location filename="../../calib_gui/core_notes.py" line="334" />
+        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="366" />
         <source>connection refused on port {0}</source>
         <translation>端口 {0} 拒绝连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310" />
+        <location filename="../../calib_gui/core_notes.py" line="342" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311" />
+        <location filename="../../calib_gui/core_notes.py" line="343" />
         <source>unknown host name</source>
         <translation>未知主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315" />
+        <location filename="../../calib_gui/core_notes.py" line="347" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="316" />
+        <location filename="../../calib_gui/core_notes.py" line="348" />
         <source>connection lost (simulated)</source>
         <translation>连接中断（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="317" />
+        <location filename="../../calib_gui/core_notes.py" line="349" />
         <source>connection refused (simulated)</source>
         <translation>拒绝连接（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="318" />
+        <location filename="../../calib_gui/core_notes.py" line="350" />
         <source>expected a sim:// URL</source>
         <translation>应为 sim:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319" />
+        <location filename="../../calib_gui/core_notes.py" line="351" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="352" />
         <source>option 'seed': must be a whole number</source>
         <translation>选项 seed：必须为整数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <location filename="../../calib_gui/core_notes.py" line="353" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="324" />
+        <location filename="../../calib_gui/core_notes.py" line="356" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>该控制器未使用外部轴 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325" />
+        <location filename="../../calib_gui/core_notes.py" line="357" />
         <source>no external axis '{0}' (the controller reports {1})</source>
         <translation>没有外部轴“{0}”（控制器报告的是 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="326" />
+        <location filename="../../calib_gui/core_notes.py" line="358" />
         <source>the controller reports no external axes, so there is no '{0}'</source>
         <translation>控制器未报告外部轴，因此没有“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="327" />
+        <location filename="../../calib_gui/core_notes.py" line="359" />
         <source>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</source>
         <translation>控制器未报告外部轴，因此没有“{0}”（UR 机械臂没有外部轴：请手动输入变位机关节值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="330" />
+        <location filename="../../calib_gui/core_notes.py" line="362" />
         <source>RTDE connection lost</source>
         <translation>RTDE 连接中断</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="331" />
+        <location filename="../../calib_gui/core_notes.py" line="363" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE 读取失败（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="332" />
+        <location filename="../../calib_gui/core_notes.py" line="364" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="333" />
+        <location filename="../../calib_gui/core_notes.py" line="365" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335" />
+        <location filename="../../calib_gui/core_notes.py" line="367" />
         <source>expected a ur:// URL</source>
         <translation>应为 ur:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336" />
+        <location filename="../../calib_gui/core_notes.py" line="368" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>控制器是否开机，RTDE 是否可达？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="337" />
+        <location filename="../../calib_gui/core_notes.py" line="369" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340" />
+        <location filename="../../calib_gui/core_notes.py" line="372" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="373" />
         <source>missing host name</source>
         <translation>缺少主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="342" />
+        <location filename="../../calib_gui/core_notes.py" line="374" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="343" />
+        <location filename="../../calib_gui/core_notes.py" line="375" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344" />
+        <location filename="../../calib_gui/core_notes.py" line="376" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345" />
+        <location filename="../../calib_gui/core_notes.py" line="377" />
         <source>port must be a number 0-65535</source>
         <translation>端口必须是 0-65535 的数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="347" />
+        <location filename="../../calib_gui/core_notes.py" line="379" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>未知控制器协议“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="348" />
+        <location filename="../../calib_gui/core_notes.py" line="380" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>未知选项“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="351" />
+        <location filename="../../calib_gui/core_notes.py" line="383" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352" />
+        <location filename="../../calib_gui/core_notes.py" line="384" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 实例 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353" />
+        <location filename="../../calib_gui/core_notes.py" line="385" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>无法访问 UDP 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354" />
+        <location filename="../../calib_gui/core_notes.py" line="386" />
         <source>expected a yaskawa:// URL</source>
         <translation>应为 yaskawa:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355" />
+        <location filename="../../calib_gui/core_notes.py" line="387" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356" />
+        <location filename="../../calib_gui/core_notes.py" line="388" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357" />
+        <location filename="../../calib_gui/core_notes.py" line="389" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>选项 ppu：1 到 8 个正数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="358" />
+        <location filename="../../calib_gui/core_notes.py" line="390" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="359" />
+        <location filename="../../calib_gui/core_notes.py" line="391" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360" />
+        <location filename="../../calib_gui/core_notes.py" line="392" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <location filename="../../calib_gui/core_notes.py" line="393" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="364" />
+        <location filename="../../calib_gui/core_notes.py" line="396" />
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="365" />
+        <location filename="../../calib_gui/core_notes.py" line="397" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366" />
+        <location filename="../../calib_gui/core_notes.py" line="398" />
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="367" />
+        <location filename="../../calib_gui/core_notes.py" line="399" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="368" />
+        <location filename="../../calib_gui/core_notes.py" line="400" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="369" />
+        <location filename="../../calib_gui/core_notes.py" line="401" />
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="372" />
+        <location filename="../../calib_gui/core_notes.py" line="404" />
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="374" />
+        <location filename="../../calib_gui/core_notes.py" line="406" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="375" />
+        <location filename="../../calib_gui/core_notes.py" line="407" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="378" />
+        <location filename="../../calib_gui/core_notes.py" line="410" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>
@@ -4311,39 +4438,39 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>残差异常偏大；见其残差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="65" />
+        <location filename="../../calib_gui/models/cells.py" line="70" />
         <source>'{0}' is not yes/no (use 1/0, true/false, yes/no)</source>
         <extracomment>Without diagnostics, a residual larger than this many touch sigmas is highlighted as unusually large. Marks in the residual cell (never colour alone). ``data(index, SOURCE_ROLE)``: ``"controller"`` (recorded from the robot) or ``"typed"``; the mark beside its row number.</extracomment>
         <translation>“{0}”不是是/否（可用 1/0、true/false、yes/no）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="72" />
+        <location filename="../../calib_gui/models/cells.py" line="77" />
         <source>'{0}' is not an alignment (use laser or visual; 'l' or 'v' is enough)</source>
         <translation>“{0}”不是对准方式（可用 laser 或 visual；输入 l 或 v 即可）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="100" />
+        <location filename="../../calib_gui/models/cells.py" line="105" />
         <source>Type a number: decimal comma and − are accepted; Delete clears</source>
         <extracomment>Header tooltips by column kind.</extracomment>
         <translation>输入数字：可用小数逗号和 −；Delete 清除</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="101" />
+        <location filename="../../calib_gui/models/cells.py" line="106" />
         <source>A name for the touch (free text)</source>
         <translation>触点名称（任意文字）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="102" />
+        <location filename="../../calib_gui/models/cells.py" line="107" />
         <source>laser (confirmed by the sensor) or visual; type l or v</source>
         <translation>laser（由传感器确认）或 visual；输入 l 或 v</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="103" />
+        <location filename="../../calib_gui/models/cells.py" line="108" />
         <source>Untick to leave the touch out of the fit (Space toggles)</source>
         <translation>取消勾选则该触点不参与拟合（空格键切换）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/cells.py" line="104" />
+        <location filename="../../calib_gui/models/cells.py" line="109" />
         <source>Distance between the touch and the fitted model</source>
         <translation>触点与拟合模型之间的距离</translation>
     </message>

@@ -1,0 +1,129 @@
+"""What the panels show of the core's texts, in Simplified Chinese: the diagnostics of an inconsistent session,
+its verdict banner and status-bar line, the solver's problems.  What may stay Latin is a unit, a touch label,
+a name from the session or an identifier of the session file (``least_squares``)."""
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+import core
+from calib_gui import i18n
+
+from ..conftest import sample
+
+CJK = re.compile(r"[\u4e00-\u9fff]")
+
+
+@pytest.fixture
+def chinese(qapp):
+    assert i18n.install_translator("zh_CN")
+    yield
+    i18n.install_translator("en")
+
+
+#: Proper nouns, units and identifiers that are the same in every language (the session's own words too).
+LATIN = {"mm", "deg", "rad", "sigma", "RMS", "LOO", "chi2", "HBS150", "tilt", "turn", "known_angles", "least_squares",
+         "touch_sigma", "BaseCal", "XYZ", "TCP", "dof"}
+
+
+def english_words(text: str, allowed: set[str] = frozenset()) -> list[str]:
+    words = re.findall(r"[A-Za-z][A-Za-z0-9_\-]*", text)
+    return [w for w in words if sum(c.isalpha() for c in w) >= 2 and w not in LATIN | set(allowed)
+            and not re.fullmatch(r"[A-Z]\d+", w)]  # touch labels B3, H1
+
+
+def flipped_b3(tmp_path: Path) -> Path:
+    """The paper's session with B3's Z typed with the wrong sign (the verdict names B3, the fit is inconsistent)."""
+    text = sample("hbs150_paper.yaml").read_text(encoding="utf-8")
+    assert "[1028.76, 145.397, 40.221]" in text
+    path = tmp_path / "flipped.yaml"
+    path.write_text(text.replace("[1028.76, 145.397, 40.221]", "[1028.76, 145.397, -40.221]"), encoding="utf-8")
+    return path
+
+
+def test_an_inconsistent_session_in_chinese_diagnostics_and_verdict(main_window, tmp_path, chinese):
+    w = main_window(flipped_b3(tmp_path))
+    assert w.ctl.wait_idle()
+    tab = w.positioner_tab
+    panel = tab.diagnostics
+    tab.side_tabs.setCurrentWidget(panel)
+    w.ctl.wait_idle()
+    texts = {"consistency": panel.consistency.text(), "outliers": panel.outliers.text(), "influence": panel.influence.text(),
+             "warnings": panel.warnings.text()}
+    table = panel.touch_table
+    texts |= {f"touch {r},{c}": panel.cell_text(table, r, c) for r in range(table.rowCount()) for c in range(table.columnCount())}
+    texts |= {f"touch tip {r}": table.item(r, 0).toolTip() for r in range(table.rowCount())}
+    texts |= {f"header {c}": table.horizontalHeaderItem(c).text() for c in range(table.columnCount())}
+    bad = {k: english_words(v) for k, v in texts.items() if english_words(v)}
+    assert bad == {}
+    assert "残差过大" in texts["consistency"] and "离群点" in texts["outliers"]
+    tab.side_tabs.setCurrentWidget(tab.results)
+    banner = tab.results.verdict_banner
+    assert banner.isVisible() and CJK.search(banner.label.text())
+    assert english_words(banner.label.text()) == [], banner.label.text()
+    assert [english_words(b.text()) for b in banner.buttons] == [[]] * len(banner.buttons)
+    assert all(english_words(b.toolTip()) == [] for b in banner.buttons)
+    assert english_words(w.verdict_label.text()) == [] and english_words(w.verdict_label.toolTip()) == []
+
+
+def test_solver_problems_in_the_results_panel_in_chinese(main_window, tmp_path, chinese):
+    s = core.load_session(sample("hbs150_paper.yaml"))
+    del s.positioners[0].axes[1].touches[2:]  # turn: 2 touches
+    w = main_window(None, session=s)
+    assert w.ctl.wait_idle()
+    lines = w.positioner_tab.results.problems.lines
+    assert any("轴“turn”至少需要 3 个启用的触点，实际 2 个" in line for line in lines), lines
+    assert all(english_words(line) == [] for line in lines), lines
+
+
+@pytest.mark.parametrize("code", ["zh_CN", "en"])
+def test_the_cell_tab_shows_both_copy_buttons_whole_at_1280x800(main_window, qtbot, code):
+    """The narrow layout gives the frames pane about 280 px: the 4x4 and its copy buttons fit it, no scrolling."""
+    from PySide6.QtCore import QPoint, QRect
+    from PySide6.QtWidgets import QScrollArea
+
+    assert i18n.install_translator(code)
+    try:
+        w = main_window(sample("cell3_loop.yaml"))
+        w.resize(1280, 800)
+        w.tabs.setCurrentWidget(w.cell_tab)
+        w.flush()
+        qtbot.wait(50)
+        panel = w.cell_panel
+        viewport = panel.findChild(QScrollArea).viewport()
+        buttons = [panel.copy_row.itemAt(i).widget() for i in range(panel.copy_row.count())]
+        buttons = [b for b in buttons if b is not None]
+        assert len(buttons) == 2 and all(b.isVisible() for b in buttons)
+        for b in buttons:
+            assert viewport.rect().contains(QRect(b.mapTo(viewport, QPoint(0, 0)), b.size())), (b.text(), viewport.size())
+            assert b.width() >= b.sizeHint().width()  # the text is not elided or cut
+        assert viewport.rect().contains(QRect(panel.matrix_table.mapTo(viewport, QPoint(0, 0)), panel.matrix_table.size()))
+    finally:
+        i18n.install_translator("en")
+
+
+def test_a_device_fault_detail_is_translated_with_its_address_kept(main_window, settings, chinese):
+    from calib_gui.panels.robot import RobotPanel
+    from core.note import Note
+    from core.robot import RobotConnectError
+    from core.robot.sim import forget_cells
+
+    def refuse(url: str):
+        raise RobotConnectError(url, Note("connection refused on port {0}", 7000), "KUKA")
+
+    panel = RobotPanel(refuse, settings)
+    w = main_window(None, robot=panel)
+    panel.choose_driver("kuka", "10.0.0.9")
+    assert not panel.connect_robot()
+    assert panel.status_label.text() == "无法连接到控制器\nKUKA kuka://10.0.0.9: 端口 7000 拒绝连接"
+    assert w.device_label.text() == "\u26a0 机器人故障：KUKA kuka://10.0.0.9: 端口 7000 拒绝连接"
+    forget_cells()
+    real = RobotPanel(None, settings)  # the core's own factory refuses the option
+    try:
+        assert not real.connect_robot("sim://zh-bad?tol=0")
+        assert real.status_label.text().endswith("sim sim://zh-bad?tol=0: 选项 tol：必须 > 0"), real.status_label.text()
+    finally:
+        real.disconnect_robot()
+        forget_cells()
