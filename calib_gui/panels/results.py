@@ -273,7 +273,7 @@ class PositionerResultsPanel(ResultsPanel):
             self.fields["common_normal"].setText(pm(fit.common_normal, unit=L))
         else:
             for key in ("link_length", "axis_angle", "common_normal"):
-                self.fields[key].setText("\u2014 (needs two solved axes)" if fit is not None else "\u2014")
+                self.fields[key].setText(tr("\u2014 (needs two solved axes)") if fit is not None else "\u2014")
         self.fields["chi2"].setText(f"{fit.chi2:.2f} / {fit.dof}" if fit is not None and fit.chi2 is not None else "\u2014")
         self._show_nominal(pos, fit, ang)
         self.problems.show_problems(s, *problems_under(self.ctl, self.ctl.results, str(SessionPath(positioner=self.index))))

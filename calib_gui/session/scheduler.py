@@ -43,6 +43,8 @@ from PySide6.QtCore import (
     Slot,
 )
 
+from calib_gui.core_text import shown
+from calib_gui.tr import tr
 from core.calibration.cell import reexpress
 from core.errors import BaseCalError
 from core.model.session import Session, validate_session
@@ -165,9 +167,9 @@ def _error_line(session: Session, problems: list[tuple[str, str]]) -> str:
     if not problems:
         return ""
     where, msg = problems[0]
-    error = f"{describe_where(session, where)}: {msg}" if where else msg
+    error = f"{describe_where(session, where)}: {shown(msg)}" if where else shown(msg)
     if len(problems) > 1:
-        error += f" (+{len(problems) - 1} more)"
+        error += tr(" (+{0} more)").format(len(problems) - 1)
     return error
 
 

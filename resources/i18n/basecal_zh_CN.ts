@@ -1875,6 +1875,11 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>{0} / {1}</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/panels/results.py" line="276" />
+        <source>— (needs two solved axes)</source>
+        <translation>—（需要两个已求解的轴）</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/panels/results.py" line="287" />
         <source>Centre of the first feature's circle, on the axis line</source>
         <translation>第一个特征圆的圆心，位于轴线上</translation>
@@ -2707,7 +2712,9 @@ frame the touches' X Y Z are in</source>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="110" />
+        <location filename="../../calib_gui/session/scheduler.py" line="172" />
         <source> (+{0} more)</source>
+        <extracomment>Three solves in a row slower than this (ms) move later solves off the GUI thread. Diagnostics are computed this long (ms) after the last new result (one per pause in typing). Sessions with more touches than this are solved on a worker thread from the start. Leave-one-out variant of the live diagnostics (see :func:`core.analysis.diagnostics.diagnose`).</extracomment>
         <translation>（另有 {0} 项）</translation>
     </message>
     <message>
