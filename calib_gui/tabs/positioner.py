@@ -316,8 +316,8 @@ class PositionerTab(GuidedMode, DiagnosticsSide, QWidget):
             row = QHBoxLayout()
             edit = QLineEdit(pos.axes[k].name, box)
             edit.setObjectName(f"axisName{k}")
-            edit.setToolTip(f"Name of axis {k + 1} (its joint column in both tables); axes go in kinematic order, ground first,\n"
-                            "e.g. tilt, then turn")
+            edit.setToolTip(tr("Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,\n"
+                               "e.g. tilt, then turn").format(k + 1))
             edit.editingFinished.connect(lambda k=k, e=edit: self._rename_axis(k, e))
             remove = QToolButton(box)
             remove.setText(tr("Remove axis"))

@@ -2228,6 +2228,13 @@ frame the touches' X Y Z are in</translation>
         <translation>Axis {0}  (Alt+{0}: its table)</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/tabs/positioner.py" line="319" />
+        <source>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
+e.g. tilt, then turn</source>
+        <translation>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
+e.g. tilt, then turn</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/tabs/positioner.py" line="323" />
         <source>Remove axis</source>
         <translation>Remove axis</translation>

@@ -2228,6 +2228,13 @@ frame the touches' X Y Z are in</source>
         <translation>轴 {0}（Alt+{0}：跳到其表格）</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/tabs/positioner.py" line="319" />
+        <source>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
+e.g. tilt, then turn</source>
+        <translation>轴 {0} 的名称（即两个表格中的关节列名）；轴按运动链顺序排列，从地面开始，
+例如先 tilt 后 turn</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/tabs/positioner.py" line="323" />
         <source>Remove axis</source>
         <translation>删除轴</translation>
