@@ -31,7 +31,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QCoreApplication, QLocale, QSettings, QTranslator
+from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QSettings, QTranslator
 from PySide6.QtGui import QFont, QFontDatabase, QGuiApplication
 
 import resources
@@ -72,6 +72,11 @@ def install_translator(code: str) -> bool:
     t = QTranslator(app)
     if not t.load(str(qm_path(code))):
         return False
+    # Qt's own texts (dialog buttons: Close, Cancel, Yes, No; context menus), from the Qt installation
+    qt = QTranslator(app)
+    if qt.load(f"qtbase_{code}", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)):
+        app.installTranslator(qt)
+        _installed.append(qt)
     app.installTranslator(t)
     _installed.append(t)
     return True

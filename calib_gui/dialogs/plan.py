@@ -25,7 +25,7 @@ from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QDialog, QDialogButtonBox, QTabWidget, QVBoxLayout, QWidget
 
 from calib_gui.core_text import shown
-from calib_gui.tr import tr
+from calib_gui.tr import QT_TR_NOOP, tr
 from core.analysis.planning import PositionerLayout, PositionerPlan, PositionerPrediction, predict_positioner
 from core.errors import CalibrationError
 
@@ -34,9 +34,9 @@ from .plan_rows import editable, fill_comparison, plan_name, plan_touches, read_
 
 __all__ = ["DEFAULT_PAIR_PLANS", "DEFAULT_PLANS", "PlanDialog", "plan_touches"]
 
-DEFAULT_PLANS = (("4 angles over 90 deg (paper)", ("-30,0,30,60", "0,80,160,240")),
-                 ("6 over 150 / 300 deg", ("-60..90:6", "0..300:6")))
-DEFAULT_PAIR_PLANS = (("paper P1..P4", "paper", 250.0), ("cube corners", "box", 300.0))
+DEFAULT_PLANS = ((QT_TR_NOOP("4 angles over 90 deg (paper)"), ("-30,0,30,60", "0,80,160,240")),
+                 (QT_TR_NOOP("6 over 150 / 300 deg"), ("-60..90:6", "0..300:6")))
+DEFAULT_PAIR_PLANS = ((QT_TR_NOOP("paper P1..P4"), "paper", 250.0), (QT_TR_NOOP("cube corners"), "box", 300.0))
 
 
 class PlanDialog(QDialog):
@@ -74,9 +74,9 @@ class PlanDialog(QDialog):
         self._build(sigma, layout)
         self._busy = True
         for name, angles in (DEFAULT_PLANS if len(self.axis_names) == 2 else ()):
-            self.add_plan(name, angles)
+            self.add_plan(tr(name), angles)  # the starting plans' names in the installed language
         for name, kind, size in DEFAULT_PAIR_PLANS:
-            self._add_pair_row(name, kind, size)
+            self._add_pair_row(tr(name), kind, size)
         self._busy = False
         self._connect()
         self.recompute()

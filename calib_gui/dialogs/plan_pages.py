@@ -57,7 +57,7 @@ class NoiseBox(QGroupBox):
             for name, s in zip(axis_names, self.radii):
                 form.addRow(tr("Feature radius ({0})").format(name), s)
         else:
-            form.addRow(tr("Geometry"), QLabel(f"{layout.name} as solved ({len(layout.axis_names)} axes)", self))
+            form.addRow(tr("Geometry"), QLabel(tr("{0} as solved ({1} axes)").format(layout.name, len(layout.axis_names)), self))
             for s in [self.link, *self.radii]:
                 s.hide()
 
@@ -70,7 +70,7 @@ class PositionerPage(QWidget):
         page_lay = QVBoxLayout(self)
         plans = QGroupBox(tr("Plans (joint values in deg: -30,0,30,60 or -30..60:4; radius optional)"), self)
         pl = QVBoxLayout(plans)
-        cols = ["Name"] + [f"{a} angles" for a in axis_names] + [f"{a} radius (mm)" for a in axis_names]
+        cols = [tr("Name")] + [tr("{0} angles").format(a) for a in axis_names] + [tr("{0} radius (mm)").format(a) for a in axis_names]
         self.plan_table = _table(0, len(cols), plans, cols)
         self.plan_table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.plan_table.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)

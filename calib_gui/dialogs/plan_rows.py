@@ -126,7 +126,7 @@ def fill_comparison(table: QTableWidget, columns: list[tuple[str, list[tuple[str
     table.setRowCount(len(labels))
     table.setColumnCount(len(columns))
     table.setHorizontalHeaderLabels([name for name, _ in columns])
-    table.setVerticalHeaderLabels(labels)
+    table.setVerticalHeaderLabels([shown(lab) for lab in labels])
     for r, lab in enumerate(labels):
         vals = [dict(rows).get(lab) for _, rows in columns]
         finite = [v for v in vals if v is not None and math.isfinite(v)]
@@ -189,7 +189,7 @@ def solved_layout(session: Any, results: Any, positioner: int | None = None
     blocks = blocks_of(pos, session)
     blocks = [[(tuple(q[k] for k in fit.axis_indices), f) for q, f in blocks[k]] for k in fit.axis_indices]
     try:
-        current = predict_blocks(lay, blocks, sig, "current touches", "the session's touches")
+        current = predict_blocks(lay, blocks, sig, tr("current touches"), tr("the session's touches"))
     except CalibrationError:
         current = None
     return pos.name, lay, current, sig

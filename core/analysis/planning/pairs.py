@@ -45,11 +45,12 @@ class PairPrediction:
     working_point: float | None = None
 
     def rows(self) -> list[tuple[str, float | None]]:
-        out: list[tuple[str, float | None]] = [("points", float(self.points)), ("rotation (deg)", self.rotation),
-                                               ("translation at centroid (mm)", self.translation), ("error at 1 m (mm)", self.at_1m),
-                                               ("rotation condition number", self.condition)]
+        out: list[tuple[str, float | None]] = [(Note("points"), float(self.points)), (Note("rotation (deg)"), self.rotation),
+                                               (Note("translation at centroid (mm)"), self.translation),
+                                               (Note("error at 1 m (mm)"), self.at_1m),
+                                               (Note("rotation condition number"), self.condition)]
         if self.working_point is not None:
-            out.append(("translation at working point (mm)", self.working_point))
+            out.append((Note("translation at working point (mm)"), self.working_point))
         return out
 
     def to_dict(self) -> dict:

@@ -68,15 +68,17 @@ class PositionerPrediction:
 
     def rows(self) -> list[tuple[str, float | None]]:
         """(label, value) for a side-by-side table."""
-        out: list[tuple[str, float | None]] = [("touches", float(self.touches))]
+        out: list[tuple[str, float | None]] = [(Note("touches"), float(self.touches))]
         for name, s in zip(self.axis_names, self.axes):
-            out += [(f"{name} origin across (mm)", s.get("origin_across")), (f"{name} origin along (mm)", s.get("origin_along")),
-                    (f"{name} direction (deg)", s.get("direction"))]
-            out += [(f"{name} scale", s["scale"])] if "scale" in s else [(f"{name} radius (mm)", s.get("radius"))]
+            out += [(Note("{0} origin across (mm)", name), s.get("origin_across")),
+                    (Note("{0} origin along (mm)", name), s.get("origin_along")),
+                    (Note("{0} direction (deg)", name), s.get("direction"))]
+            out += [(Note("{0} scale", name), s["scale"])] if "scale" in s else [(Note("{0} radius (mm)", name), s.get("radius"))]
         if self.link_length is not None:
-            out += [("link length (mm)", self.link_length), ("axis angle (deg)", self.axis_angle)]
+            out += [(Note("link length (mm)"), self.link_length), (Note("axis angle (deg)"), self.axis_angle)]
         if self.frame:
-            out += [("frame rotation (deg)", self.frame.get("rotation")), ("frame translation (mm)", self.frame.get("translation"))]
+            out += [(Note("frame rotation (deg)"), self.frame.get("rotation")),
+                    (Note("frame translation (mm)"), self.frame.get("translation"))]
         return out
 
     def to_dict(self) -> dict:

@@ -43,8 +43,9 @@ class TrackPrediction:
     far_end: float
 
     def rows(self) -> list[tuple[str, float | None]]:
-        return [("touches", float(self.touches)), ("track direction (deg)", self.direction), ("track scale (ppm)", self.scale * 1e6),
-                (f"base error from the travel at {self.far_end:g} mm (mm)", self.at_far_end)]
+        return [(Note("touches"), float(self.touches)), (Note("track direction (deg)"), self.direction),
+                (Note("track scale (ppm)"), self.scale * 1e6),
+                (Note("base error from the travel at {0:g} mm (mm)", self.far_end), self.at_far_end)]
 
     def to_dict(self) -> dict:
         return {"name": self.name, "touches": self.touches, "direction": self.direction, "scale": self.scale,

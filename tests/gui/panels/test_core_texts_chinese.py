@@ -127,3 +127,23 @@ def test_a_device_fault_detail_is_translated_with_its_address_kept(main_window, 
     finally:
         real.disconnect_robot()
         forget_cells()
+
+
+def test_qts_own_dialog_buttons_are_chinese(chinese):
+    """Qt's standard buttons (Close, Cancel, Yes, No) come from Qt's own translation, installed with ours."""
+    from PySide6.QtWidgets import QDialogButtonBox
+
+    B = QDialogButtonBox.StandardButton
+    box = QDialogButtonBox(B.Close | B.Cancel | B.Yes | B.No)
+    texts = [box.button(b).text() for b in (B.Close, B.Cancel, B.Yes, B.No)]
+    assert all(CJK.search(t) for t in texts), texts
+
+
+def test_plan_dialog_predictions_are_chinese(main_window, chinese):
+    w = main_window(sample("hbs150_paper.yaml"))
+    d = w.positioner_tab.open_plan_dialog()
+    t = d.results_table
+    rows = [t.verticalHeaderItem(r).text() for r in range(t.rowCount())]
+    cols = [t.horizontalHeaderItem(c).text() for c in range(t.columnCount())]
+    assert rows and all(english_words(x) == [] for x in rows + cols), (rows, cols)
+    d.close()
