@@ -5,6 +5,7 @@ the sources are ``resources/i18n/basecal_<lang>.ts`` (``pyside6-lupdate``),
 compiled to ``.qm`` with ``pyside6-lrelease`` and shipped as package data.
 After changing texts::
 
+    python -m tests.support.note_templates   (after changing a core message: relists calib_gui/core_notes.py)
     pyside6-lupdate -no-obsolete $(git ls-files 'calib_gui/*.py') -ts resources/i18n/basecal_zh_CN.ts
     (same for basecal_en.ts; translate the new messages, e.g. in pyside6-linguist)
     pyside6-lrelease resources/i18n/basecal_zh_CN.ts -qm resources/i18n/basecal_zh_CN.qm

@@ -22,7 +22,8 @@ from core.model.edits import EditError, add_robot
 from core.note import Note
 from core.robot import RobotConnectError
 from core.sensor.errors import describe_open_error
-from tests.support.note_templates import note_templates
+from tests.support.note_templates import CORE_NOTES as CORE_NOTES_FILE
+from tests.support.note_templates import core_notes_source, note_templates
 
 from .conftest import sample
 
@@ -44,9 +45,14 @@ def test_every_note_template_in_the_core_is_listed_for_translation():
     found = note_templates()
     assert found.dynamic == [], "Note(...) with a template that is not a literal or a *_TEXTS constant"
     assert len(found.all()) > 150
-    assert found.all() - LISTED == set(), "new core texts: run the generator of calib_gui/core_notes.py, lupdate, translate"
+    assert found.all() - LISTED == set(), "new core texts: python -m tests.support.note_templates, then lupdate and translate"
     stale = set(chain.from_iterable(CORE_TEMPLATES.values())) - found.all()
     assert stale == set(), "listed but no longer made by the core"
+
+
+def test_the_generated_list_is_current():
+    assert CORE_NOTES_FILE.read_text(encoding="utf-8") == core_notes_source(note_templates()), \
+        "calib_gui/core_notes.py is stale: python -m tests.support.note_templates"
 
 
 def test_the_template_finder_sees_literals_constants_choices_and_refuses_f_strings(tmp_path):
