@@ -191,6 +191,11 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
     "core/io/dense_touches.py": (
         QT_TR_NOOP("no touch of the writer's form at offset {0}"),
     ),
+    "core/io/lenient.py": (
+        QT_TR_NOOP("a list or mapping"),
+        QT_TR_NOOP("line {0}: '{1}' is not a finite number"),
+        QT_TR_NOOP("line {0}: {1}"),
+    ),
     "core/io/pendant.py": (
         QT_TR_NOOP("'{0}' cannot be converted to {1}"),
         QT_TR_NOOP("'{0}' is not a number (an axis letter only goes in an X, Y or Z column)"),

@@ -61,16 +61,16 @@ def _probe_gl() -> tuple[bool, str]:
     try:
         import OpenGL.GL  # noqa: F401  (PyOpenGL, needed by pyqtgraph.opengl)
     except Exception as exc:  # ImportError, or a missing libGL
-        return False, f"OpenGL unavailable (PyOpenGL: {exc}): showing 2-D projections"
+        return False, tr("OpenGL unavailable (PyOpenGL: {0}): showing 2-D projections").format(exc)
     ctx = QOpenGLContext()
     if not ctx.create():
-        return False, "OpenGL unavailable (no OpenGL context could be created): showing 2-D projections"
+        return False, tr("OpenGL unavailable (no OpenGL context could be created): showing 2-D projections")
     surface = QOffscreenSurface()
     surface.setFormat(ctx.format())
     surface.create()
     try:
         if not surface.isValid() or not ctx.makeCurrent(surface):
-            return False, "OpenGL unavailable (the OpenGL context cannot be made current): showing 2-D projections"
+            return False, tr("OpenGL unavailable (the OpenGL context cannot be made current): showing 2-D projections")
         fmt = ctx.format()
         version = (fmt.majorVersion(), fmt.minorVersion())
         ctx.doneCurrent()

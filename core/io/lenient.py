@@ -27,6 +27,7 @@ from core.errors import SessionError
 from core.io.safe_read import read_limited
 from core.io.session_file import loads_session
 from core.model.session import Session
+from core.note import Note
 
 #: At most this many values are read as missing before the file is refused after all.
 MAX_MARKS = 500
@@ -82,29 +83,29 @@ def _fix(text: str, exc: SessionError) -> tuple[str, list[CellMark]] | None:
     if node is None:
         return None
     touch, field = m.group("touch"), m.group("field")
-    at = f"line {node.start_mark.line + 1}"
+    line = node.start_mark.line + 1
     edits: list[tuple[int, int, str]] = []
     marks: list[CellMark] = []
     if field in _DEFAULTS:
         edits.append((node.start_mark.index, node.end_mark.index, _DEFAULTS[field]))
-        marks.append(CellMark(touch, field, f"{at}: {exc.problem}"))
+        marks.append(CellMark(touch, field, Note("line {0}: {1}", line, exc.problem)))
     elif not isinstance(node, yaml.SequenceNode):
         n = 3 if field != "joints" else 0
         if not n:
             return None
         edits.append((node.start_mark.index, node.end_mark.index, "[null, null, null]"))
-        marks += [CellMark(touch, f"{field}.{i}", f"{at}: {exc.problem}") for i in range(3)]
+        marks += [CellMark(touch, f"{field}.{i}", Note("line {0}: {1}", line, exc.problem)) for i in range(3)]
     else:
         for i, item in enumerate(node.value):
             if not _is_number(item):
-                shown = item.value if isinstance(item, yaml.ScalarNode) else "a list or mapping"
+                shown = item.value if isinstance(item, yaml.ScalarNode) else Note("a list or mapping")
                 edits.append((item.start_mark.index, item.end_mark.index, "null"))
-                marks.append(CellMark(touch, f"{field}.{i}", f"line {item.start_mark.line + 1}: '{shown}' is not a finite number"))
+                marks.append(CellMark(touch, f"{field}.{i}", Note("line {0}: '{1}' is not a finite number", item.start_mark.line + 1, shown)))
         if not edits and field != "joints" and len(node.value) != 3:
             values = [text[v.start_mark.index:v.end_mark.index] for v in node.value[:3]]
             values += ["null"] * (3 - len(values))
             edits.append((node.start_mark.index, node.end_mark.index, "[" + ", ".join(values) + "]"))
-            marks += [CellMark(touch, f"{field}.{i}", f"{at}: {exc.problem}") for i in range(3)]
+            marks += [CellMark(touch, f"{field}.{i}", Note("line {0}: {1}", line, exc.problem)) for i in range(3)]
     if not edits:
         return None
     for start, end, new in sorted(edits, reverse=True):
