@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
+from core.controllers.common import ControllerFileError
 from core.errors import CalibrationError, SessionError
 from core.note import Note
 from core.robot.errors import RobotError
@@ -70,6 +71,9 @@ def error_text(exc: BaseException) -> str:
     if isinstance(exc, CalibrationError):
         message = shown(exc.message)
         return f"{exc.where}: {message}" if exc.where else message
+    if isinstance(exc, ControllerFileError):
+        where = exc.file if exc.line is None else f"{exc.file}:{exc.line}"
+        return f"{where}: {shown(exc.problem)}" + (tr(" (expected {0})").format(exc.expected) if exc.expected else "")
     if isinstance(exc, RobotError):
         where = f"{exc.controller} {exc.url}" if exc.controller else exc.url
         return f"{where}: {shown(exc.reason)}"

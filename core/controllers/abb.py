@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike
 
 from core.geometry.poses import convention_from_matrix, matrix_from_convention
 from core.geometry.transforms import Transform, make_transform
+from core.note import Note
 
 from .common import (
     NUM,
@@ -200,7 +201,7 @@ def read_module_entries(text: str, file: str = "<text>") -> list[Entry]:
     for head in _WOBJ_HEAD.finditer(code):
         m = _WOBJ.match(code, head.end())
         if not m:
-            raise ControllerFileError(f"wobjdata {head.group(1)} cannot be read", file, line_of(text, head.start()),
+            raise ControllerFileError(Note("wobjdata {0} cannot be read", head.group(1)), file, line_of(text, head.start()),
                                       '[bool,bool,"unit",[[x,y,z],[q1,q2,q3,q4]],[[x,y,z],[q1,q2,q3,q4]]];')
         part = "o" if m.group(3) else "u"
         groups = re.match(_POSE, m.group(part)).groups()
@@ -213,7 +214,7 @@ def _instances(text: str, file: str) -> list[tuple[str, str, int, int, str, int]
     """(section, name, start, end, joined attribute text, line) of every instance of a cfg file."""
     lines = text.splitlines(keepends=True)
     if not lines or not re.match(r"^[A-Z]+:CFG_\d+\.\d+:", lines[0]):
-        raise ControllerFileError("not a cfg file", file, 1, "a first line like MOC:CFG_1.0:6:0::")
+        raise ControllerFileError(Note("not a cfg file"), file, 1, "a first line like MOC:CFG_1.0:6:0::")
     section, pos, cur = "", len(lines[0]), None
     found = []
 
@@ -238,7 +239,7 @@ def _instances(text: str, file: str) -> list[tuple[str, str, int, int, str, int]
             continue
         m = re.match(r'\s*-name\s+"([^"]*)"', line)
         if not m:
-            raise ControllerFileError(f"cannot read {stripped[:40]!r}", file, lineno, '-name "..." or a SECTION: line')
+            raise ControllerFileError(Note("cannot read {0!r}", stripped[:40]), file, lineno, '-name "..." or a SECTION: line')
         cont = line.rstrip().endswith("\\")
         cur = (section, m.group(1), start + len(line) - len(line.lstrip()), start + len(line),
                line.strip().rstrip("\\"), lineno, cont)
@@ -257,11 +258,11 @@ def read_moc_entries(text: str, file: str = "<text>") -> list[Entry]:
         for k, v in re.findall(r"-(base_frame_\w+)\s+(\S+)", joined):
             if k in vals:
                 if not re.fullmatch(NUM, v):
-                    raise ControllerFileError(f"-{k} of {name!r} is {v!r}", file, lineno, "a number")
+                    raise ControllerFileError(Note("-{0} of {1!r} is {2!r}", k, name, v), file, lineno, "a number")
                 vals[k] = float(v)
         q = [vals[k] for k in _ATTRS[3:]]
         if np.linalg.norm(q) < 1e-9:
-            raise ControllerFileError(f"base frame of {name!r} has a zero quaternion", file, lineno, "u0..u3 not all 0")
+            raise ControllerFileError(Note("base frame of {0!r} has a zero quaternion", name), file, lineno, "u0..u3 not all 0")
         T = _pose_T([vals[k] for k in _ATTRS], 1000.0)
         out.append(Entry(f"{section}/{name}", T, lineno, a, b, name, file))
     return found(out, file, "ROBOT: or SINGLE: instances")

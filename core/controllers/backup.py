@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from core.geometry.transforms import Transform
+from core.note import Note
 
 from . import abb, fanuc, kuka, ur, yaskawa
 from .common import (
@@ -77,7 +78,7 @@ def read_text(path: str | os.PathLike, text: str | None = None, form: str | None
         text = Path(path).read_bytes().decode("latin-1")
     form = form or detect(path, text)
     if form is None:
-        raise ControllerFileError("not a controller file BaseCal reads", path, None,
+        raise ControllerFileError(Note("not a controller file BaseCal reads"), path, None,
                                   "$config.dat/$machine.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script")
     if form not in READERS:
         raise ValueError(f"unknown form {form!r} (use one of {', '.join(READERS)})")
@@ -172,11 +173,11 @@ def _replacements(file: BackupFile, e: Entry, T: ArrayLike) -> list[tuple[int, i
     if file.form == "abb_rapid":
         return [(e.start, e.end, abb.patch_wobj_value(T))]
     if file.form == "fanuc_va":
-        raise ControllerFileError("SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)",
+        raise ControllerFileError(Note("SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)"),
                                   file.path, e.line, "a TP program from fanuc.write_program to set the frames")
     if file.form == "fanuc":
         if not e.parts:
-            raise ControllerFileError(f"{e.key} is not set element by element; cannot patch it in place", file.path,
+            raise ControllerFileError(Note("{0} is not set element by element; cannot patch it in place", e.key), file.path,
                                       e.line, "PR[m,1..6]=value lines")
         return [(a, b, v) for (a, b), v in zip(e.parts, fanuc.patch_parts(T))]
     if file.form == "yaskawa":
@@ -202,7 +203,7 @@ def patch(file: BackupFile, new: Mapping[str | int, ArrayLike]) -> str:
     for key, T in new.items():
         e = _find(file, key)
         if e is None:
-            raise ControllerFileError(f"no frame {key!r} to patch", file.path, None,
+            raise ControllerFileError(Note("no frame {0!r} to patch", key), file.path, None,
                                       ", ".join(x.key for x in file.entries) or "a frame in the file")
         edits += _replacements(file, e, T)
     text = file.text

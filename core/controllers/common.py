@@ -29,6 +29,7 @@ from numpy.typing import ArrayLike
 
 from core.errors import BaseCalError
 from core.geometry.transforms import Transform
+from core.note import Note
 
 #: a number as controllers write it: sign, integer or decimal, optional exponent (1E-05, 2.5e+3)
 NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -60,7 +61,7 @@ class NoFramesError(ControllerFileError):
 def found(entries: list, file: str, expected: str) -> list:
     """``entries``, or :class:`NoFramesError` when there are none: a parser never returns nothing."""
     if not entries:
-        raise NoFramesError("no frame found", file, None, expected)
+        raise NoFramesError(Note("no frame found"), file, None, expected)
     return entries
 
 
@@ -180,7 +181,7 @@ class Namer:
             ident = self._make(name, force_hash=True)
         other = self._by_ident.get(ident.upper())
         if other is not None:
-            raise ControllerNameError(f"{self.what} {ident!r} would stand for both {other!r} and {name!r}",
+            raise ControllerNameError(Note("{0} {1!r} would stand for both {2!r} and {3!r}", self.what, ident, other, name),
                                       expected="names that differ after the controller's rules")
         self._by_name[name] = ident
         self._by_ident[ident.upper()] = name
@@ -260,7 +261,7 @@ def unique_names(names: Iterable[str], what: str = "frame") -> None:
     seen: set[str] = set()
     for n in names:
         if n in seen:
-            raise ControllerNameError(f"{what} name {comment_text(n, 60)!r} is given twice", expected=f"one {what} per name")
+            raise ControllerNameError(Note("{0} name {1!r} is given twice", what, comment_text(n, 60)), expected=f"one {what} per name")
         seen.add(n)
 
 
@@ -274,10 +275,10 @@ def number_frames(frames: Iterable[Frame], low: int, high: int, what: str, reser
     for f in frames:
         if f.number is not None:
             if not low <= f.number <= high:
-                raise ControllerNameError(f"{what} {f.number} for {f.name!r} is out of range",
+                raise ControllerNameError(Note("{0} {1} for {2!r} is out of range", what, f.number, f.name),
                                           expected=f"{what} {low}..{high}")
             if f.number in used:
-                raise ControllerNameError(f"{what} {f.number} is given twice", expected=f"one frame per {what}")
+                raise ControllerNameError(Note("{0} {1} is given twice", what, f.number), expected=f"one frame per {what}")
             used.add(f.number)
     nxt = low
     for f in frames:
@@ -287,7 +288,7 @@ def number_frames(frames: Iterable[Frame], low: int, high: int, what: str, reser
         while nxt in used:
             nxt += 1
         if nxt > high:
-            raise ControllerNameError(f"no free {what} left for {f.name!r}", expected=f"{what} {low}..{high}")
+            raise ControllerNameError(Note("no free {0} left for {1!r}", what, f.name), expected=f"{what} {low}..{high}")
         used.add(nxt)
         out.append(nxt)
     return out

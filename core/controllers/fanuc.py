@@ -18,6 +18,7 @@ from numpy.typing import ArrayLike
 
 from core.geometry.poses import convention_from_matrix, matrix_from_convention
 from core.geometry.transforms import Transform, make_transform
+from core.note import Note
 
 from .common import (
     NUM,
@@ -134,7 +135,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
     ``PR[m]=P[k]`` takes the position from ``/POS``; a UFRAME from a register that was not fully set
     in the program (e.g. read from the robot) is an error naming the line."""
     if not re.search(r"^/PROG\b", text, re.MULTILINE) or not re.search(r"^/MN\b", text, re.MULTILINE):
-        raise ControllerFileError("not a TP program", file, 1, "/PROG and /MN sections")
+        raise ControllerFileError(Note("not a TP program"), file, 1, "/PROG and /MN sections")
     pos = _positions(text)
     regs: dict[int, list[float | None]] = {}
     spans: dict[int, list[tuple[int, int] | None]] = {}
@@ -156,7 +157,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
         if e := _ELEM.match(stmt):
             r, i = int(e.group("r")), int(e.group("i"))
             if not 1 <= i <= 6:
-                raise ControllerFileError(f"PR[{r},{i}] is not a Cartesian element", file, lineno, "PR[m,1..6]")
+                raise ControllerFileError(Note("PR[{0},{1}] is not a Cartesian element", r, i), file, lineno, "PR[m,1..6]")
             regs.setdefault(r, [None] * 6)[i - 1] = _num(e.group("v"))
             spans.setdefault(r, [None] * 6)[i - 1] = (s0 + e.start("v"), s0 + e.end("v"))
         elif e := re.fullmatch(r"PR\[\s*(?P<r>\d+)\s*,\s*(?P<i>\d+)\s*(?::[^\]]*)?\]\s*=.*", stmt):
@@ -170,7 +171,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
                 regs[r], spans[r] = [0.0] * 6, [None] * 6
             elif p := re.fullmatch(r"P\[(\d+)(?::[^\]]*)?\]", src):
                 if int(p.group(1)) not in pos:
-                    raise ControllerFileError(f"P[{p.group(1)}] is not in /POS", file, lineno, "a Cartesian P[n] in /POS")
+                    raise ControllerFileError(Note("P[{0}] is not in /POS", p.group(1)), file, lineno, "a Cartesian P[n] in /POS")
                 regs[r], spans[r] = list(pos[int(p.group(1))]), [None] * 6
             else:  # LPOS, JPOS, an expression: unknown until set element by element
                 regs[r], spans[r] = [None] * 6, [None] * 6
@@ -178,7 +179,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
             r = int(u.group("r"))
             vals = regs.get(r)
             if vals is None or any(v is None for v in vals):
-                raise ControllerFileError(f"UFRAME[{u.group('n')}] is set from PR[{r}], which the program does not set",
+                raise ControllerFileError(Note("UFRAME[{0}] is set from PR[{1}], which the program does not set", u.group('n'), r),
                                           file, lineno, f"PR[{r},1..6] or PR[{r}]=P[n] before it")
             T = make_transform(matrix_from_convention("fanuc_wpr", vals[3:]), vals[:3])
             parts = tuple(spans[r]) if all(spans[r]) else ()
@@ -201,7 +202,7 @@ def patch_parts(T: ArrayLike) -> list[str]:
 def check_uframe(number: int, max_uframes: int = MAX_UFRAMES) -> None:
     """Raise :class:`ControllerNameError` when ``number`` is not a user frame of the controller."""
     if not 1 <= number <= max_uframes:
-        raise ControllerNameError(f"UFRAME[{number}] does not exist on this controller", expected=f"1..{max_uframes}")
+        raise ControllerNameError(Note("UFRAME[{0}] does not exist on this controller", number), expected=f"1..{max_uframes}")
 
 
 
@@ -217,7 +218,7 @@ def uframe_count(text: str, file: str = "<text>") -> int:
     """User frames per group of the controller a ``SYSFRAME.VA`` comes from (``ARRAY[g,n]`` -> n)."""
     m = _VA_HEAD.search(text)
     if not m:
-        raise ControllerFileError("no $MNUFRAME array", file, None, "[*SYSTEM*]$MNUFRAME ... ARRAY[g,n] OF POSITION")
+        raise ControllerFileError(Note("no $MNUFRAME array"), file, None, "[*SYSTEM*]$MNUFRAME ... ARRAY[g,n] OF POSITION")
     return int(m.group(2))
 
 
@@ -228,7 +229,7 @@ def read_sysframe_entries(text: str, file: str = "<text>") -> list[Entry]:
     is passed over.  The controller loads ``SYSFRAME.SV``, not this listing: it is read, not patched."""
     head = _VA_HEAD.search(text)
     if not head:
-        raise NoFramesError("no $MNUFRAME array", file, None, "[*SYSTEM*]$MNUFRAME ... ARRAY[g,n] OF POSITION")
+        raise NoFramesError(Note("no $MNUFRAME array"), file, None, "[*SYSTEM*]$MNUFRAME ... ARRAY[g,n] OF POSITION")
     out: list[Entry] = []
     lines = text[head.end():].splitlines(keepends=True)
     first = line_of(text, head.start())
@@ -245,14 +246,14 @@ def read_sysframe_entries(text: str, file: str = "<text>") -> list[Entry]:
         for pat in (_VA_XYZ, _VA_WPR):
             if (m := pat.match(line)) and elem:
                 if (pat is _VA_WPR) != (len(vals) == 3):
-                    raise ControllerFileError(f"$MNUFRAME[{elem[0]},{elem[1]}]: lines out of order", file, k,
+                    raise ControllerFileError(Note("$MNUFRAME[{0},{1}]: lines out of order", elem[0], elem[1]), file, k,
                                               "X: Y: Z: then W: P: R:")
                 vals += [float(m.group(g)) for g in "abc"]
                 spans += [(start + m.start(g), start + m.end(g)) for g in "abc"]
                 break
         else:
             if elem and re.match(r"^\s*[XW]:", line):
-                raise ControllerFileError(f"cannot read {line.strip()[:60]!r}", file, k, "X: n Y: n Z: n / W: n P: n R: n")
+                raise ControllerFileError(Note("cannot read {0!r}", line.strip()[:60]), file, k, "X: n Y: n Z: n / W: n P: n R: n")
         if elem and len(vals) == 6:
             g, n, ln = elem
             key = f"UFRAME[{n}]" if g == 1 else f"GP{g}:UFRAME[{n}]"

@@ -20,6 +20,7 @@ from numpy.typing import ArrayLike
 
 from core.geometry.poses import convention_from_matrix, matrix_from_convention
 from core.geometry.transforms import Transform, make_transform
+from core.note import Note
 
 from .common import (
     NUM,
@@ -83,7 +84,7 @@ def write_config_dat(frames: Sequence[Frame], robot: str, positioners: Sequence[
     unique_names((p.name for p in positioners), "positioner")
     carriers = {p.name: k for k, p in enumerate(positioners)}
     if not 2 <= first_machine <= MAX_MACHINES - len(positioners) + 1:
-        raise ControllerNameError(f"MACHINE_DEF[{first_machine}] is out of range", expected=f"2..{MAX_MACHINES}")
+        raise ControllerNameError(Note("MACHINE_DEF[{0}] is out of range", first_machine), expected=f"2..{MAX_MACHINES}")
     mnames = string_namer("MACHINE")
     bnames = string_namer("BASE_NAME")
     out = header_lines(robot, [*header, "paste into KRC:\\R1\\System\\$config.dat (values relative to WORLD)"],
@@ -92,7 +93,7 @@ def write_config_dat(frames: Sequence[Frame], robot: str, positioners: Sequence[
         if not 1 <= len(pos.axes) <= 3:
             raise ValueError(f"positioner {pos.name!r}: a KUKA external kinematic has 1 to 3 axes")
         if k >= len(MECH_TYPES):
-            raise ControllerNameError("more than 6 external kinematics", expected="ET1..ET6")
+            raise ControllerNameError(Note("more than 6 external kinematics"), expected="ET1..ET6")
         a1 = root @ check_transform(pos.axes[0], f"{pos.name} axis 1")
         out.append(f"; positioner {comment_text(pos.name, 200)}")
         out.append(f'MACHINE_DEF[{first_machine + k}]={{NAME[] "{mnames.get(pos.name)}",COOP_KRC_INDEX 1,'
@@ -135,7 +136,7 @@ def write_machine_dat(positioners: Sequence[Positioner], robot: str, robroot: Ar
                        "; ", 200, _FORBIDDEN)
     kinds = ",".join(f"ET{k + 1} {MECH_TYPES[k] if k < len(positioners) else '#NONE'}" for k in range(6))
     if len(positioners) > 6:
-        raise ControllerNameError("more than 6 external kinematics", expected="ET1..ET6")
+        raise ControllerNameError(Note("more than 6 external kinematics"), expected="ET1..ET6")
     out.append(f"DECL EX_KIN $EX_KIN={{{kinds}}}")
     e = 1
     for k, pos in enumerate(positioners):
@@ -144,7 +145,7 @@ def write_machine_dat(positioners: Sequence[Positioner], robot: str, robroot: Ar
         if not 1 <= len(axes) <= 3:
             raise ValueError(f"positioner {pos.name!r}: a KUKA external kinematic has 1 to 3 axes")
         if e + len(axes) - 1 > 6:
-            raise ControllerNameError("more than 6 external axes", expected="E1..E6")
+            raise ControllerNameError(Note("more than 6 external axes"), expected="E1..E6")
         tr = ",".join(f"TR_A{i + 1} {'#E' + str(e + i) if i < len(axes) else '#NONE'}" for i in range(3))
         e += len(axes)
         out += [f"; positioner {comment_text(pos.name, 200)}", f"DECL ET_AX {et}_AX={{{tr}}}", f'{et}_NAME[]="{enames.get(pos.name)}"',
@@ -200,14 +201,14 @@ def _code_end(line: str) -> int:
 def _braced(value: str, what: str, file: str, lineno: int) -> tuple[int, int]:
     """Offsets of the inside of ``value``'s outer ``{...}``."""
     if not (value.startswith("{") and value.endswith("}")):
-        raise ControllerFileError(f"{what} is not a braced aggregate", file, lineno, _EXPECT)
+        raise ControllerFileError(Note("{0} is not a braced aggregate", what), file, lineno, _EXPECT)
     return 1, len(value) - 1
 
 
 def _transform(body: str, what: str, file: str, lineno: int) -> Transform:
     m = _FRAME.match(body)
     if not m:
-        raise ControllerFileError(f"{what}: cannot read {body.strip()[:60]!r} as a frame", file, lineno, _EXPECT)
+        raise ControllerFileError(Note("{0}: cannot read {1!r} as a frame", what, body.strip()[:60]), file, lineno, _EXPECT)
     x, y, z, a, b, c = (float(m.group(k)) for k in "xyzabc")
     return make_transform(matrix_from_convention("kuka_abc", [a, b, c]), [x, y, z])
 
@@ -243,7 +244,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
         if var == "MACHINE_DEF":
             root = re.search(r"\bROOT\s*\{([^}]*)\}", value, re.IGNORECASE)
             if not root:
-                raise ControllerFileError(f"{key} has no ROOT frame", file, lineno, "MACHINE_DEF[n]={NAME[] ..,ROOT {X ..}}")
+                raise ControllerFileError(Note("{0} has no ROOT frame", key), file, lineno, "MACHINE_DEF[n]={NAME[] ..,ROOT {X ..}}")
             T = _transform(root.group(1), f"{key}.ROOT", file, lineno)
             label = re.search(r'NAME\[\]\s*"([^"]*)"', value, re.IGNORECASE)
             entries.append(Entry(f"{key}.ROOT", T, lineno, vstart + root.start(1), vstart + root.end(1),
@@ -274,7 +275,7 @@ def chain(frames: dict[str, Transform], machine_index: int, et: int, robroot: Ar
     try:
         T = frames[f"MACHINE_DEF[{machine_index}].ROOT"] @ frames[f"$ET{et}_TA1KR"]
     except KeyError as exc:
-        raise ControllerFileError(f"missing {exc.args[0]}", expected="MACHINE_DEF ROOT and $ETk_TA1KR") from None
+        raise ControllerFileError(Note("missing {0}", exc.args[0]), expected="MACHINE_DEF ROOT and $ETk_TA1KR") from None
     out = [T]
     for key in ("TA2A1", "TA3A2")[: axes - 1]:
         rel = frames.get(f"$ET{et}_{key}")

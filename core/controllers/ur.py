@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike
 
 from core.geometry.poses import convention_from_matrix, matrix_from_convention
 from core.geometry.transforms import Transform, make_transform
+from core.note import Note
 
 from .common import (
     NUM,
@@ -88,11 +89,11 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
         m = _ASSIGN.match(line)
         if not m:
             if re.search(r"=\s*p\s*\[", line):
-                raise ControllerFileError(f"cannot read {line.strip()[:60]!r}", file, lineno, "name=p[x,y,z,rx,ry,rz]")
+                raise ControllerFileError(Note("cannot read {0!r}", line.strip()[:60]), file, lineno, "name=p[x,y,z,rx,ry,rz]")
             continue
         if not _SIX.match(m.group("v")):
             if re.fullmatch(r"[\s\d.,eE+-]*", m.group("v")):
-                raise ControllerFileError(f"pose {m.group('name')} does not have six numbers", file, lineno,
+                raise ControllerFileError(Note("pose {0} does not have six numbers", m.group('name')), file, lineno,
                                           "p[x,y,z,rx,ry,rz]")
             continue  # an expression such as p[a[0],...]: not a constant frame
         v = [float(t) for t in m.group("v").split(",")]

@@ -26,6 +26,7 @@ from numpy.typing import ArrayLike
 
 from core.geometry.poses import convention_from_matrix, matrix_from_convention
 from core.geometry.transforms import Transform, make_transform
+from core.note import Note
 
 from .common import (
     NUM,
@@ -98,25 +99,25 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
         line = raw.rstrip("\r\n")
         if m := re.match(r"^//UFRAME\s+(\d+)\s*$", line):
             if number is not None and not seen:
-                raise ControllerFileError(f"//UFRAME {number} has no ////BUSER line", file, lineno, "////BUSER x,y,z,rx,ry,rz")
+                raise ControllerFileError(Note("//UFRAME {0} has no ////BUSER line", number), file, lineno, "////BUSER x,y,z,rx,ry,rz")
             number, name, seen = int(m.group(1)), "", False
         elif line.startswith("//UFRAME"):
-            raise ControllerFileError(f"cannot read {line[:40]!r}", file, lineno, "//UFRAME <number>")
+            raise ControllerFileError(Note("cannot read {0!r}", line[:40]), file, lineno, "//UFRAME <number>")
         elif m := re.match(r"^///NAME\s?(.*)$", line):
             name = m.group(1).strip()
         elif re.match(r"^\s*/+BUSER", line, re.IGNORECASE):
             b = _BUSER.match(line)
             if number is None or not b:
-                raise ControllerFileError(f"cannot read {line.strip()[:60]!r}", file, lineno,
+                raise ControllerFileError(Note("cannot read {0!r}", line.strip()[:60]), file, lineno,
                                           "////BUSER x,y,z,rx,ry,rz after //UFRAME n")
             v = [float(t) for t in b.group("v").split(",")]
             T = make_transform(matrix_from_convention("yaskawa_rxyz", v[3:]), v[:3])
             out.append(Entry(f"UFRAME {number}", T, lineno, start + b.start("v"), start + b.end("v"), name, file))
             seen = True
     if number is not None and not seen:
-        raise ControllerFileError(f"//UFRAME {number} has no ////BUSER line", file, None, "////BUSER x,y,z,rx,ry,rz")
+        raise ControllerFileError(Note("//UFRAME {0} has no ////BUSER line", number), file, None, "////BUSER x,y,z,rx,ry,rz")
     if not out and text.strip():
-        raise NoFramesError("no //UFRAME block", file, 1, "//UFRAME n blocks")
+        raise NoFramesError(Note("no //UFRAME block"), file, 1, "//UFRAME n blocks")
     return found(out, file, "//UFRAME n blocks")
 
 

@@ -58,6 +58,7 @@ from core.export.report_html import Report, build_report
 from core.export.tables import FORMULA_START, csv_cell, frames_csv, touches_csv
 from core.io.session_file import dumps_session, dumps_yaml, session_to_dict
 from core.model.session import Session
+from core.note import Note
 from core.present.text import undetermined_sigmas
 from core.solve import Results
 from core.version import __version__
@@ -118,16 +119,15 @@ def check_destination(dest_root: Path) -> Path:
     being retried forever.
     """
     if dest_root.is_symlink() and not dest_root.exists():
-        raise ExportError(f"{dest_root}: cannot create export folder: it is a link to {os.readlink(dest_root)!r}, "
-                          f"which does not exist (share not mounted?)")
+        raise ExportError(Note("{0}: cannot create export folder: it is a link to {1!r}, which does not exist (share not mounted?)", dest_root, os.readlink(dest_root)))
     try:
         dest_root.mkdir(parents=True, exist_ok=True)
     except FileExistsError:
-        raise ExportError(f"{dest_root}: cannot create export folder: it exists and is not a folder") from None
+        raise ExportError(Note("{0}: cannot create export folder: it exists and is not a folder", dest_root)) from None
     except OSError as exc:
-        raise ExportError(f"{dest_root}: cannot create export folder: {exc.strerror or exc}") from None
+        raise ExportError(Note("{0}: cannot create export folder: {1}", dest_root, exc.strerror or exc)) from None
     if not dest_root.is_dir():
-        raise ExportError(f"{dest_root}: cannot create export folder: it exists and is not a folder")
+        raise ExportError(Note("{0}: cannot create export folder: it exists and is not a folder", dest_root))
     return dest_root
 
 
@@ -147,7 +147,7 @@ def staging_folder(dest_root: Path) -> Path:
     try:
         return Path(tempfile.mkdtemp(prefix=STAGING_PREFIX, suffix=STAGING_SUFFIX, dir=dest_root))
     except OSError as exc:
-        raise ExportError(f"{dest_root}: cannot create export folder: {exc.strerror or exc}") from None
+        raise ExportError(Note("{0}: cannot create export folder: {1}", dest_root, exc.strerror or exc)) from None
 
 
 def publish(staging: Path, dest_root: Path, stem: str, now: _dt.datetime) -> Path:
@@ -166,9 +166,9 @@ def publish(staging: Path, dest_root: Path, stem: str, now: _dt.datetime) -> Pat
         except OSError as exc:
             if os.path.lexists(folder):
                 continue  # taken between the check and the rename
-            raise ExportError(f"{folder}: cannot create export folder: {exc.strerror or exc}") from None
+            raise ExportError(Note("{0}: cannot create export folder: {1}", folder, exc.strerror or exc)) from None
         return folder
-    raise ExportError(f"{dest_root}: cannot create export folder: {MAX_SAME_SECOND} bundles named {base} already exist")
+    raise ExportError(Note("{0}: cannot create export folder: {1} bundles named {2} already exist", dest_root, MAX_SAME_SECOND, base))
 
 
 def find_renderer(name: str = "pdf") -> PdfRenderer | None:
@@ -270,7 +270,7 @@ class _Writer:
             with open(path, "xb") as fh:
                 fh.write(data)
         except OSError as exc:
-            raise ExportError(f"{path}: cannot write export: {exc.strerror or exc}") from None
+            raise ExportError(Note("{0}: cannot write export: {1}", path, exc.strerror or exc)) from None
         self.files.append(path)
         return path
 

@@ -50,6 +50,7 @@ from core.controllers import (
 from core.controllers.backup import patch, unified_diff
 from core.errors import BaseCalError
 from core.geometry.transforms import Transform, invert
+from core.note import Note
 
 FOLDER = "controllers"
 PATCHED = "backup-patched"
@@ -234,11 +235,11 @@ def _frames_of(vendor: str, R: str, rel: str, name: str, text: str, frames: Sequ
     else:
         expected += [(f.name, f.transform, values[f.name]) for f in frames]
     if len(entries) != len(expected):
-        raise BaseCalError(f"{rel}: read back {len(entries)} frames, wrote {len(expected)}")
+        raise BaseCalError(Note("{0}: read back {1} frames, wrote {2}", rel, len(entries), len(expected)))
     out = []
     for e, (fname, T, v) in zip(entries, expected):
         if np.max(np.abs(e.transform - T)) > 1e-3:
-            raise BaseCalError(f"{rel}:{e.line}: {e.key} reads back differently from what was written")
+            raise BaseCalError(Note("{0}:{1}: {2} reads back differently from what was written", rel, e.line, e.key))
         out.append(ControllerFrame(vendor, R, rel, form, e.key, fname, T, v.sigma_mm if v else None,
                                    v.sigma_deg if v else None, e.label))
     return out
@@ -278,7 +279,7 @@ def parse_map(items: Iterable[str]) -> dict[str, str]:
     for item in items:
         new, sep, old = item.partition("=")
         if not sep or not new.strip() or not old.strip():
-            raise BaseCalError(f"--map {item!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)")
+            raise BaseCalError(Note("--map {0!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)", item))
         out[new.strip()] = old.strip()
     return out
 
@@ -290,11 +291,11 @@ def _backup_files(paths: Sequence[str | os.PathLike]) -> list[tuple[BackupFile, 
         if p.is_dir():
             files = read_backup(p)
             if not files:
-                raise ControllerFileError("no controller file with frames in this folder", str(p), None,
+                raise ControllerFileError(Note("no controller file with frames in this folder"), str(p), None,
                                           "$config.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script")
             out += [(f, os.path.relpath(f.path, p).replace(os.sep, "/")) for f in files]
         elif not p.exists():
-            raise ControllerFileError("no such file or folder", str(p))
+            raise ControllerFileError(Note("no such file or folder"), str(p))
         else:
             out.append((read_text(p), p.name))
     return out
@@ -316,7 +317,7 @@ def _label_eq(a: str, b: str) -> bool:
 def _which_robot(file: BackupFile, rel: str, candidates: list[str], robot: str | None) -> str:
     if robot is not None:
         if robot not in candidates:
-            raise BaseCalError(f"{file.path}: robot {robot!r} has no {FORM_VENDOR[file.form]} frames (robots: {', '.join(candidates)})")
+            raise BaseCalError(Note("{0}: robot {1!r} has no {2} frames (robots: {3})", file.path, robot, FORM_VENDOR[file.form], ', '.join(candidates)))
         return robot
     if len(candidates) == 1:
         return candidates[0]
@@ -324,7 +325,7 @@ def _which_robot(file: BackupFile, rel: str, candidates: list[str], robot: str |
     named = [r for r in candidates if r.upper() in parts]
     if len(named) == 1:
         return named[0]
-    raise BaseCalError(f"{file.path}: whose controller is this backup from? give --robot (robots: {', '.join(candidates)})")
+    raise BaseCalError(Note("{0}: whose controller is this backup from? give --robot (robots: {1})", file.path, ', '.join(candidates)))
 
 
 def compare_with_backup(results: object, paths: Sequence[str | os.PathLike], robot: str | None = None,
@@ -362,7 +363,7 @@ def compare_with_backup(results: object, paths: Sequence[str | os.PathLike], rob
         mine = [f for f in frames if f.vendor == vendor and f.form == form]
         robots = list(dict.fromkeys(f.robot for f in mine))
         if not robots:
-            raise BaseCalError(f"{file.path}: the calibration has no frame for a {vendor} {file.form} file")
+            raise BaseCalError(Note("{0}: the calibration has no frame for a {1} {2} file", file.path, vendor, file.form))
         R = _which_robot(file, rel, robots, robot)
         mine = [f for f in mine if f.robot == R]
         used: set[int] = set()
@@ -374,8 +375,7 @@ def compare_with_backup(results: object, paths: Sequence[str | os.PathLike], rob
             if target is not None:
                 e = next((x for i, x in cands if x.key.upper() == target.upper() or _label_eq(x.label, target)), None)
                 if e is None:
-                    raise BaseCalError(f"{file.path}: --map {f.name}={target}: no frame {target!r} in the file "
-                                       f"(frames: {', '.join(x.key for x in file.entries)})")
+                    raise BaseCalError(Note("{0}: --map {1}={2}: no frame {2!r} in the file (frames: {3})", file.path, f.name, target, ', '.join(x.key for x in file.entries)))
                 how = "map"
             else:
                 e = next((x for i, x in cands if _label_eq(x.label, f.name) or (f.label and _label_eq(x.label, f.label))), None)

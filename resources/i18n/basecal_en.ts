@@ -1175,7 +1175,7 @@ and guide the touches one by one</translation>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="369" />
+        <location filename="../../calib_gui/core_notes.py" line="436" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1847,7 +1847,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="127" />
-        <location filename="../../calib_gui/core_notes.py" line="316" />
+        <location filename="../../calib_gui/core_notes.py" line="383" />
         <location filename="../../calib_gui/panels/results.py" line="167" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
@@ -2776,88 +2776,93 @@ e.g. tilt, then turn</translation>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="32" />
+        <location filename="../../calib_gui/core_text.py" line="33" />
         <source>outlier</source>
         <extracomment>Code words of the core shown as they are in English (a touch's flag, a verdict's state, a slip kind), by value.</extracomment>
         <translation>outlier</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="33" />
+        <location filename="../../calib_gui/core_text.py" line="34" />
         <source>one of</source>
         <translation>one of</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="34" />
+        <location filename="../../calib_gui/core_text.py" line="35" />
         <source>suspect</source>
         <translation>suspect</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="35" />
+        <location filename="../../calib_gui/core_text.py" line="36" />
         <source>unchecked</source>
         <translation>unchecked</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="97" />
-        <location filename="../../calib_gui/core_text.py" line="36" />
+        <location filename="../../calib_gui/core_text.py" line="37" />
         <source>consistent</source>
         <translation>consistent</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="37" />
+        <location filename="../../calib_gui/core_text.py" line="38" />
         <source>inconsistent</source>
         <translation>inconsistent</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="38" />
+        <location filename="../../calib_gui/core_text.py" line="39" />
         <source>failed</source>
         <translation>failed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="39" />
+        <location filename="../../calib_gui/core_text.py" line="40" />
         <source>laser</source>
         <translation>laser</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="40" />
+        <location filename="../../calib_gui/core_text.py" line="41" />
         <source>visual</source>
         <translation>visual</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="106" />
-        <location filename="../../calib_gui/core_text.py" line="41" />
+        <location filename="../../calib_gui/core_text.py" line="42" />
         <source>master</source>
         <translation>master</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="109" />
-        <location filename="../../calib_gui/core_text.py" line="42" />
+        <location filename="../../calib_gui/core_text.py" line="43" />
         <source>slave</source>
         <translation>slave</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="44" />
+        <location filename="../../calib_gui/core_text.py" line="45" />
         <source>sign</source>
         <translation>sign</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="45" />
+        <location filename="../../calib_gui/core_text.py" line="46" />
         <source>swap</source>
         <translation>swap</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="46" />
+        <location filename="../../calib_gui/core_text.py" line="47" />
         <source>digit</source>
         <translation>digit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="47" />
+        <location filename="../../calib_gui/core_text.py" line="48" />
         <source>decimal</source>
         <translation>decimal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="48" />
+        <location filename="../../calib_gui/core_text.py" line="49" />
         <source>columns</source>
         <translation>columns</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="76" />
+        <source> (expected {0})</source>
+        <translation> (expected {0})</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="18" />
@@ -3338,29 +3343,29 @@ e.g. tilt, then turn</translation>
         <translation>track of robot '{0}' needs at least {1} enabled touches, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="181" />
+        <location filename="../../calib_gui/core_notes.py" line="248" />
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 lies on the normal through the centre of P1..P3: X is undefined</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="182" />
+        <location filename="../../calib_gui/core_notes.py" line="249" />
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>master and slave point counts differ ({0} vs {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <location filename="../../calib_gui/core_notes.py" line="250" />
         <source>the three touches</source>
         <translation>the three touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <location filename="../../calib_gui/core_notes.py" line="251" />
         <source>the touches</source>
         <translation>the touches</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="76" />
         <location filename="../../calib_gui/core_notes.py" line="90" />
-        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <location filename="../../calib_gui/core_notes.py" line="252" />
         <source>touches</source>
         <translation>touches</translation>
     </message>
@@ -3456,977 +3461,1210 @@ e.g. tilt, then turn</translation>
         <translation>track scale (ppm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186" />
+        <location filename="../../calib_gui/core_notes.py" line="181" />
+        <source>-{0} of {1!r} is {2!r}</source>
+        <translation>-{0} of {1!r} is {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="182" />
+        <source>base frame of {0!r} has a zero quaternion</source>
+        <translation>base frame of {0!r} has a zero quaternion</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="183" />
+        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <source>cannot read {0!r}</source>
+        <translation>cannot read {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="184" />
+        <source>not a cfg file</source>
+        <translation>not a cfg file</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="185" />
+        <source>wobjdata {0} cannot be read</source>
+        <translation>wobjdata {0} cannot be read</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="188" />
+        <source>SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)</source>
+        <translation>SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="189" />
+        <source>no frame {0!r} to patch</source>
+        <translation>no frame {0!r} to patch</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="190" />
+        <source>not a controller file BaseCal reads</source>
+        <translation>not a controller file BaseCal reads</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="191" />
+        <source>{0} is not set element by element; cannot patch it in place</source>
+        <translation>{0} is not set element by element; cannot patch it in place</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="194" />
+        <source>no frame found</source>
+        <translation>no frame found</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <source>no free {0} left for {1!r}</source>
+        <translation>no free {0} left for {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="196" />
+        <source>{0} name {1!r} is given twice</source>
+        <translation>{0} name {1!r} is given twice</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="197" />
+        <source>{0} {1!r} would stand for both {2!r} and {3!r}</source>
+        <translation>{0} {1!r} would stand for both {2!r} and {3!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <source>{0} {1} for {2!r} is out of range</source>
+        <translation>{0} {1} for {2!r} is out of range</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="199" />
+        <source>{0} {1} is given twice</source>
+        <translation>{0} {1} is given twice</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <source>$MNUFRAME[{0},{1}]: lines out of order</source>
+        <translation>$MNUFRAME[{0},{1}]: lines out of order</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <source>PR[{0},{1}] is not a Cartesian element</source>
+        <translation>PR[{0},{1}] is not a Cartesian element</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <source>P[{0}] is not in /POS</source>
+        <translation>P[{0}] is not in /POS</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="205" />
+        <source>UFRAME[{0}] does not exist on this controller</source>
+        <translation>UFRAME[{0}] does not exist on this controller</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="206" />
+        <source>UFRAME[{0}] is set from PR[{1}], which the program does not set</source>
+        <translation>UFRAME[{0}] is set from PR[{1}], which the program does not set</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <source>no $MNUFRAME array</source>
+        <translation>no $MNUFRAME array</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="209" />
+        <source>not a TP program</source>
+        <translation>not a TP program</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <source>MACHINE_DEF[{0}] is out of range</source>
+        <translation>MACHINE_DEF[{0}] is out of range</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <source>missing {0}</source>
+        <translation>missing {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="214" />
+        <source>more than 6 external axes</source>
+        <translation>more than 6 external axes</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <source>more than 6 external kinematics</source>
+        <translation>more than 6 external kinematics</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <source>{0} has no ROOT frame</source>
+        <translation>{0} has no ROOT frame</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <source>{0} is not a braced aggregate</source>
+        <translation>{0} is not a braced aggregate</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="218" />
+        <source>{0}: cannot read {1!r} as a frame</source>
+        <translation>{0}: cannot read {1!r} as a frame</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <source>pose {0} does not have six numbers</source>
+        <translation>pose {0} does not have six numbers</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <source>//UFRAME {0} has no ////BUSER line</source>
+        <translation>//UFRAME {0} has no ////BUSER line</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <source>no //UFRAME block</source>
+        <translation>no //UFRAME block</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="230" />
+        <source>{0}: cannot create export folder: it exists and is not a folder</source>
+        <translation>{0}: cannot create export folder: it exists and is not a folder</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <source>{0}: cannot create export folder: it is a link to {1!r}, which does not exist (share not mounted?)</source>
+        <translation>{0}: cannot create export folder: it is a link to {1!r}, which does not exist (share not mounted?)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <source>{0}: cannot create export folder: {1}</source>
+        <translation>{0}: cannot create export folder: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <source>{0}: cannot create export folder: {1} bundles named {2} already exist</source>
+        <translation>{0}: cannot create export folder: {1} bundles named {2} already exist</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <source>{0}: cannot write export: {1}</source>
+        <translation>{0}: cannot write export: {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <source>--map {0!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)</source>
+        <translation>--map {0!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <source>no controller file with frames in this folder</source>
+        <translation>no controller file with frames in this folder</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <source>no such file or folder</source>
+        <translation>no such file or folder</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <source>{0}: --map {1}={2}: no frame {2!r} in the file (frames: {3})</source>
+        <translation>{0}: --map {1}={2}: no frame {2!r} in the file (frames: {3})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <source>{0}: read back {1} frames, wrote {2}</source>
+        <translation>{0}: read back {1} frames, wrote {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="242" />
+        <source>{0}: robot {1!r} has no {2} frames (robots: {3})</source>
+        <translation>{0}: robot {1!r} has no {2} frames (robots: {3})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="243" />
+        <source>{0}: the calibration has no frame for a {1} {2} file</source>
+        <translation>{0}: the calibration has no frame for a {1} {2} file</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <source>{0}: whose controller is this backup from? give --robot (robots: {1})</source>
+        <translation>{0}: whose controller is this backup from? give --robot (robots: {1})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <source>{0}:{1}: {2} reads back differently from what was written</source>
+        <translation>{0}:{1}: {2} reads back differently from what was written</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="253" />
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="189" />
+        <location filename="../../calib_gui/core_notes.py" line="256" />
         <source>cannot save: {0}</source>
         <translation>cannot save: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192" />
+        <location filename="../../calib_gui/core_notes.py" line="259" />
         <source>no touch of the writer's form at offset {0}</source>
         <translation>no touch of the writer's form at offset {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <location filename="../../calib_gui/core_notes.py" line="262" />
         <source>a list or mapping</source>
         <translation>a list or mapping</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="196" />
+        <location filename="../../calib_gui/core_notes.py" line="263" />
         <source>line {0}: '{1}' is not a finite number</source>
         <translation>line {0}: '{1}' is not a finite number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <location filename="../../calib_gui/core_notes.py" line="267" />
         <source>'{0}' cannot be converted to {1}</source>
         <translation>'{0}' cannot be converted to {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <location filename="../../calib_gui/core_notes.py" line="268" />
         <source>'{0}' is not a number (an axis letter only goes in an X, Y or Z column)</source>
         <translation>'{0}' is not a number (an axis letter only goes in an X, Y or Z column)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <location filename="../../calib_gui/core_notes.py" line="269" />
         <source>'{0}' is not part of a pose</source>
         <translation>'{0}' is not part of a pose</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <location filename="../../calib_gui/core_notes.py" line="270" />
         <source>'{0}': typed {1} into the {2} column</source>
         <translation>'{0}': typed {1} into the {2} column</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <location filename="../../calib_gui/core_notes.py" line="271" />
         <source>mixed length units in one pose</source>
         <translation>mixed length units in one pose</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="205" />
+        <location filename="../../calib_gui/core_notes.py" line="272" />
         <source>no [x,y,z] in the robtarget</source>
         <translation>no [x,y,z] in the robtarget</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="206" />
+        <location filename="../../calib_gui/core_notes.py" line="273" />
         <source>orientation quaternion</source>
         <translation>orientation quaternion</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>pose: unknown value '{0}' (expected X Y Z and rotation A B C)</source>
         <translation>pose: unknown value '{0}' (expected X Y Z and rotation A B C)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <location filename="../../calib_gui/core_notes.py" line="275" />
         <source>pose: {0} missing</source>
         <translation>pose: {0} missing</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="209" />
+        <location filename="../../calib_gui/core_notes.py" line="276" />
         <source>rotation</source>
         <translation>rotation</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <location filename="../../calib_gui/core_notes.py" line="277" />
         <source>rotation A B C</source>
         <translation>rotation A B C</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <location filename="../../calib_gui/core_notes.py" line="278" />
         <source>the robtarget's position has {0} values, expected 3</source>
         <translation>the robtarget's position has {0} values, expected 3</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <location filename="../../calib_gui/core_notes.py" line="279" />
         <source>{0} ({1}) ignored: a touch is a position only</source>
         <translation>{0} ({1}) ignored: a touch is a position only</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213" />
+        <location filename="../../calib_gui/core_notes.py" line="280" />
         <source>{0} appears twice</source>
         <translation>{0} appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <location filename="../../calib_gui/core_notes.py" line="283" />
         <source>'{0}' is not a finite number</source>
         <translation>'{0}' is not a finite number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <location filename="../../calib_gui/core_notes.py" line="284" />
         <source>'{0}' is not a number</source>
         <translation>'{0}' is not a number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="218" />
+        <location filename="../../calib_gui/core_notes.py" line="285" />
         <source>'{0}' is not a number (use one decimal mark, no thousands separators)</source>
         <translation>'{0}' is not a number (use one decimal mark, no thousands separators)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="219" />
-        <location filename="../../calib_gui/core_notes.py" line="242" />
+        <location filename="../../calib_gui/core_notes.py" line="286" />
+        <location filename="../../calib_gui/core_notes.py" line="309" />
         <source>cannot read: {0}</source>
         <translation>cannot read: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220" />
+        <location filename="../../calib_gui/core_notes.py" line="287" />
         <source>column '{0}' takes no unit</source>
         <translation>column '{0}' takes no unit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="288" />
         <source>expected true or false, got '{0}'</source>
         <translation>expected true or false, got '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <location filename="../../calib_gui/core_notes.py" line="289" />
         <source>expected {0} columns ({1!r}-separated), got {2}</source>
         <translation>expected {0} columns ({1!r}-separated), got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223" />
+        <location filename="../../calib_gui/core_notes.py" line="290" />
         <source>expected {0}, got '{1}'</source>
         <translation>expected {0}, got '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224" />
+        <location filename="../../calib_gui/core_notes.py" line="291" />
         <source>file is empty (expected a header line label,joint...,x,y,z)</source>
         <translation>file is empty (expected a header line label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <location filename="../../calib_gui/core_notes.py" line="292" />
         <source>header: column '{0}' appears twice</source>
         <translation>header: column '{0}' appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <location filename="../../calib_gui/core_notes.py" line="293" />
         <source>header: columns x, y, z not found (expected label,joint...,x,y,z)</source>
         <translation>header: columns x, y, z not found (expected label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <location filename="../../calib_gui/core_notes.py" line="294" />
         <source>header: expected {0} joint columns (one per axis), got {1} ({2})</source>
         <translation>header: expected {0} joint columns (one per axis), got {1} ({2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <location filename="../../calib_gui/core_notes.py" line="295" />
         <source>header: joint column '{0}' appears twice</source>
         <translation>header: joint column '{0}' appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="229" />
+        <location filename="../../calib_gui/core_notes.py" line="296" />
         <source>header: the first column must be 'label' (expected label,joint...,x,y,z)</source>
         <translation>header: the first column must be 'label' (expected label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="230" />
+        <location filename="../../calib_gui/core_notes.py" line="297" />
         <source>header: unknown column '{0}' after x, y, z (allowed: {1})</source>
         <translation>header: unknown column '{0}' after x, y, z (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <location filename="../../calib_gui/core_notes.py" line="298" />
         <source>is a folder, not a point file</source>
         <translation>is a folder, not a point file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <location filename="../../calib_gui/core_notes.py" line="299" />
         <source>missing value</source>
         <translation>missing value</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <location filename="../../calib_gui/core_notes.py" line="300" />
         <source>no such file</source>
         <translation>no such file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234" />
+        <location filename="../../calib_gui/core_notes.py" line="301" />
         <source>no touches after the header</source>
         <translation>no touches after the header</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <location filename="../../calib_gui/core_notes.py" line="302" />
         <source>unit '{0}' contradicts the header's '{1}'</source>
         <translation>unit '{0}' contradicts the header's '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <location filename="../../calib_gui/core_notes.py" line="303" />
         <source>unknown angle unit '{0}' (use {1})</source>
         <translation>unknown angle unit '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237" />
+        <location filename="../../calib_gui/core_notes.py" line="304" />
         <source>unknown length unit '{0}' (use {1})</source>
         <translation>unknown length unit '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <location filename="../../calib_gui/core_notes.py" line="307" />
         <source>UTF-16 text (byte order mark at the start): save the session as UTF-8</source>
         <translation>UTF-16 text (byte order mark at the start): save the session as UTF-8</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <location filename="../../calib_gui/core_notes.py" line="308" />
         <source>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</source>
         <translation>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="243" />
+        <location filename="../../calib_gui/core_notes.py" line="310" />
         <source>document is larger than the limit of {0} ({1})</source>
         <translation>document is larger than the limit of {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <location filename="../../calib_gui/core_notes.py" line="311" />
         <source>file is larger than the limit of {0}</source>
         <translation>file is larger than the limit of {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <location filename="../../calib_gui/core_notes.py" line="312" />
         <source>file is larger than the limit of {0} ({1})</source>
         <translation>file is larger than the limit of {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <location filename="../../calib_gui/core_notes.py" line="313" />
         <source>is a folder, not a session file</source>
         <translation>is a folder, not a session file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <location filename="../../calib_gui/core_notes.py" line="314" />
         <source>nested more than {0} levels deep in brackets ([ and {{), the limit</source>
         <translation>nested more than {0} levels deep in brackets ([ and {{), the limit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="248" />
+        <location filename="../../calib_gui/core_notes.py" line="315" />
         <source>nested more than {0} levels deep in indentation, the limit</source>
         <translation>nested more than {0} levels deep in indentation, the limit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="249" />
+        <location filename="../../calib_gui/core_notes.py" line="316" />
         <source>not UTF-8 text (byte {0})</source>
         <translation>not UTF-8 text (byte {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="250" />
+        <location filename="../../calib_gui/core_notes.py" line="317" />
         <source>not a regular file ({0}): read sessions from ordinary files</source>
         <translation>not a regular file ({0}): read sessions from ordinary files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <location filename="../../calib_gui/core_notes.py" line="320" />
         <source>anchors and aliases (&amp;, *) are not allowed in session files</source>
         <translation>anchors and aliases (&amp;, *) are not allowed in session files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="254" />
+        <location filename="../../calib_gui/core_notes.py" line="321" />
         <source>file is empty (expected a BaseCal session)</source>
         <translation>file is empty (expected a BaseCal session)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <location filename="../../calib_gui/core_notes.py" line="322" />
         <source>file is empty (expected {0})</source>
         <translation>file is empty (expected {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="256" />
+        <location filename="../../calib_gui/core_notes.py" line="323" />
         <source>invalid YAML: nested too deeply</source>
         <translation>invalid YAML: nested too deeply</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="257" />
+        <location filename="../../calib_gui/core_notes.py" line="324" />
         <source>invalid YAML: {0}</source>
         <translation>invalid YAML: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="325" />
         <source>no migration from version {0}</source>
         <translation>no migration from version {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="261" />
+        <location filename="../../calib_gui/core_notes.py" line="328" />
         <source>duplicate key</source>
         <translation>duplicate key</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="262" />
+        <location filename="../../calib_gui/core_notes.py" line="329" />
         <source>expected a list of {0}, got {1}</source>
         <translation>expected a list of {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="263" />
+        <location filename="../../calib_gui/core_notes.py" line="330" />
         <source>expected a list, got {0}</source>
         <translation>expected a list, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="264" />
+        <location filename="../../calib_gui/core_notes.py" line="331" />
         <source>expected a mapping (key: value), got {0}</source>
         <translation>expected a mapping (key: value), got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="265" />
+        <location filename="../../calib_gui/core_notes.py" line="332" />
         <source>expected a number, got {0}</source>
         <translation>expected a number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="266" />
+        <location filename="../../calib_gui/core_notes.py" line="333" />
         <source>expected a whole number &gt;= 1, got {0}</source>
         <translation>expected a whole number &gt;= 1, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="267" />
+        <location filename="../../calib_gui/core_notes.py" line="334" />
         <source>expected one of {0}, got '{1}'</source>
         <translation>expected one of {0}, got '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="268" />
+        <location filename="../../calib_gui/core_notes.py" line="335" />
         <source>expected text, got {0}</source>
         <translation>expected text, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <location filename="../../calib_gui/core_notes.py" line="336" />
         <source>expected true or false, got {0}</source>
         <translation>expected true or false, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="270" />
+        <location filename="../../calib_gui/core_notes.py" line="337" />
         <source>expected {0} {1}, got {2}</source>
         <translation>expected {0} {1}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="271" />
+        <location filename="../../calib_gui/core_notes.py" line="338" />
         <source>expected {0}, got {1}</source>
         <translation>expected {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="272" />
+        <location filename="../../calib_gui/core_notes.py" line="339" />
         <source>give exactly one of {0}, got {1}</source>
         <translation>give exactly one of {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="273" />
+        <location filename="../../calib_gui/core_notes.py" line="340" />
         <source>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</source>
         <translation>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274" />
+        <location filename="../../calib_gui/core_notes.py" line="341" />
         <source>joint values</source>
         <translation>joint values</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="275" />
+        <location filename="../../calib_gui/core_notes.py" line="342" />
         <source>keys must be plain names</source>
         <translation>keys must be plain names</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="276" />
+        <location filename="../../calib_gui/core_notes.py" line="343" />
         <source>missing required key 'version'</source>
         <translation>missing required key 'version'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="277" />
+        <location filename="../../calib_gui/core_notes.py" line="344" />
         <source>missing required key '{0}'</source>
         <translation>missing required key '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="278" />
+        <location filename="../../calib_gui/core_notes.py" line="345" />
         <source>must be a finite number, got {0}</source>
         <translation>must be a finite number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279" />
+        <location filename="../../calib_gui/core_notes.py" line="346" />
         <source>must be a positive number, got {0}</source>
         <translation>must be a positive number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="280" />
+        <location filename="../../calib_gui/core_notes.py" line="347" />
         <source>must not be empty</source>
         <translation>must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281" />
+        <location filename="../../calib_gui/core_notes.py" line="348" />
         <source>not a BaseCal session (expected 'format: {0}')</source>
         <translation>not a BaseCal session (expected 'format: {0}')</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="282" />
+        <location filename="../../calib_gui/core_notes.py" line="349" />
         <source>numbers</source>
         <translation>numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="284" />
+        <location filename="../../calib_gui/core_notes.py" line="351" />
         <source>unknown rotation convention '{0}' (use one of {1})</source>
         <translation>unknown rotation convention '{0}' (use one of {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285" />
+        <location filename="../../calib_gui/core_notes.py" line="352" />
         <source>unknown unit kind (units has length and angle)</source>
         <translation>unknown unit kind (units has length and angle)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="286" />
+        <location filename="../../calib_gui/core_notes.py" line="353" />
         <source>value {0} must be a finite number, got {1}</source>
         <translation>value {0} must be a finite number, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="287" />
+        <location filename="../../calib_gui/core_notes.py" line="354" />
         <source>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</source>
         <translation>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290" />
+        <location filename="../../calib_gui/core_notes.py" line="357" />
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>Tolerance {0}: must be a positive number, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291" />
+        <location filename="../../calib_gui/core_notes.py" line="358" />
         <source>a pair needs two robots: add a robot first</source>
         <translation>a pair needs two robots: add a robot first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="292" />
+        <location filename="../../calib_gui/core_notes.py" line="359" />
         <source>a positioner has at most {0} axes</source>
         <translation>a positioner has at most {0} axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="293" />
+        <location filename="../../calib_gui/core_notes.py" line="360" />
         <source>a positioner needs at least one axis</source>
         <translation>a positioner needs at least one axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294" />
+        <location filename="../../calib_gui/core_notes.py" line="361" />
         <source>axis</source>
         <translation>axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="295" />
+        <location filename="../../calib_gui/core_notes.py" line="362" />
         <source>every robot is already paired with {0}</source>
         <translation>every robot is already paired with {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="296" />
+        <location filename="../../calib_gui/core_notes.py" line="363" />
         <source>master and slave must be different robots</source>
         <translation>master and slave must be different robots</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="297" />
+        <location filename="../../calib_gui/core_notes.py" line="364" />
         <source>positioner</source>
         <translation>positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="298" />
+        <location filename="../../calib_gui/core_notes.py" line="365" />
         <source>robot</source>
         <translation>robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299" />
+        <location filename="../../calib_gui/core_notes.py" line="366" />
         <source>robot '{0}' is used by {1}: change or remove that first</source>
         <translation>robot '{0}' is used by {1}: change or remove that first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300" />
+        <location filename="../../calib_gui/core_notes.py" line="367" />
         <source>the {0} name must not be empty</source>
         <translation>the {0} name must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301" />
+        <location filename="../../calib_gui/core_notes.py" line="368" />
         <source>there is already a {0} (or robot) named '{1}'</source>
         <translation>there is already a {0} (or robot) named '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302" />
+        <location filename="../../calib_gui/core_notes.py" line="369" />
         <source>unknown fit '{0}'</source>
         <translation>unknown fit '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303" />
+        <location filename="../../calib_gui/core_notes.py" line="370" />
         <source>unknown method '{0}'</source>
         <translation>unknown method '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="304" />
+        <location filename="../../calib_gui/core_notes.py" line="371" />
         <source>unknown robot '{0}'</source>
         <translation>unknown robot '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="307" />
+        <location filename="../../calib_gui/core_notes.py" line="374" />
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>a name must be one line of visible text, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308" />
+        <location filename="../../calib_gui/core_notes.py" line="375" />
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>a positioner has 1 to {0} axes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309" />
+        <location filename="../../calib_gui/core_notes.py" line="376" />
         <source>duplicate axis name '{0}'</source>
         <translation>duplicate axis name '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310" />
+        <location filename="../../calib_gui/core_notes.py" line="377" />
         <source>duplicate positioner '{0}' measured by '{1}'</source>
         <translation>duplicate positioner '{0}' measured by '{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311" />
+        <location filename="../../calib_gui/core_notes.py" line="378" />
         <source>duplicate robot name '{0}'</source>
         <translation>duplicate robot name '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="312" />
+        <location filename="../../calib_gui/core_notes.py" line="379" />
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>expected {0} joint values (one per axis), got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="313" />
+        <location filename="../../calib_gui/core_notes.py" line="380" />
         <source>expected {0} joint values, got {1}</source>
         <translation>expected {0} joint values, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="314" />
+        <location filename="../../calib_gui/core_notes.py" line="381" />
         <source>master and slave are the same robot '{0}'</source>
         <translation>master and slave are the same robot '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315" />
+        <location filename="../../calib_gui/core_notes.py" line="382" />
         <source>must be a positive number, got {0!r}</source>
         <translation>must be a positive number, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="317" />
+        <location filename="../../calib_gui/core_notes.py" line="384" />
         <source>positioner name '{0}' is also a robot name</source>
         <translation>positioner name '{0}' is also a robot name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="318" />
+        <location filename="../../calib_gui/core_notes.py" line="385" />
         <source>robot '{0}' is on two tracks</source>
         <translation>robot '{0}' is on two tracks</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319" />
+        <location filename="../../calib_gui/core_notes.py" line="386" />
         <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="283" />
-        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="350" />
+        <location filename="../../calib_gui/core_notes.py" line="387" />
         <source>unknown alignment method '{0}' (use laser or visual)</source>
         <translation>unknown alignment method '{0}' (use laser or visual)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <location filename="../../calib_gui/core_notes.py" line="388" />
         <source>unknown angle unit '{0}' (use deg or rad)</source>
         <translation>unknown angle unit '{0}' (use deg or rad)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="322" />
+        <location filename="../../calib_gui/core_notes.py" line="389" />
         <source>unknown axis type '{0}' (use rotary or linear)</source>
         <translation>unknown axis type '{0}' (use rotary or linear)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <location filename="../../calib_gui/core_notes.py" line="390" />
         <source>unknown fit '{0}' (use {1})</source>
         <translation>unknown fit '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="324" />
+        <location filename="../../calib_gui/core_notes.py" line="391" />
         <source>unknown length unit '{0}' (use mm or m)</source>
         <translation>unknown length unit '{0}' (use mm or m)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325" />
+        <location filename="../../calib_gui/core_notes.py" line="392" />
         <source>unknown method '{0}' (use {1})</source>
         <translation>unknown method '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="326" />
+        <location filename="../../calib_gui/core_notes.py" line="393" />
         <source>unknown robot '{0}' ({1}; robots are: {2})</source>
         <translation>unknown robot '{0}' ({1}; robots are: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="329" />
+        <location filename="../../calib_gui/core_notes.py" line="396" />
         <source>{0} or {1}</source>
         <translation>{0} or {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="330" />
+        <location filename="../../calib_gui/core_notes.py" line="397" />
         <source>{0}, {1}</source>
         <translation>{0}, {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="331" />
+        <location filename="../../calib_gui/core_notes.py" line="398" />
         <source>{0}; {1}</source>
         <translation>{0}; {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="334" />
+        <location filename="../../calib_gui/core_notes.py" line="401" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335" />
+        <location filename="../../calib_gui/core_notes.py" line="402" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS error {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336" />
+        <location filename="../../calib_gui/core_notes.py" line="403" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS refused the login (user/password?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="337" />
+        <location filename="../../calib_gui/core_notes.py" line="404" />
         <source>RWS: {0}</source>
         <translation>RWS: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="338" />
+        <location filename="../../calib_gui/core_notes.py" line="405" />
         <source>expected an abb:// URL</source>
         <translation>expected an abb:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="339" />
+        <location filename="../../calib_gui/core_notes.py" line="406" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>is Robot Web Services reachable (WAN port)?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340" />
+        <location filename="../../calib_gui/core_notes.py" line="407" />
         <source>malformed robtarget answer: {0}</source>
         <translation>malformed robtarget answer: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="408" />
         <source>malformed robtarget: {0}</source>
         <translation>malformed robtarget: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="342" />
+        <location filename="../../calib_gui/core_notes.py" line="409" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345" />
-        <location filename="../../calib_gui/core_notes.py" line="430" />
+        <location filename="../../calib_gui/core_notes.py" line="412" />
+        <location filename="../../calib_gui/core_notes.py" line="497" />
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="346" />
+        <location filename="../../calib_gui/core_notes.py" line="413" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>no answer for {0:g} s (controller hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="347" />
+        <location filename="../../calib_gui/core_notes.py" line="414" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>no reading within {0:g} s (state {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="348" />
-        <location filename="../../calib_gui/core_notes.py" line="403" />
+        <location filename="../../calib_gui/core_notes.py" line="415" />
+        <location filename="../../calib_gui/core_notes.py" line="470" />
         <source>robot URL must not be empty</source>
         <translation>robot URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="351" />
+        <location filename="../../calib_gui/core_notes.py" line="418" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354" />
+        <location filename="../../calib_gui/core_notes.py" line="421" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY closed the connection</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355" />
+        <location filename="../../calib_gui/core_notes.py" line="422" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY closed the connection at once</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356" />
+        <location filename="../../calib_gui/core_notes.py" line="423" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357" />
+        <location filename="../../calib_gui/core_notes.py" line="424" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="358" />
+        <location filename="../../calib_gui/core_notes.py" line="425" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="359" />
+        <location filename="../../calib_gui/core_notes.py" line="426" />
         <source>expected a kuka:// URL</source>
         <translation>expected a kuka:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360" />
+        <location filename="../../calib_gui/core_notes.py" line="427" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <location filename="../../calib_gui/core_notes.py" line="428" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>option 'var': not a KRL variable name: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="362" />
+        <location filename="../../calib_gui/core_notes.py" line="429" />
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="365" />
+        <location filename="../../calib_gui/core_notes.py" line="432" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>cannot connect to port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366" />
-        <location filename="../../calib_gui/core_notes.py" line="391" />
+        <location filename="../../calib_gui/core_notes.py" line="433" />
+        <location filename="../../calib_gui/core_notes.py" line="458" />
         <source>connection refused on port {0}</source>
         <translation>connection refused on port {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="367" />
+        <location filename="../../calib_gui/core_notes.py" line="434" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="368" />
+        <location filename="../../calib_gui/core_notes.py" line="435" />
         <source>unknown host name</source>
         <translation>unknown host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="372" />
+        <location filename="../../calib_gui/core_notes.py" line="439" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>cell '{0}' already exists with {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="373" />
+        <location filename="../../calib_gui/core_notes.py" line="440" />
         <source>connection lost (simulated)</source>
         <translation>connection lost (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="374" />
+        <location filename="../../calib_gui/core_notes.py" line="441" />
         <source>connection refused (simulated)</source>
         <translation>connection refused (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="375" />
+        <location filename="../../calib_gui/core_notes.py" line="442" />
         <source>expected a sim:// URL</source>
         <translation>expected a sim:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="376" />
+        <location filename="../../calib_gui/core_notes.py" line="443" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>option 'robot': cell '{0}' has robots {1}, not {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="377" />
+        <location filename="../../calib_gui/core_notes.py" line="444" />
         <source>option 'seed': must be a whole number</source>
         <translation>option 'seed': must be a whole number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="378" />
+        <location filename="../../calib_gui/core_notes.py" line="445" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>option 'tol': must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="381" />
+        <location filename="../../calib_gui/core_notes.py" line="448" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>external axis {0} is not in use on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="382" />
+        <location filename="../../calib_gui/core_notes.py" line="449" />
         <source>no external axis '{0}' (the controller reports {1})</source>
         <translation>no external axis '{0}' (the controller reports {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="383" />
+        <location filename="../../calib_gui/core_notes.py" line="450" />
         <source>the controller reports no external axes, so there is no '{0}'</source>
         <translation>the controller reports no external axes, so there is no '{0}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="384" />
+        <location filename="../../calib_gui/core_notes.py" line="451" />
         <source>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</source>
         <translation>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="387" />
+        <location filename="../../calib_gui/core_notes.py" line="454" />
         <source>RTDE connection lost</source>
         <translation>RTDE connection lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="388" />
+        <location filename="../../calib_gui/core_notes.py" line="455" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE read failed ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="389" />
+        <location filename="../../calib_gui/core_notes.py" line="456" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="390" />
+        <location filename="../../calib_gui/core_notes.py" line="457" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>cannot connect to RTDE port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="392" />
+        <location filename="../../calib_gui/core_notes.py" line="459" />
         <source>expected a ur:// URL</source>
         <translation>expected a ur:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="393" />
+        <location filename="../../calib_gui/core_notes.py" line="460" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>is the controller on and RTDE reachable?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="394" />
+        <location filename="../../calib_gui/core_notes.py" line="461" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde always connects to port {0}; remove ':{1}'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="397" />
+        <location filename="../../calib_gui/core_notes.py" line="464" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>host name {0!r}: expected one word of visible characters</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="398" />
+        <location filename="../../calib_gui/core_notes.py" line="465" />
         <source>missing host name</source>
         <translation>missing host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="399" />
+        <location filename="../../calib_gui/core_notes.py" line="466" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>option '{0}': expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="400" />
+        <location filename="../../calib_gui/core_notes.py" line="467" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>option '{0}': expected at most {1} visible characters, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="401" />
+        <location filename="../../calib_gui/core_notes.py" line="468" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>option '{0}': must be &gt;= {1:g}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="402" />
+        <location filename="../../calib_gui/core_notes.py" line="469" />
         <source>port must be a number 0-65535</source>
         <translation>port must be a number 0-65535</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="404" />
+        <location filename="../../calib_gui/core_notes.py" line="471" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>unknown controller scheme '{0}' (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="405" />
+        <location filename="../../calib_gui/core_notes.py" line="472" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>unknown option '{0}' (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="408" />
+        <location filename="../../calib_gui/core_notes.py" line="475" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="409" />
+        <location filename="../../calib_gui/core_notes.py" line="476" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 instance {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="410" />
+        <location filename="../../calib_gui/core_notes.py" line="477" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>cannot reach UDP port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="411" />
+        <location filename="../../calib_gui/core_notes.py" line="478" />
         <source>expected a yaskawa:// URL</source>
         <translation>expected a yaskawa:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="412" />
+        <location filename="../../calib_gui/core_notes.py" line="479" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="413" />
+        <location filename="../../calib_gui/core_notes.py" line="480" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="414" />
+        <location filename="../../calib_gui/core_notes.py" line="481" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>option 'ppu': 1 to 8 positive numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="415" />
+        <location filename="../../calib_gui/core_notes.py" line="482" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>option 'ppu': expected numbers separated by commas, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="416" />
+        <location filename="../../calib_gui/core_notes.py" line="483" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>option '{0}': expected {1}..{2}, got {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="417" />
+        <location filename="../../calib_gui/core_notes.py" line="484" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="418" />
+        <location filename="../../calib_gui/core_notes.py" line="485" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="421" />
+        <location filename="../../calib_gui/core_notes.py" line="488" />
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="422" />
+        <location filename="../../calib_gui/core_notes.py" line="489" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="423" />
+        <location filename="../../calib_gui/core_notes.py" line="490" />
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="424" />
+        <location filename="../../calib_gui/core_notes.py" line="491" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="425" />
+        <location filename="../../calib_gui/core_notes.py" line="492" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="426" />
+        <location filename="../../calib_gui/core_notes.py" line="493" />
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="429" />
+        <location filename="../../calib_gui/core_notes.py" line="496" />
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="431" />
+        <location filename="../../calib_gui/core_notes.py" line="498" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="432" />
+        <location filename="../../calib_gui/core_notes.py" line="499" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="435" />
+        <location filename="../../calib_gui/core_notes.py" line="502" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
     </message>
@@ -4653,7 +4891,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation> (in {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="197" />
+        <location filename="../../calib_gui/core_notes.py" line="264" />
         <location filename="../../calib_gui/models/paste.py" line="92" />
         <source>line {0}: {1}</source>
         <translation>line {0}: {1}</translation>

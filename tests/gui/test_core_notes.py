@@ -17,6 +17,7 @@ from calib_gui.core_text import WORDS, error_text, shown, word
 from calib_gui.views.cell_graph import CORE_LOOP_TEXTS
 from calib_gui.views.drawing import CORE_NOTES
 from core.analysis.statistics import TouchDiagnostic
+from core.controllers.common import ControllerFileError
 from core.errors import CalibrationError, SessionError
 from core.model.edits import EditError, add_robot
 from core.note import Note
@@ -129,6 +130,9 @@ def test_error_texts_are_translated_with_file_field_and_address_kept(chinese):
     assert str(p) == "/dev/ttyUSB0: permission denied (add yourself to the dialout group)"
     assert error_text(p) == "/dev/ttyUSB0: 权限不足（请将当前用户加入 dialout 组）"
     assert error_text(ValueError("COM3: ERR 1 unknown command")) == "COM3: ERR 1 unknown command"  # the board's words
+    f = ControllerFileError(Note("not a TP program"), "UF.LS", 1, "/PROG and /MN sections")
+    assert str(f) == "UF.LS:1: not a TP program (expected /PROG and /MN sections)"
+    assert error_text(f) == "UF.LS:1: 不是 TP 程序（应为 /PROG and /MN sections）"
 
 
 def test_a_touch_flag_is_a_code_word_the_gui_translates():

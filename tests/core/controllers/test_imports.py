@@ -1,4 +1,4 @@
-"""The package stays self-contained: numpy, scipy, the standard library, core.geometry.poses/transforms/errors."""
+"""The package stays self-contained: numpy, scipy, the standard library, core.geometry.poses/transforms/errors and core.note."""
 from __future__ import annotations
 
 import ast
@@ -7,7 +7,7 @@ from pathlib import Path
 
 import core.controllers
 
-ALLOWED_CORE = {"core.geometry.poses", "core.geometry.transforms", "core.errors"}
+ALLOWED_CORE = {"core.geometry.poses", "core.geometry.transforms", "core.errors", "core.note"}
 
 
 def test_only_allowed_imports():
