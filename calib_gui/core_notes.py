@@ -113,6 +113,7 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("{0} {1}"),
         QT_TR_NOOP("{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?"),
         QT_TR_NOOP("{0} {1}: typed {2}, the other touches say {3}: {4}?"),
+        QT_TR_NOOP("{0} {1}{2}"),
     ),
     "core/analysis/verdict.py": (
         QT_TR_NOOP("inconsistent: loop misses by {0} {1} against {2} expected; do not load"),

@@ -229,8 +229,12 @@ def _ranked(found: list[Any]) -> tuple[Any, list[Any]] | None:
 def _with_alternatives(best: Suggestion, others: list[Suggestion]) -> Suggestion:
     if not others:
         return best
-    text = Note("{0} (or {1})", best.text, "; ".join(o.text.split(": typed ", 1)[0].removeprefix(best.label + " ") + " "
-                                                  + typed_text(o.suggested[0]) + ("" if len(o.suggested) == 1 else "...") for o in others))
+    def field_of(o: Suggestion) -> str:  # "master Y" (a Note: its side translated too)
+        args = getattr(o.text, "args", ())
+        return args[1] if len(args) > 1 else o.text.split(": typed ", 1)[0].removeprefix(best.label + " ")
+
+    text = Note("{0} (or {1})", best.text, join_notes([Note("{0} {1}{2}", field_of(o), typed_text(o.suggested[0]),
+                                                            "" if len(o.suggested) == 1 else "...") for o in others], "; "))
     return Suggestion(best.where, best.label, best.field, best.indices, best.typed, best.suggested, best.predicted, best.sigma,
                       best.kind, best.chi2, text, tuple(others))
 
