@@ -147,3 +147,21 @@ def test_plan_dialog_predictions_are_chinese(main_window, chinese):
     cols = [t.horizontalHeaderItem(c).text() for c in range(t.columnCount())]
     assert rows and all(english_words(x) == [] for x in rows + cols), (rows, cols)
     d.close()
+
+
+def test_a_pair_verdict_and_its_suggestion_in_chinese(main_window, tmp_path, chinese):
+    """Two digits swapped in P2's master Y: the pair's banner, its button and the status line say so in Chinese."""
+    text = sample("dual_rb08.yaml").read_text(encoding="utf-8")
+    assert "[1416.219, 125.268, 300.287]" in text
+    path = tmp_path / "swapped.yaml"
+    path.write_text(text.replace("[1416.219, 125.268, 300.287]", "[1416.219, 152.268, 300.287]"), encoding="utf-8")
+    w = main_window(path)
+    assert w.ctl.wait_idle()
+    w.tabs.setCurrentWidget(w.robots_tab)
+    banner = w.robots_tab.results.verdict_banner
+    banner.refresh()
+    assert banner.verdict is not None
+    label = banner.label.text()
+    assert "主机器人 Y" in label and "两位数字颠倒" in label and english_words(label, {"A-B"}) == [], label
+    assert [english_words(b.text()) for b in banner.buttons] == [[]] and "数字对调" in banner.buttons[0].text()
+    assert english_words(w.verdict_label.text(), {"A-B"}) == [] and "A-B" in w.verdict_label.text()
