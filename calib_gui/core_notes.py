@@ -485,6 +485,9 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("robot R{0}: data type {1}, expected 16 (base coordinates)"),
         QT_TR_NOOP("station S{0}: data type {1}, expected 0 (pulses)"),
     ),
+    "core/sensor/driver.py": (
+        QT_TR_NOOP("sensor URL must not be empty"),
+    ),
     "core/sensor/errors.py": (
         QT_TR_NOOP("cannot open ({0})"),
         QT_TR_NOOP("no reply for {0:g} s (board hung?)"),
@@ -498,6 +501,25 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("internal error: {0}"),
         QT_TR_NOOP("no HELLO within {0:g} s - wrong device or baud rate?"),
         QT_TR_NOOP("unsupported LaserBuzz protocol version {0} (this program speaks {1})"),
+    ),
+    "core/sensor/sim_options.py": (
+        QT_TR_NOOP("expected a sim:// URL, got {0!r}"),
+        QT_TR_NOOP("sim option 'beam': expected 0 or 1, got {0!r}"),
+        QT_TR_NOOP("sim option 'capture': must be > 0 mm (the offset from which no light arrives), got {0!r}"),
+        QT_TR_NOOP("sim option 'fault': expected one of {0}, got {1!r}"),
+        QT_TR_NOOP("sim option 'fw': expected 1-32 letters, digits or . _ + -, got {0!r}"),
+        QT_TR_NOOP("sim option 'tol': must be > 0"),
+        QT_TR_NOOP("sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}"),
+        QT_TR_NOOP("sim option {0!r}: expected 3 numbers, got {1!r}"),
+        QT_TR_NOOP("sim option {0!r}: expected a finite number, got {1!r}"),
+        QT_TR_NOOP("sim option {0!r}: expected a number, got {1!r}"),
+        QT_TR_NOOP("sim option {0!r}: expected x,y,z, got {1!r}"),
+        QT_TR_NOOP("sim option {0!r}: must be >= {1:g}, got {2!r}"),
+        QT_TR_NOOP("sim option {0!r}: the hole axis direction must not be zero, got {1!r}"),
+        QT_TR_NOOP("unknown sim option {0!r}"),
+    ),
+    "core/sensor/simulator.py": (
+        QT_TR_NOOP("capture range must be > 0 mm, got {0!r}"),
     ),
     "core/solve.py": (
         QT_TR_NOOP("no uncertainty for the circle fit: {0}"),

@@ -39,6 +39,8 @@ from urllib.parse import urlsplit
 
 import serial
 
+from core.note import Note
+
 from .errors import (
     DeviceLostError,
     DeviceSilentError,
@@ -123,7 +125,7 @@ class SerialAlignmentSensor:
         serial_factory: Callable[..., Any] | None = None,
     ) -> None:
         if not url or not url.strip():
-            raise ValueError("sensor URL must not be empty")
+            raise ValueError(Note("sensor URL must not be empty"))
         timings = LinkTimings(hello_timeout, ping_interval, stale_after, dead_after, reconnect_interval, poll_interval)
         self._url = url.strip()
         self._port_name = port_name(self._url)

@@ -125,5 +125,9 @@ def describe_open_error(port: str, exc: BaseException, platform: str | None = No
     prefix = f"could not open port {port}: ".lower()
     if lowered.startswith(prefix):
         detail = detail[len(prefix):]
+    for e in (exc, exc.__cause__ or exc.__context__):  # the simulator's own reason (pyserial wraps it in its words)
+        args = getattr(e, "args", ())
+        if len(args) == 1 and isinstance(args[0], Note) and args[0] == detail:
+            detail = args[0]  # a Note stays one: translated where it is shown
     return PortOpenError(port, Note("cannot open ({0})", detail), code)
 

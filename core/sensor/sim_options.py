@@ -12,6 +12,8 @@ import re
 from dataclasses import dataclass
 from urllib.parse import parse_qs, urlsplit
 
+from core.note import Note
+
 from .sim_physics import DEFAULT_CAPTURE, Vec3
 
 __all__ = ["FAULT_MODES", "MAX_SIM_COORDINATE", "SimOptions", "Vec3"]
@@ -25,15 +27,15 @@ MAX_SIM_COORDINATE = 1e6
 def _vec(text: str, name: str) -> Vec3:
     parts = text.split(",")
     if len(parts) != 3:
-        raise ValueError(f"sim option {name!r}: expected x,y,z, got {text!r}")
+        raise ValueError(Note("sim option {0!r}: expected x,y,z, got {1!r}", name, text))
     try:
         x, y, z = (float(p) for p in parts)
     except ValueError:
-        raise ValueError(f"sim option {name!r}: expected 3 numbers, got {text!r}") from None
+        raise ValueError(Note("sim option {0!r}: expected 3 numbers, got {1!r}", name, text)) from None
     if not all(math.isfinite(v) and abs(v) <= MAX_SIM_COORDINATE for v in (x, y, z)):
-        raise ValueError(f"sim option {name!r}: expected 3 finite numbers within +-{MAX_SIM_COORDINATE:g} mm, got {text!r}")
+        raise ValueError(Note("sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}", name, MAX_SIM_COORDINATE, text))
     if name == "axis" and x == y == z == 0.0:
-        raise ValueError(f"sim option {name!r}: the hole axis direction must not be zero, got {text!r}")
+        raise ValueError(Note("sim option {0!r}: the hole axis direction must not be zero, got {1!r}", name, text))
     return (x, y, z)
 
 
@@ -41,18 +43,18 @@ def _float(text: str, name: str, minimum: float = 0.0) -> float:
     try:
         value = float(text)
     except ValueError:
-        raise ValueError(f"sim option {name!r}: expected a number, got {text!r}") from None
+        raise ValueError(Note("sim option {0!r}: expected a number, got {1!r}", name, text)) from None
     if not math.isfinite(value):
-        raise ValueError(f"sim option {name!r}: expected a finite number, got {text!r}")
+        raise ValueError(Note("sim option {0!r}: expected a finite number, got {1!r}", name, text))
     if not value >= minimum:
-        raise ValueError(f"sim option {name!r}: must be >= {minimum:g}, got {text!r}")
+        raise ValueError(Note("sim option {0!r}: must be >= {1:g}, got {2!r}", name, minimum, text))
     return value
 
 
 def _firmware(text: str) -> str:
     """The simulated firmware name: what the board sends in HELLO, so one short token."""
     if not re.fullmatch(r"[A-Za-z0-9._+-]{1,32}", text):
-        raise ValueError(f"sim option 'fw': expected 1-32 letters, digits or . _ + -, got {text[:40]!r}")
+        raise ValueError(Note("sim option 'fw': expected 1-32 letters, digits or . _ + -, got {0!r}", text[:40]))
     return text
 
 
@@ -84,22 +86,22 @@ class SimOptions:
         """
         parts = urlsplit(url)
         if parts.scheme.lower() != "sim":
-            raise ValueError(f"expected a sim:// URL, got {url!r}")
+            raise ValueError(Note("expected a sim:// URL, got {0!r}", url))
         kw: dict[str, object] = {"name": parts.netloc + parts.path.rstrip("/")}
         for key, values in parse_qs(parts.query, keep_blank_values=True).items():
             value = values[-1]
             if key == "beam":
                 if value not in ("0", "1"):
-                    raise ValueError(f"sim option 'beam': expected 0 or 1, got {value!r}")
+                    raise ValueError(Note("sim option 'beam': expected 0 or 1, got {0!r}", value))
                 kw["beam"] = value == "1"
             elif key == "tol":
                 kw["tolerance"] = _float(value, key)
                 if kw["tolerance"] == 0:
-                    raise ValueError("sim option 'tol': must be > 0")
+                    raise ValueError(Note("sim option 'tol': must be > 0"))
             elif key == "capture":
                 capture = _float(value, key, minimum=-math.inf)
                 if not capture > 0:
-                    raise ValueError(f"sim option 'capture': must be > 0 mm (the offset from which no light arrives), got {value!r}")
+                    raise ValueError(Note("sim option 'capture': must be > 0 mm (the offset from which no light arrives), got {0!r}", value))
                 kw["capture"] = capture
             elif key in ("pin", "hole", "axis"):
                 kw[key] = _vec(value, key)
@@ -110,8 +112,7 @@ class SimOptions:
             elif key == "fault":
                 if value not in FAULT_MODES:
                     raise ValueError(
-                        f"sim option 'fault': expected one of {', '.join(FAULT_MODES)}, "
-                        f"got {value!r}"
+                        Note("sim option 'fault': expected one of {0}, got {1!r}", ', '.join(FAULT_MODES), value)
                     )
                 kw["fault"] = value
             elif key == "unplug":
@@ -119,5 +120,5 @@ class SimOptions:
             elif key == "replug":
                 kw["replug_after"] = _float(value, key)
             else:
-                raise ValueError(f"unknown sim option {key!r}")
+                raise ValueError(Note("unknown sim option {0!r}", key))
         return cls(**kw)  # type: ignore[arg-type]

@@ -50,6 +50,8 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from core.note import Note
+
 from .sim_firmware import STREAM_INTERVAL, SimFirmware
 from .sim_options import FAULT_MODES, MAX_SIM_COORDINATE, SimOptions, Vec3
 from .sim_physics import offset_from_axis, point_off_axis, received_light, unit_vector
@@ -100,7 +102,7 @@ class SimulatedBoard:
         #: Capture range in mm: the offset from which no light arrives.
         self.capture = float(self.options.capture)
         if not self.capture > 0:
-            raise ValueError(f"capture range must be > 0 mm, got {self.options.capture!r}")
+            raise ValueError(Note("capture range must be > 0 mm, got {0!r}", self.options.capture))
         if self.options.pin is not None:
             self._pin: Vec3 = self.options.pin
         elif self.options.beam:

@@ -4347,7 +4347,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="413" />
-        <location filename="../../calib_gui/core_notes.py" line="498" />
+        <location filename="../../calib_gui/core_notes.py" line="501" />
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
@@ -4625,51 +4625,131 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="489" />
+        <source>sensor URL must not be empty</source>
+        <translation>sensor URL must not be empty</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="492" />
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="490" />
+        <location filename="../../calib_gui/core_notes.py" line="493" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="491" />
+        <location filename="../../calib_gui/core_notes.py" line="494" />
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="492" />
+        <location filename="../../calib_gui/core_notes.py" line="495" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="493" />
+        <location filename="../../calib_gui/core_notes.py" line="496" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="494" />
+        <location filename="../../calib_gui/core_notes.py" line="497" />
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="497" />
+        <location filename="../../calib_gui/core_notes.py" line="500" />
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499" />
+        <location filename="../../calib_gui/core_notes.py" line="502" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500" />
+        <location filename="../../calib_gui/core_notes.py" line="503" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="503" />
+        <location filename="../../calib_gui/core_notes.py" line="506" />
+        <source>expected a sim:// URL, got {0!r}</source>
+        <translation>expected a sim:// URL, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="507" />
+        <source>sim option 'beam': expected 0 or 1, got {0!r}</source>
+        <translation>sim option 'beam': expected 0 or 1, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="508" />
+        <source>sim option 'capture': must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
+        <translation>sim option 'capture': must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="509" />
+        <source>sim option 'fault': expected one of {0}, got {1!r}</source>
+        <translation>sim option 'fault': expected one of {0}, got {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="510" />
+        <source>sim option 'fw': expected 1-32 letters, digits or . _ + -, got {0!r}</source>
+        <translation>sim option 'fw': expected 1-32 letters, digits or . _ + -, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="511" />
+        <source>sim option 'tol': must be &gt; 0</source>
+        <translation>sim option 'tol': must be &gt; 0</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="512" />
+        <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
+        <translation>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="513" />
+        <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
+        <translation>sim option {0!r}: expected 3 numbers, got {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="514" />
+        <source>sim option {0!r}: expected a finite number, got {1!r}</source>
+        <translation>sim option {0!r}: expected a finite number, got {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="515" />
+        <source>sim option {0!r}: expected a number, got {1!r}</source>
+        <translation>sim option {0!r}: expected a number, got {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="516" />
+        <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
+        <translation>sim option {0!r}: expected x,y,z, got {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="517" />
+        <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
+        <translation>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="518" />
+        <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
+        <translation>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="519" />
+        <source>unknown sim option {0!r}</source>
+        <translation>unknown sim option {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="522" />
+        <source>capture range must be &gt; 0 mm, got {0!r}</source>
+        <translation>capture range must be &gt; 0 mm, got {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="525" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
     </message>

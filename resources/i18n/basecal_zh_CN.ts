@@ -4347,7 +4347,7 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="413" />
-        <location filename="../../calib_gui/core_notes.py" line="498" />
+        <location filename="../../calib_gui/core_notes.py" line="501" />
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
@@ -4625,51 +4625,131 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="489" />
+        <source>sensor URL must not be empty</source>
+        <translation>传感器地址不能为空</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="492" />
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="490" />
+        <location filename="../../calib_gui/core_notes.py" line="493" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="491" />
+        <location filename="../../calib_gui/core_notes.py" line="494" />
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="492" />
+        <location filename="../../calib_gui/core_notes.py" line="495" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="493" />
+        <location filename="../../calib_gui/core_notes.py" line="496" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="494" />
+        <location filename="../../calib_gui/core_notes.py" line="497" />
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="497" />
+        <location filename="../../calib_gui/core_notes.py" line="500" />
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499" />
+        <location filename="../../calib_gui/core_notes.py" line="502" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500" />
+        <location filename="../../calib_gui/core_notes.py" line="503" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="503" />
+        <location filename="../../calib_gui/core_notes.py" line="506" />
+        <source>expected a sim:// URL, got {0!r}</source>
+        <translation>应为 sim:// 地址，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="507" />
+        <source>sim option 'beam': expected 0 or 1, got {0!r}</source>
+        <translation>模拟选项 beam：应为 0 或 1，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="508" />
+        <source>sim option 'capture': must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
+        <translation>模拟选项 capture：必须 &gt; 0 mm（超过此偏移便收不到光），输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="509" />
+        <source>sim option 'fault': expected one of {0}, got {1!r}</source>
+        <translation>模拟选项 fault：应为 {0} 之一，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="510" />
+        <source>sim option 'fw': expected 1-32 letters, digits or . _ + -, got {0!r}</source>
+        <translation>模拟选项 fw：应为 1-32 个字母、数字或 . _ + -，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="511" />
+        <source>sim option 'tol': must be &gt; 0</source>
+        <translation>模拟选项 tol：必须 &gt; 0</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="512" />
+        <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
+        <translation>模拟选项 {0!r}：应为 ±{1:g} mm 以内的 3 个有限数值，输入为 {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="513" />
+        <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
+        <translation>模拟选项 {0!r}：应为 3 个数字，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="514" />
+        <source>sim option {0!r}: expected a finite number, got {1!r}</source>
+        <translation>模拟选项 {0!r}：应为有限数值，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="515" />
+        <source>sim option {0!r}: expected a number, got {1!r}</source>
+        <translation>模拟选项 {0!r}：应为数字，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="516" />
+        <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
+        <translation>模拟选项 {0!r}：应为 x,y,z，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="517" />
+        <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
+        <translation>模拟选项 {0!r}：必须 &gt;= {1:g}，输入为 {2!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="518" />
+        <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
+        <translation>模拟选项 {0!r}：孔轴方向不能为零，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="519" />
+        <source>unknown sim option {0!r}</source>
+        <translation>未知模拟选项 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="522" />
+        <source>capture range must be &gt; 0 mm, got {0!r}</source>
+        <translation>捕获范围必须 &gt; 0 mm，输入为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="525" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>

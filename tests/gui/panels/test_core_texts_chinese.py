@@ -165,3 +165,19 @@ def test_a_pair_verdict_and_its_suggestion_in_chinese(main_window, tmp_path, chi
     assert "主机器人 Y" in label and "两位数字颠倒" in label and english_words(label, {"A-B"}) == [], label
     assert [english_words(b.text()) for b in banner.buttons] == [[]] and "数字对调" in banner.buttons[0].text()
     assert english_words(w.verdict_label.text(), {"A-B"}) == [] and "A-B" in w.verdict_label.text()
+
+
+def test_a_refused_sensor_url_says_why_in_chinese(qtbot, chinese):
+    from calib_gui.panels.alignment import AlignmentPanel
+    from core.sensor import forget_boards
+
+    panel = AlignmentPanel(None, port_lister=lambda: [])
+    qtbot.addWidget(panel)
+    try:
+        panel.connect_sensor("sim://zh-bad?tol=0")  # refused when the port opens (the link's thread)
+        qtbot.waitUntil(lambda: panel.indicator_look == "fault", timeout=5000)
+        assert panel.status_label.text() == "无法打开端口\nsim://zh-bad?tol=0: 无法打开（模拟选项 tol：必须 > 0）", panel.status_label.text()
+        assert english_words(panel.status_label.text(), {"sim", "zh-bad", "tol"}) == [], panel.status_label.text()
+    finally:
+        panel.shutdown()
+        forget_boards()
