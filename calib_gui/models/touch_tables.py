@@ -113,14 +113,10 @@ class PairTableModel(PointTableModel):
         return cols
 
     def slave_on_track(self) -> bool:
-        """Whether the slave rides a track (the session has a track for it, or a touch records a track value):
-        the table then has the slave's track value column."""
+        """Whether the slave rides a track (:meth:`~core.model.session.Session.slave_rides_track`): the table
+        then has the slave's track value column."""
         s = self.ctl.session
-        try:
-            pair = s.pairs[self.ref.index]
-        except IndexError:
-            return False
-        return s.track_of(pair.slave) is not None or any(t.track is not None for t in pair.touches)
+        return 0 <= self.ref.index < len(s.pairs) and s.slave_rides_track(s.pairs[self.ref.index])
 
     def touch_sigma(self, touch: Any) -> float:
         return math.sqrt(2.0) * self.ctl.session.sigma(touch.alignment)  # read on both pendants

@@ -109,5 +109,10 @@ class StructureEdits:
     def set_pair_method(self, index: int, method: str) -> bool:
         return self.edit_structure(f"Method {method}", lambda s: edits.set_pair_method(s, index, method))
 
+    def set_rides_track(self, robot: str, on: bool) -> bool:
+        """Robot ``robot`` on a track (its pair tables get a track value column) or standing still, one undo step."""
+        return self.edit_structure(f"{robot} {'on a track' if on else 'without a track'}",
+                                   lambda s: edits.set_rides_track(s, robot, on))
+
 
 __all__ = ["StructureEdits"]

@@ -14,6 +14,7 @@ from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractItemView,
+    QCheckBox,
     QComboBox,
     QGroupBox,
     QHBoxLayout,
@@ -98,12 +99,17 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         for m in PAIR_METHODS:
             self.method_combo.addItem(method_name(m), m)
         self.method_combo.setToolTip(tr("least squares: rigid fit on all touches (default);\npaper: circle P1..P3 + direction P4"))
+        self.track_check = QCheckBox(tr("on a trac&k"), self)
+        self.track_check.setObjectName("slaveTrackCheck")
+        self.track_check.setToolTip(tr("The slave rides a track (a linear 7th axis): each touch records the track value\n"
+                                       "its pendant shows, and the fit finds the track's direction with the base"))
+        self.track_check.toggled.connect(self._track_toggled)
         self.master_combo.activated.connect(self._robots_chosen)
         self.slave_combo.activated.connect(self._robots_chosen)
         self.method_combo.activated.connect(self._method)
         for w in (button(self.add_pair_action, self), button(self.remove_pair_action, self),
                   labelled(tr("Mas&ter"), self.master_combo, self), self.master_combo,
-                  labelled(tr("S&lave"), self.slave_combo, self), self.slave_combo):
+                  labelled(tr("S&lave"), self.slave_combo, self), self.slave_combo, self.track_check):
             top.addWidget(w)
         top.addStretch(1)
         second = QHBoxLayout()
@@ -253,6 +259,15 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         if 0 <= q < len(self.ctl.session.pairs) and self.method_combo.itemData(i) != self.ctl.session.pairs[q].method:
             self.ctl.set_pair_method(q, self.method_combo.itemData(i))
 
+    def _track_toggled(self, on: bool) -> None:
+        q = self.index
+        if 0 <= q < len(self.ctl.session.pairs) and on != self._slave_on_track(q):
+            self.ctl.set_rides_track(self.ctl.session.pairs[q].slave, on)
+            self._sync_choosers()  # refused (a track with its own touches): the box shows what the session says
+
+    def _slave_on_track(self, q: int) -> bool:
+        return self.ctl.session.slave_rides_track(self.ctl.session.pairs[q])
+
     def _pair_selected(self, _i: int) -> None:
         self._sync_choosers()
         self.results.set_index(self.index)
@@ -297,6 +312,10 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
             combo.setEnabled(has)
             combo.blockSignals(False)
         self.method_combo.setEnabled(has)
+        self.track_check.blockSignals(True)
+        self.track_check.setChecked(has and self._slave_on_track(q))
+        self.track_check.setEnabled(has)
+        self.track_check.blockSignals(False)
         self.remove_pair_action.setEnabled(has)
         if has:
             self.method_combo.setCurrentIndex(max(0, self.method_combo.findData(s.pairs[q].method)))

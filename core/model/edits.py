@@ -23,7 +23,7 @@ from collections.abc import Callable, Sequence
 from functools import wraps
 from typing import Concatenate, ParamSpec
 
-from .session import MAX_AXES, PAIR_METHODS, POSITIONER_FITS, Axis, Pair, Positioner, Session
+from .session import MAX_AXES, PAIR_METHODS, POSITIONER_FITS, Axis, Pair, Positioner, Session, Track
 
 P = ParamSpec("P")
 DEFAULT_AXES = ("tilt", "turn")
@@ -260,9 +260,38 @@ def set_pair_method(s: Session, index: int, method: str) -> None:
     s.pairs[index].method = method
 
 
+
+@_on_copy
+def set_rides_track(s: Session, robot: str, on: bool) -> None:
+    """Declare ``robot`` on a track (an empty ``tracks`` entry: its pair touches then record track values)
+    or standing still (its track entry and the track values of the pairs it is the slave of removed).
+
+    A track with touches of its own is not removed (EditError): delete them first.
+    """
+    if robot not in s.robots:
+        raise EditError(f"no robot named '{robot}'")
+    track = s.track_of(robot)
+    if on:
+        led = next((p for p in s.pairs if p.master == robot), None)
+        if led is not None:
+            raise EditError(f"robot {robot} is the master of pair {led.master}-{led.slave}: a robot on a track must be "
+                            f"the slave of its pairs (its track values are recorded with the slave's readings)")
+        if track is None and not any(p.slave == robot and s.slave_rides_track(p) for p in s.pairs):
+            s.tracks.append(Track(robot))
+        return
+    if track is not None and track.touches:
+        raise EditError(f"robot {robot}'s track has {len(track.touches)} touches of its own: remove them from the file first")
+    s.tracks = [t for t in s.tracks if t.robot != robot]
+    for p in s.pairs:
+        if p.slave == robot:
+            for t in (*p.touches, *p.checks):
+                t.track = None
+
+
 __all__ = [
     "DEFAULT_AXES", "EditError", "add_axis", "add_pair", "add_positioner", "add_robot", "check_name", "remove_axis",
     "remove_pair", "remove_positioner", "remove_robot", "rename_axis", "rename_positioner", "rename_robot",
-    "set_fit", "set_measured_by", "set_name", "set_nominal", "set_pair_method", "set_pair_robots", "set_tolerance",
+    "set_fit", "set_measured_by", "set_name", "set_nominal", "set_pair_method", "set_pair_robots", "set_rides_track",
+    "set_tolerance",
     "set_world", "unique_name",
 ]

@@ -187,6 +187,10 @@ class Session:
         """The track carrying ``robot`` (None when it stands still)."""
         return next((t for t in self.tracks if t.robot == robot), None)
 
+    def slave_rides_track(self, pair: Pair) -> bool:
+        """Whether ``pair``'s slave rides a track: the session has a track for it, or a touch records a track value."""
+        return self.track_of(pair.slave) is not None or any(t.track is not None for t in pair.touches)
+
     @property
     def world_robot(self) -> str | None:
         """The world frame's robot: ``world`` if set, else the first robot."""

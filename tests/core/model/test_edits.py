@@ -151,3 +151,25 @@ def test_set_name_and_unique_name() -> None:
     assert edits.set_name(cell(), "  cell 4 ").name == "cell 4"
     assert edits.unique_name("P", ["P1", "P2", "P4"]) == "P3"
     assert edits.unique_name("axis ", ["axis 3"], start=3) == "axis 4"
+
+
+def test_a_robot_put_on_a_track_gets_an_empty_track_entry_and_taken_off_loses_its_pair_track_values() -> None:
+    from core.io.session_file import dumps_session, loads_session
+    from core.model.session import Track, TrackTouch
+
+    on = edits.set_rides_track(cell(), "C", True)
+    assert [t.robot for t in on.tracks] == ["C"] and on.tracks[0].touches == []
+    assert on.slave_rides_track(on.pairs[1]) and not on.slave_rides_track(on.pairs[0])  # B-C has C as slave; A-B does not
+    assert loads_session(dumps_session(on)).tracks == on.tracks  # the empty track is kept in the file
+    assert edits.set_rides_track(on, "C", True) == on  # already on: nothing changes
+    on.pairs[1].touches = [PairTouch([0.0, 0.0, 0.0], [1.0, 1.0, 1.0], track=250.0)]
+    off = edits.set_rides_track(on, "C", False)
+    assert off.tracks == [] and off.pairs[1].touches[0].track is None and not off.slave_rides_track(off.pairs[1])
+    with_touches = copy.deepcopy(on)
+    with_touches.tracks = [Track("C", [TrackTouch(0.0, [1.0, 2.0, 3.0]), TrackTouch(500.0, [1.0, 2.0, 3.0])])]
+    with pytest.raises(EditError, match="robot C's track has 2 touches of its own: remove them from the file first"):
+        edits.set_rides_track(with_touches, "C", False)
+    with pytest.raises(EditError, match="robot B is the master of pair B-C: a robot on a track must be the slave of its pairs"):
+        edits.set_rides_track(cell(), "B", True)
+    with pytest.raises(EditError, match="no robot named 'Z'"):
+        edits.set_rides_track(cell(), "Z", True)
