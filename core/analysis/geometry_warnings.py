@@ -1,29 +1,36 @@
 """Weak touch geometry (short arc, small radius, close joint values, collinear pair points), with the gain of a fix.
 
-The predicted sigma of each suggestion is computed by
-:mod:`core.analysis.planning` on a modified noise-free copy of the session.
+The predicted sigma of each suggestion is that of the known-angle fit of a
+modified noise-free copy of the session (:mod:`core.analysis.planning`), taken
+from the fit's Jacobian at the fitted geometry (:func:`linearised_prediction`).
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from core.analysis.planning import (
+    DEG,
+    LINEAR,
+    ROTARY,
+    Block,
     PairPlan,
     PositionerLayout,
-    PositionerPrediction,
     blocks_of,
-    predict_blocks,
     predict_pair,
     rotation_condition,
 )
 from core.analysis.statistics import pair_used, rms_sigma
 from core.calibration.pairs import PairFit
-from core.calibration.positioner import PositionerFit
+from core.calibration.positioner import PositionerFit, check_block, feature_links
+from core.calibration.positioner_model import AxisModel, KnownAngleModel, Observation
+from core.calibration.positioner_uncertainty import propagate
 from core.errors import CalibrationError
+from core.geometry.transforms import unit
 from core.model.session import Positioner, Session
 
 #: Geometry thresholds (angles in deg, lengths in mm).
@@ -58,10 +65,10 @@ class GeometryWarning:
 def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, session: Session) -> list[GeometryWarning]:
     """Weak geometry of each axis block, with the sigma a better plan would give.
 
-    The prediction re-runs the fit's covariance on a noise-free copy of the
-    session's touches (fitted geometry, :mod:`core.analysis.planning`), with the one
-    change the warning suggests; one touch sigma (the RMS of the used
-    touches) is assumed for the copy.  A rotary axis is warned of a short
+    The prediction is the covariance of the known-angle fit of a noise-free
+    copy of the session's touches (fitted geometry), with the one change the
+    warning suggests (:func:`linearised_prediction`); one touch sigma (the RMS
+    of the used touches) is assumed for the copy.  A rotary axis is warned of a short
     arc, a small radius and close joint values; a linear axis of a short
     travel (:data:`MIN_TRAVEL_MM`), with its direction sigma if it were
     touched :data:`TARGET_TRAVEL_MM` further too.
@@ -77,25 +84,25 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
 
     deg_to_unit = math.pi / 180.0 / session.units.angle_to_rad
 
-    def prediction(bl: list, lay: PositionerLayout) -> PositionerPrediction | None:
-        """The planner's prediction for the touch blocks ``bl`` (None when they cannot be solved)."""
+    def prediction(bl: list, lay: PositionerLayout) -> tuple[dict[str, float], ...] | None:
+        """The predicted sigma of each axis for the touch blocks ``bl`` (None when they cannot be solved)."""
         try:
-            return predict_blocks(lay, bl, sigma_mm)
-        except CalibrationError:
+            return linearised_prediction(lay, bl, sigma_mm)
+        except (CalibrationError, np.linalg.LinAlgError):
             return None
 
-    def value(p: PositionerPrediction | None, j: int, key: str) -> float | None:
+    def value(p: tuple[dict[str, float], ...] | None, j: int, key: str) -> float | None:
         """Sigma (session units) of ``key`` of axis j in a prediction."""
         if p is None:
             return None
-        v = p.axes[j][key]
+        v = p[j][key]
         return v * deg_to_unit if key == "direction" else v / to_mm
 
     def predicted(bl: list, lay: PositionerLayout, j: int, key: str = "origin_across") -> float | None:
         """Predicted sigma (session units) of ``key`` of axis j for the touch blocks ``bl``."""
         return value(prediction(bl, lay), j, key)
 
-    now: list[PositionerPrediction | None] = []  # the current plan's prediction, computed once for every axis and key
+    now: list[tuple[dict[str, float], ...] | None] = []  # the current plan's prediction, computed once for every axis and key
 
     def current_of(j: int, key: str = "origin_across") -> float | None:
         if not now:
@@ -171,6 +178,44 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
                 f"{ang(v)} to {ang(target)}: the origin sigma across the axis goes from {_fmt(current)} to {_fmt(pred)} {L}",
                 "origin_across", current, pred))
     return out
+
+
+def linearised_prediction(layout: PositionerLayout, blocks: Sequence[Block], sigma: float) -> tuple[dict[str, float], ...]:
+    """Predicted 1-sigma (mm, deg) of each axis of ``layout`` touched as ``blocks``, with touch sigma ``sigma`` (mm).
+
+    What :func:`core.analysis.planning.predict_blocks` predicts (the known-angle fit of the
+    noise-free touches those blocks give on ``layout``) without running the fit: noise-free
+    touches are fitted by the layout itself, so the fit's covariance is ``pinv(J^T J)`` (``J``
+    the weighted Jacobian of :class:`~core.calibration.positioner_model.KnownAngleModel`)
+    at the layout's parameters, propagated to the axes as the fit does.  One Jacobian instead
+    of a start estimate and Levenberg-Marquardt iterations, so linear in the touches; the
+    same values to the convergence tolerance of that fit.  The blocks are checked as the fit
+    checks them (``CalibrationError`` when they cannot determine an axis).
+    """
+    K = len(blocks)
+    to_model = np.array([1.0 if layout.linear(k) else DEG for k in range(K)])
+    by_block: dict[int, list[Observation]] = {}
+    for j, block in enumerate(blocks):
+        q = np.array([b[0] for b in block], dtype=np.float64).reshape(len(block), K) * to_model
+        feats = [f for _, f in block]
+        points = np.empty((len(block), 3))
+        for f in dict.fromkeys(feats):  # one batch per feature
+            rows = np.flatnonzero(np.array(feats) == f)
+            points[rows] = layout.locate_many(f, q[rows])
+        by_block[j] = [Observation(j, i, qi, p, sigma, f) for i, (qi, p, f) in enumerate(zip(q, points, feats))]
+        name = layout.axis_names[j]
+        check_block(name, by_block[j], j, name, 1.0 if layout.linear(j) else 1.0 / DEG, "mm" if layout.linear(j) else "deg",
+                    linear=layout.linear(j))
+    obs = [o for j in range(K) for o in by_block[j]]
+    links = feature_links(obs, K)
+    axes0 = [AxisModel(np.asarray(layout.points[j], dtype=np.float64), unit(layout.directions[j]),
+                       LINEAR if layout.linear(j) else ROTARY, layout.scales[j] if j < len(layout.scales) else 1.0) for j in range(K)]
+    model = KnownAngleModel(axes0, {f: np.asarray(layout.features[f][1], dtype=np.float64) for f in links}, obs, links, list(range(K)))
+    x = model.x0()
+    J = model.jacobian(x)
+    cov = np.linalg.pinv(J.T @ J, rcond=1e-12)
+    per_axis, _, _ = propagate(model, x, cov, [by_block[j][0].feature for j in range(K)])
+    return tuple({k: (v / DEG if k == "direction" else v) for k, v in a.items()} for a in per_axis)
 
 
 def _fmt(v: float | None) -> str:
