@@ -49,9 +49,11 @@ def _positioner_stats(pos: Positioner, p_index: int, fit: PositionerFit, session
         model, x = fit.model, fit.param_vector
         dist = np.linalg.norm(model.predict(x) - model.points, axis=1)
         stats = touch_statistics(model.jacobian(x), model.residuals(x), fit.covariance)
-        # one-step leave-one-out changes cov J_i^T S^+ r_i of all touches at once
-        steps = np.einsum("nkp,nk->np", np.array([st[4] for st in stats]).reshape(len(stats), 3, -1),
-                          np.array([st[3] for st in stats]).reshape(len(stats), 3)) @ fit.covariance.T
+        # one-step leave-one-out changes cov J_i^T S^+ r_i of all touches at once; einsum, not a matrix product:
+        # OpenBLAS runs a product of thousands of rows on two threads and the helper thread then spins
+        # (about 0.1 s of CPU, measured as process_time() - thread_time() at 4096 touches per axis)
+        steps = np.einsum("np,qp->nq", np.einsum("nkp,nk->np", np.array([st[4] for st in stats]).reshape(len(stats), 3, -1),
+                                                 np.array([st[3] for st in stats]).reshape(len(stats), 3)), fit.covariance)
         for o, d, (stat, rank, p, _, _), step in zip(model.obs, dist.tolist(), stats, steps):
             t = pos.axes[o.block].touches[o.index]
             out.append(TouchStat((o.block, o.index), f"{where0}.axes[{o.block}].touches[{o.index}]", t.label or f"{pos.axes[o.block].name} {o.index + 1}",
