@@ -91,6 +91,23 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
         except (CalibrationError, np.linalg.LinAlgError):
             return None
 
+    plan: list[PlanInformation | None] = []  # the current plan's, built once for every axis and key
+
+    def changed(j: int, key: str, add: Block, remove: int | None = None) -> float | None:
+        """Predicted sigma (session units) of ``key`` of axis j for the current plan with touches ``add`` added to
+        block j and its touch ``remove`` left out."""
+        if not plan:
+            try:
+                plan.append(PlanInformation(layout_mm, blocks, sigma_mm))
+            except (CalibrationError, np.linalg.LinAlgError):
+                plan.append(None)
+        if plan[0] is None:
+            return None
+        try:
+            return value(plan[0].predict(j, add, remove), j, key)
+        except (CalibrationError, np.linalg.LinAlgError):
+            return None
+
     def value(p: tuple[dict[str, float], ...] | None, j: int, key: str) -> float | None:
         """Sigma (session units) of ``key`` of axis j in a prediction."""
         if p is None:
@@ -106,7 +123,9 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
 
     def current_of(j: int, key: str = "origin_across") -> float | None:
         if not now:
-            now.append(prediction(blocks, layout_mm))
+            if not plan:
+                changed(0, "origin_across", [])
+            now.append(None if plan[0] is None else plan[0].predict())
         return value(now[0], j, key)
 
     for j, k in enumerate(fit.axis_indices):
@@ -119,12 +138,10 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
         ref = next(q for q, f in blocks[j] if f == feat)
         span = max(qs) - min(qs)
 
-        def with_touch(angle: float) -> list:
+        def touch_at(angle: float) -> Block:
             q = list(ref)
             q[j] = angle
-            new = [list(b) for b in blocks]
-            new[j].append((tuple(q), feat))
-            return new
+            return [(tuple(q), feat)]
 
         A = session.units.angle
 
@@ -135,7 +152,7 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
         if a.linear:  # joint values in mm; arcs, radii and angle gaps do not apply
             if span < MIN_TRAVEL_MM:
                 target = min(qs) + TARGET_TRAVEL_MM
-                pred, current = predicted(with_touch(target), layout_mm, j, "direction"), current_of(j, "direction")
+                pred, current = changed(j, "direction", touch_at(target)), current_of(j, "direction")
                 out.append(GeometryWarning(
                     "short_travel", where,
                     f"axis '{a.name}': its touches span only {span / to_mm:.3g} {L} of its travel: touch at {target / to_mm:.3g} {L} "
@@ -144,7 +161,7 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             continue
         if span < MIN_ARC_DEG:
             target = min(qs) + TARGET_ARC_DEG
-            pred, current = predicted(with_touch(target), layout_mm, j), current_of(j)
+            pred, current = changed(j, "origin_across", touch_at(target)), current_of(j)
             out.append(GeometryWarning(
                 "short_arc", where,
                 f"axis '{a.name}': its touches span only {ang(span)}: touch at {ang(target)} too (if the axis reaches it): "
@@ -166,12 +183,10 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             gaps = [(w - s, s, w) for s, w in zip(distinct, distinct[1:])]
             g, s0, s1 = max(gaps)
             target = (s0 + s1) / 2
-            moved = [list(b) for b in blocks]
-            idx = next(i for i, (q, f) in enumerate(moved[j]) if abs(q[j] - v) < 1e-9 and f == feat)
-            q = list(moved[j][idx][0])
+            idx = next(i for i, (q, f) in enumerate(blocks[j]) if abs(q[j] - v) < 1e-9 and f == feat)
+            q = list(blocks[j][idx][0])
             q[j] = target
-            moved[j][idx] = (tuple(q), feat)
-            pred, current = predicted(moved, layout_mm, j), current_of(j)
+            pred, current = changed(j, "origin_across", [(tuple(q), feat)], remove=idx), current_of(j)
             out.append(GeometryWarning(
                 "close_joint_values", where,
                 f"axis '{a.name}': touches at {ang(u)} and {ang(v)} are nearly the same joint value: move the one at "
@@ -192,30 +207,90 @@ def linearised_prediction(layout: PositionerLayout, blocks: Sequence[Block], sig
     same values to the convergence tolerance of that fit.  The blocks are checked as the fit
     checks them (``CalibrationError`` when they cannot determine an axis).
     """
-    K = len(blocks)
-    to_model = np.array([1.0 if layout.linear(k) else DEG for k in range(K)])
-    by_block: dict[int, list[Observation]] = {}
-    for j, block in enumerate(blocks):
+    return PlanInformation(layout, blocks, sigma).predict()
+
+
+class PlanInformation:
+    """The noise-free touches of a plan on a layout as the known-angle fit sees them, for predictions
+    (:func:`linearised_prediction`) of that plan and of plans one touch away from it.
+
+    ``J^T J`` is a sum over the touches of their own three rows' ``J_i^T J_i``, so a plan
+    with a touch added or moved has that of this plan plus or minus those of the touches
+    changed: a prediction of it costs no pass over the touches.
+    """
+
+    def __init__(self, layout: PositionerLayout, blocks: Sequence[Block], sigma: float) -> None:
+        self.layout, self.blocks, self.sigma = layout, blocks, sigma
+        K = len(blocks)
+        self.by_block = {j: self._observations(j, block) for j, block in enumerate(blocks)}
+        for j in range(K):
+            self._check(j, self.by_block[j])
+        obs = [o for j in range(K) for o in self.by_block[j]]
+        self.links = feature_links(obs, K)
+        axes0 = [AxisModel(np.asarray(layout.points[j], dtype=np.float64), unit(layout.directions[j]),
+                           LINEAR if layout.linear(j) else ROTARY, layout.scales[j] if j < len(layout.scales) else 1.0)
+                 for j in range(K)]
+        self.model = KnownAngleModel(axes0, {f: np.asarray(layout.features[f][1], dtype=np.float64) for f in self.links}, obs,
+                                     self.links, list(range(K)))
+        self.x = self.model.x0()
+        J = self.model.jacobian(self.x)
+        self.information = J.T @ J
+        self.first = [self.by_block[j][0].feature for j in range(K)]
+        self.joints = np.array([o.joints for o in obs]).reshape(len(obs), K)  # of every touch, model units
+        self.start = [int(v) for v in np.cumsum([0] + [len(b) for b in blocks])]  # block j's first row in ``joints``
+
+    def _observations(self, j: int, block: Block) -> list[Observation]:
+        """Block ``j``'s touches (joint values as in a block, feature) as noise-free observations on the layout."""
+        K = len(self.blocks)
+        to_model = np.array([1.0 if self.layout.linear(k) else DEG for k in range(K)])
         q = np.array([b[0] for b in block], dtype=np.float64).reshape(len(block), K) * to_model
         feats = [f for _, f in block]
         points = np.empty((len(block), 3))
         for f in dict.fromkeys(feats):  # one batch per feature
             rows = np.flatnonzero(np.array(feats) == f)
-            points[rows] = layout.locate_many(f, q[rows])
-        by_block[j] = [Observation(j, i, qi, p, sigma, f) for i, (qi, p, f) in enumerate(zip(q, points, feats))]
-        name = layout.axis_names[j]
-        check_block(name, by_block[j], j, name, 1.0 if layout.linear(j) else 1.0 / DEG, "mm" if layout.linear(j) else "deg",
-                    linear=layout.linear(j))
-    obs = [o for j in range(K) for o in by_block[j]]
-    links = feature_links(obs, K)
-    axes0 = [AxisModel(np.asarray(layout.points[j], dtype=np.float64), unit(layout.directions[j]),
-                       LINEAR if layout.linear(j) else ROTARY, layout.scales[j] if j < len(layout.scales) else 1.0) for j in range(K)]
-    model = KnownAngleModel(axes0, {f: np.asarray(layout.features[f][1], dtype=np.float64) for f in links}, obs, links, list(range(K)))
-    x = model.x0()
-    J = model.jacobian(x)
-    cov = np.linalg.pinv(J.T @ J, rcond=1e-12)
-    per_axis, _, _ = propagate(model, x, cov, [by_block[j][0].feature for j in range(K)])
-    return tuple({k: (v / DEG if k == "direction" else v) for k, v in a.items()} for a in per_axis)
+            points[rows] = self.layout.locate_many(f, q[rows])
+        return [Observation(j, i, qi, p, self.sigma, f) for i, (qi, p, f) in enumerate(zip(q, points, feats))]
+
+    def _check(self, j: int, obs: list[Observation]) -> None:
+        name, linear = self.layout.axis_names[j], self.layout.linear(j)
+        check_block(name, obs, j, name, 1.0 if linear else 1.0 / DEG, "mm" if linear else "deg", linear=linear)
+
+    def predict(self, block: int | None = None, add: Block = (), remove: int | None = None) -> tuple[dict[str, float], ...]:
+        """Per axis, the predicted 1-sigma (mm, deg) of the plan, or of the plan with touches ``add``
+        (as in a block) added to block ``block`` and its touch ``remove`` (an index in it) left out."""
+        info = self.information
+        if block is not None:
+            added = self._observations(block, list(add))
+            if remove is not None:  # adding touches cannot make a block unsolvable, leaving one out can
+                self._check(block, [o for i, o in enumerate(self.by_block[block]) if i != remove] + added)
+            if not self._same_links(block, added, remove):  # the touches change the model: predict the plan anew
+                bl = [list(b) for b in self.blocks]
+                bl[block] = [t for i, t in enumerate(bl[block]) if i != remove] + list(add)
+                return linearised_prediction(self.layout, bl, self.sigma)
+            rows = lambda obs: KnownAngleModel(self.model.axes0, self.model.features0, obs, self.links,  # noqa: E731
+                                               self.model.fitted).jacobian(self.x)
+            if added:
+                info = info + rows(added).T @ rows(added)
+            if remove is not None:
+                info = info - rows([self.by_block[block][remove]]).T @ rows([self.by_block[block][remove]])
+        cov = np.linalg.pinv(info, rcond=1e-12)
+        per_axis, _, _ = propagate(self.model, self.x, cov, self.first)
+        return tuple({k: (v / DEG if k == "direction" else v) for k, v in a.items()} for a in per_axis)
+
+    def _same_links(self, block: int, added: list[Observation], remove: int | None) -> bool:
+        """Whether each feature stays fixed to the same link (:func:`feature_links`) with these changes."""
+        names = self.model.feature_names
+        for f in {o.feature for o in added} | ({self.by_block[block][remove].feature} if remove is not None else set()):
+            if f not in self.links:
+                return False
+            keep = self.model.fidx == names.index(f)
+            if remove is not None:
+                keep[self.start[block] + remove] = False
+            q = np.vstack([self.joints[keep]] + [o.joints[None, :] for o in added if o.feature == f])
+            varying = [k for k in range(q.shape[1]) if len(q) and np.ptp(q[:, k]) > 1e-9]
+            if (max(varying) if varying else -1) != self.links[f]:
+                return False
+        return True
 
 
 def _fmt(v: float | None) -> str:
