@@ -22,6 +22,7 @@ from core.analysis.statistics import (
     axis_changes_batch,
     frame_change,
     loo_fit_stats,
+    loo_fit_stats_many,
     pair_used,
     snoop,
     touch_diagnostics,
@@ -154,11 +155,12 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
         orig = np.stack([Y[:, DerivedLayout.origin(j)] for j in J], axis=1)
         U = np.stack([Y[:, DerivedLayout.direction(j)] for j in J], axis=1)
         changes = dict(zip([st.key for st in stepped], axis_changes_batch(orig, U, fit, ang)))
+        without = dict(zip([st.key for st in stepped], loo_fit_stats_many([max(chi2 - (st.chi2 or 0.0), 0.0) for st in stepped],
+                                                                          [dof - st.dof for st in stepped])))
     for st in stats:
         if loo == "linear" and st.step is not None:
             axes, shift, rot = changes[st.key]
-            loo_out[st.key] = ({"shift": shift, "rotation": rot * ang, "axes": axes,
-                                **loo_fit_stats(max(chi2 - (st.chi2 or 0.0), 0.0), dof - st.dof), "exact": False}, None)
+            loo_out[st.key] = ({"shift": shift, "rotation": rot * ang, "axes": axes, **without[st.key], "exact": False}, None)
         elif loo in ("refit", "linear"):
             new, err = _refit_positioner(pos, p_index, session, [st.key])
             if new is None:

@@ -122,6 +122,23 @@ def chi2_z(stat: float, dof: int) -> float:
     return float(((stat / dof) ** (1.0 / 3.0) - (1.0 - h)) / math.sqrt(h))
 
 
+def chi2_z_many(stats: Sequence[float | None], dofs: Sequence[int]) -> list[float | None]:
+    """:func:`chi2_z` of each (statistic, dof); None where the statistic is None or dof < 1.
+
+    The tail probabilities and their Gaussian |z| in one call each of the same functions,
+    so equal to :func:`chi2_z` one at a time, bit for bit (its far-tail branches, one at a time).
+    """
+    out: list[float | None] = [None] * len(stats)
+    idx = [i for i, (x, d) in enumerate(zip(stats, dofs)) if x is not None and d >= 1]
+    if not idx:
+        return out
+    p = np.array(chi2_dist.sf_many([stats[i] for i in idx], [dofs[i] for i in idx]))  # type: ignore[misc]
+    z = (-ndtri(np.minimum(p, 1.0) / 2)).tolist()
+    for i, pi, zi in zip(idx, p.tolist(), z):
+        out[i] = zi if pi > 1e-300 else chi2_z(stats[i], dofs[i])  # type: ignore[arg-type]
+    return out
+
+
 def touch_statistics(J: Array, r: Array, cov: Array | None = None) -> list[tuple[float | None, int, float | None, Array, Array]]:
     """Per touch (3 rows each) of a weighted least-squares fit: (chi2, rank, p, S^+ r_i, J_i).
 
@@ -143,12 +160,13 @@ def touch_statistics(J: Array, r: Array, cov: Array | None = None) -> list[tuple
     Sr = np.einsum("nij,nj,nkj,nk->ni", V, inv, V, rb)  # S^+ r_i = V diag(1/ev) V^T r_i over the kept eigenvalues
     stats = np.einsum("ni,ni->n", rb, Sr).tolist()
     ranks = keep.sum(axis=1).tolist()
+    p = chi2_dist.sf_many(stats, ranks)  # every touch's tail probability in one call (rank 0 ones unused)
     out: list[tuple[float | None, int, float | None, Array, Array]] = []
     for i in range(n):
         if ranks[i] == 0:
             out.append((None, 0, None, np.zeros(3), Jb[i]))
             continue
-        out.append((stats[i], ranks[i], chi2_dist.sf(stats[i], ranks[i]), Sr[i], Jb[i]))
+        out.append((stats[i], ranks[i], p[i], Sr[i], Jb[i]))
     return out
 
 
@@ -249,13 +267,14 @@ def snoop(stats: list[TouchStat], chi2: float, dof: int, refit: Any, limit: int 
 
 
 def touch_diagnostics(stats: list[TouchStat], flagged: list[tuple[int, int]], clean: list[TouchStat], loo: dict[tuple[int, int], tuple[dict | None, str | None]]) -> list[TouchDiagnostic]:
-    clean_z = {st.key: st.z for st in clean}
+    zs = chi2_z_many([st.chi2 for st in stats], [st.dof for st in stats])  # each TouchStat.z, in one batch
+    clean_z = dict(zip([st.key for st in clean], zs if clean is stats else chi2_z_many([st.chi2 for st in clean], [st.dof for st in clean])))
     out = []
-    for st in stats:
+    for st, z in zip(stats, zs):
         zc = clean_z.get(st.key)
         outlier = st.key in flagged
         ld, le = loo.get(st.key, (None, None))
-        out.append(TouchDiagnostic(st.where, st.label, st.residual, st.z, st.chi2, st.dof, st.p, outlier, ld, le, st.approximate,
+        out.append(TouchDiagnostic(st.where, st.label, st.residual, z, st.chi2, st.dof, st.p, outlier, ld, le, st.approximate,
                                    bool(not outlier and zc is not None and zc > OUTLIER_SIGMA), zc))
     return out
 
@@ -263,6 +282,12 @@ def touch_diagnostics(stats: list[TouchStat], flagged: list[tuple[int, int]], cl
 def loo_fit_stats(chi2: float, dof: int) -> dict[str, Any]:
     """(chi2, dof, p) of a fit without one touch, as the ``loo`` entry shows them."""
     return {"chi2": chi2, "dof": dof, "p": float(chi2_dist.sf(chi2, dof)) if dof >= 1 else None}
+
+
+def loo_fit_stats_many(chi2: Sequence[float], dof: Sequence[int]) -> list[dict[str, Any]]:
+    """:func:`loo_fit_stats` of many fits, the p-values in one call (equal to one at a time, bit for bit)."""
+    p = chi2_dist.sf_many(chi2, dof)
+    return [{"chi2": c, "dof": d, "p": pi if d >= 1 else None} for c, d, pi in zip(chi2, dof, p)]
 
 
 def positioner_consistency(pos: Positioner, p_index: int, fit: PositionerFit, session: Session) -> Consistency:

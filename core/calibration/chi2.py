@@ -7,13 +7,20 @@ every ``basecal`` start.  ``dof`` must be at least 1 (the callers check it).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
+import numpy as np
 from scipy.special import chdtr, chdtrc, chdtri
 
 
 def sf(x: float, dof: float) -> float:
     """P(X > x) for X ~ chi2(dof)."""
     return float(chdtrc(dof, x))
+
+
+def sf_many(x: Sequence[float], dof: Sequence[float]) -> list[float]:
+    """:func:`sf` of each (x, dof) pair in one call of the same function (equal to one call each, bit for bit)."""
+    return chdtrc(np.asarray(dof, dtype=np.float64), np.asarray(x, dtype=np.float64)).tolist() if len(x) else []
 
 
 def cdf(x: float, dof: float) -> float:
