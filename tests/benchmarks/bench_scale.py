@@ -31,8 +31,8 @@ the wall time of a run also counts the time other processes held the core
 run 2 of every N, ...; the CLI and its floor alternate likewise), so a drift
 of the machine's load hits every N alike instead of biasing one ratio.  The
 cyclic garbage collector stays on, as it is for a user (``solve`` and
-``load_session`` pause it themselves; their first collection afterwards, which
-walks what they made, is timed in them).
+``load_session`` pause it while they run; the collection they owe then starts
+as they return, in the timed call).
 
 Prints a table and, per target, its value and "met" or "missed"; exit code 1
 when a target is missed.  Not a test: nothing here runs in the test suite.
