@@ -93,18 +93,23 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
 
     plan: list[PlanInformation | None] = []  # the current plan's, built once for every axis and key
 
-    def changed(j: int, key: str, add: Block, remove: int | None = None) -> float | None:
-        """Predicted sigma (session units) of ``key`` of axis j for the current plan with touches ``add`` added to
-        block j and its touch ``remove`` left out."""
+    def current_plan() -> PlanInformation | None:
+        """The current plan's information (None when it cannot be solved)."""
         if not plan:
             try:
                 plan.append(PlanInformation(layout_mm, blocks, sigma_mm))
             except (CalibrationError, np.linalg.LinAlgError):
                 plan.append(None)
-        if plan[0] is None:
+        return plan[0]
+
+    def changed(j: int, key: str, add: Block, remove: int | None = None) -> float | None:
+        """Predicted sigma (session units) of ``key`` of axis j for the current plan with touches ``add`` added to
+        block j and its touch ``remove`` left out."""
+        info = current_plan()
+        if info is None:
             return None
         try:
-            return value(plan[0].predict(j, add, remove), j, key)
+            return value(info.predict(j, add, remove), j, key)
         except (CalibrationError, np.linalg.LinAlgError):
             return None
 
@@ -123,9 +128,8 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
 
     def current_of(j: int, key: str = "origin_across") -> float | None:
         if not now:
-            if not plan:
-                changed(0, "origin_across", [])
-            now.append(None if plan[0] is None else plan[0].predict())
+            info = current_plan()
+            now.append(None if info is None else info.predict())
         return value(now[0], j, key)
 
     for j, k in enumerate(fit.axis_indices):
