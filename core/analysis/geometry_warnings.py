@@ -271,15 +271,19 @@ class PlanInformation:
                 bl = [list(b) for b in self.blocks]
                 bl[block] = [t for i, t in enumerate(bl[block]) if i != remove] + list(add)
                 return linearised_prediction(self.layout, bl, self.sigma)
-            rows = lambda obs: KnownAngleModel(self.model.axes0, self.model.features0, obs, self.links,  # noqa: E731
-                                               self.model.fitted).jacobian(self.x)
             if added:
-                info = info + rows(added).T @ rows(added)
+                R = self._rows(added)
+                info = info + R.T @ R
             if remove is not None:
-                info = info - rows([self.by_block[block][remove]]).T @ rows([self.by_block[block][remove]])
+                R = self._rows([self.by_block[block][remove]])
+                info = info - R.T @ R
         cov = np.linalg.pinv(info, rcond=1e-12)
         per_axis, _, _ = propagate(self.model, self.x, cov, self.first)
         return tuple({k: (v / DEG if k == "direction" else v) for k, v in a.items()} for a in per_axis)
+
+    def _rows(self, obs: list[Observation]) -> np.ndarray:
+        """The rows (3 per touch) of the plan's weighted Jacobian that touches ``obs`` would have."""
+        return KnownAngleModel(self.model.axes0, self.model.features0, obs, self.links, self.model.fitted).jacobian(self.x)
 
     def _same_links(self, block: int, added: list[Observation], remove: int | None) -> bool:
         """Whether each feature stays fixed to the same link (:func:`feature_links`) with these changes."""
