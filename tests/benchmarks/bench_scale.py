@@ -45,6 +45,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -77,9 +78,24 @@ def least(samples: list[tuple[float, float]]) -> tuple[float, float]:
     return min(w for w, _ in samples), min(c for _, c in samples)
 
 
-def least_time(fn, runs: int) -> tuple[float, float]:
-    """Least (wall, CPU) seconds of ``runs`` calls of ``fn``."""
-    return least([timed(fn) for _ in range(runs)])
+def child_time(cmd: list[str]) -> tuple[float, float]:
+    """(wall, CPU) seconds of a subprocess; CPU is its user + system time (``getrusage``)."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def measure(cases: dict[str, Callable[[], tuple[float, float]]], runs: int) -> dict[str, tuple[float, float]]:
+    """Least (wall, CPU) of every case over ``runs`` rounds, each round running every case once in turn
+    (interleaved, so that a drift of the machine's load hits every case alike)."""
+    samples: dict[str, list[tuple[float, float]]] = {k: [] for k in cases}
+    for _ in range(runs):
+        for k, fn in cases.items():
+            samples[k].append(fn())
+    return {k: least(v) for k, v in samples.items()}
 
 
 def positioner_file(n: int, folder: Path) -> Path:
@@ -106,32 +122,33 @@ def network_file(folder: Path, robots: int = 32, chord: int = 5) -> Path:
     return path
 
 
-def positioner_table(folder: Path, runs: int, max_n: int) -> list[tuple]:
-    """Rows (N, file kB, load wall, load CPU, solve wall, solve CPU, CPU ratio of load + solve to the previous row
-    normalised to 4x N, diagnostic solve wall, its CPU, its CPU ratio); least of ``runs`` interleaved runs."""
-    sizes = [n for n in SIZES if n <= max_n]
-    paths = {n: positioner_file(n, folder) for n in sizes}
-    sessions = {}
-    for n in sizes:
-        sessions[n] = core.load_session(paths[n])
-        r = core.solve(sessions[n], diagnostics=True)  # also warms every code path up
+def positioner_cases(folder: Path, max_n: int) -> tuple[dict[int, Path], dict[str, Callable[[], tuple[float, float]]]]:
+    """The session files per N and the cases that time their load, solve and solve with diagnostics."""
+    paths = {n: positioner_file(n, folder) for n in SIZES if n <= max_n}
+    cases: dict[str, Callable[[], tuple[float, float]]] = {}
+    for n, path in paths.items():
+        session = core.load_session(path)
+        r = core.solve(session, diagnostics=True)  # also warms every code path up
         assert r.ok, r.errors
-    samples: dict[tuple[int, str], list[tuple[float, float]]] = {(n, k): [] for n in sizes for k in ("load", "solve", "diag")}
-    for _ in range(runs):  # interleaved: run i of every N, then run i + 1, so that load drifts hit every N alike
-        for n in sizes:
-            samples[n, "load"].append(timed(lambda: core.load_session(paths[n])))
-            samples[n, "solve"].append(timed(lambda: core.solve(sessions[n])))
-            samples[n, "diag"].append(timed(lambda: core.solve(sessions[n], diagnostics=True)))
+        cases[f"load {n}"] = lambda path=path: timed(lambda: core.load_session(path))
+        cases[f"solve {n}"] = lambda session=session: timed(lambda: core.solve(session))
+        cases[f"diag {n}"] = lambda session=session: timed(lambda: core.solve(session, diagnostics=True))
+    return paths, cases
+
+
+def positioner_table(paths: dict[int, Path], t: dict[str, tuple[float, float]]) -> list[tuple]:
+    """Rows (N, file kB, load wall, load CPU, solve wall, solve CPU, CPU ratio of load + solve to the previous row
+    normalised to 4x N, diagnostic solve wall, its CPU, its CPU ratio) from the measured times ``t``."""
     rows = []
     prev = None
-    for n in sizes:
-        (wl, cl), (ws, cs), (wd, cd) = (least(samples[n, k]) for k in ("load", "solve", "diag"))
+    for n, path in paths.items():
+        (wl, cl), (ws, cs), (wd, cd) = t[f"load {n}"], t[f"solve {n}"], t[f"diag {n}"]
         # t(4N) / t(N), from the previous row by a power law when the step is not 4 (4096 -> 10,000)
         ratio = ratio_d = None
         if prev:
             ratio = ((cl + cs) / prev[1]) ** (np.log(4) / np.log(n / prev[0]))
             ratio_d = (cd / prev[2]) ** (np.log(4) / np.log(n / prev[0]))
-        rows.append((n, paths[n].stat().st_size / 1e3, wl, cl, ws, cs, ratio, wd, cd, ratio_d))
+        rows.append((n, path.stat().st_size / 1e3, wl, cl, ws, cs, ratio, wd, cd, ratio_d))
         prev = (n, cl + cs, cd)
     return rows
 
@@ -153,36 +170,16 @@ def positioner_targets(rows: list[tuple]) -> list[tuple[str, str, bool]]:
     return out
 
 
-def cli_times(runs: int) -> tuple[tuple[float, float], tuple[float, float]]:
-    """Least (wall, CPU) of ``basecal solve`` on the paper sample and of the import floor, in subprocesses."""
-    sample = ROOT / "sample_sessions" / "hbs150_paper.yaml"
-    cli = [sys.executable, "-m", "core.cli", "solve", str(sample)]
-    floor = [sys.executable, "-c", "import numpy, yaml, scipy.optimize"]
-
-    def run(cmd) -> tuple[float, float]:
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t0 = time.perf_counter()
-        subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True)
-        wall = time.perf_counter() - t0
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-
-    a, b = [], []
-    for _ in range(runs):  # interleaved, so that a load drift hits both
-        a.append(run(cli))
-        b.append(run(floor))
-    return least(a), least(b)
-
-
-def refusal_time(text: str, runs: int) -> float:
-    def attempt():
+def refusal(text: str) -> tuple[float, float]:
+    """(wall, CPU) seconds for ``text`` to be refused."""
+    def attempt() -> None:
         try:
             core.loads_session(text, "nested.yaml")
         except SessionError:
             return
         raise AssertionError("the nested file was accepted")
 
-    return least_time(attempt, runs)[1]
+    return timed(attempt)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -193,46 +190,51 @@ def main(argv: list[str] | None = None) -> int:
     parser = "libyaml (yaml.CSafeLoader)" if session_file.libyaml_available() else "pure-Python PyYAML (no libyaml)"
     print(f"BaseCal {core.__version__}, Python {sys.version.split()[0]}, session parser: {parser}; "
           f"least of {args.runs} interleaved runs, CPU time (process_time) checked, wall time beside it\n")
-    targets: list[tuple[str, str, bool]] = []
+    sample = ROOT / "sample_sessions" / "hbs150_paper.yaml"
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        rows = positioner_table(folder, args.runs, args.max_n)
-        targets += positioner_targets(rows)
-        print("1. Positioner, N touches per axis (2 axes): load_session + solve (no diagnostics), and solve(diagnostics=True); ms, wall / CPU")
-        print(f"{'N':>7} {'file kB':>8} {'load':>15} {'solve':>15} {'load+solve':>15} {'us/touch':>9} {'t(4N)/t(N)':>11}"
-              f" {'solve+diagnostics':>19} {'t(4N)/t(N)':>11}")
-        for n, kb, wl, cl, ws, cs, ratio, wd, cd, ratio_d in rows:
-            pair = lambda w, c: f"{1e3 * w:7.1f} /{1e3 * c:6.1f}"  # noqa: E731
-            r_text = f"{ratio:11.1f}" if ratio is not None else f"{'':>11}"
-            rd_text = f"{ratio_d:11.1f}" if ratio_d is not None else f"{'':>11}"
-            print(f"{n:7d} {kb:8.0f} {pair(wl, cl)} {pair(ws, cs)} {pair(wl + ws, cl + cs)} {1e6 * (cl + cs) / (2 * n):9.1f} {r_text}"
-                  f" {1e3 * wd:9.1f} /{1e3 * cd:8.1f} {rd_text}")
-        print("   (least of each step; t(4N)/t(N) of the CPU load+solve time and of the CPU solve(diagnostics=True) time; 4 is linear;"
-              " 4096 -> 10,000 scaled to a 4x step)\n")
-
-        path = network_file(folder)
-        session = core.load_session(path)
-        r = core.solve(session)
+        paths, cases = positioner_cases(folder, args.max_n)
+        net_path = network_file(folder)
+        network = core.load_session(net_path)
+        r = core.solve(network)
         assert r.ok, r.errors
-        (wl, cl), (ws, cs) = least_time(lambda: core.load_session(path), args.runs), least_time(lambda: core.solve(session), args.runs)
-        report = r.loops
-        n_loops = len(report.loops) if report is not None else 0
-        print("2. Network: 32 robots, 64 pairs (ring + chords), 5 touches per pair; wall / CPU")
-        print(f"   load {1e3 * wl:.1f} / {1e3 * cl:.1f} ms, joint fit + loops (solve) {1e3 * ws:.1f} / {1e3 * cs:.1f} ms, "
-              f"total {1e3 * (wl + ws):.1f} / {1e3 * (cl + cs):.1f} ms; {n_loops} independent loops tested\n")
-        targets.append(("network, 32 robots with 64 pairs: load + joint fit + loops < 1 s CPU", f"{cl + cs:.2f} s",
-                        cl + cs < TARGETS["network load+solve (s)"]))
+        n_loops = len(r.loops.loops) if r.loops is not None else 0
+        cases["network load"] = lambda: timed(lambda: core.load_session(net_path))
+        cases["network solve"] = lambda: timed(lambda: core.solve(network))
+        cases["cli"] = lambda: child_time([sys.executable, "-m", "core.cli", "solve", str(sample)])
+        cases["floor"] = lambda: child_time([sys.executable, "-c", "import numpy, yaml, scipy.optimize"])
+        cases["nested"] = lambda: refusal("[" * 10_000)
+        cases["deep"] = lambda: refusal("[" * 100_000)
+        t = measure(cases, args.runs)
+        rows = positioner_table(paths, t)
+    targets = positioner_targets(rows)
+    print("1. Positioner, N touches per axis (2 axes): load_session + solve (no diagnostics), and solve(diagnostics=True); ms, wall / CPU")
+    print(f"{'N':>7} {'file kB':>8} {'load':>15} {'solve':>15} {'load+solve':>15} {'us/touch':>9} {'t(4N)/t(N)':>11}"
+          f" {'solve+diagnostics':>19} {'t(4N)/t(N)':>11}")
+    for n, kb, wl, cl, ws, cs, ratio, wd, cd, ratio_d in rows:
+        pair = lambda w, c: f"{1e3 * w:7.1f} /{1e3 * c:6.1f}"  # noqa: E731
+        r_text = f"{ratio:11.1f}" if ratio is not None else f"{'':>11}"
+        rd_text = f"{ratio_d:11.1f}" if ratio_d is not None else f"{'':>11}"
+        print(f"{n:7d} {kb:8.0f} {pair(wl, cl)} {pair(ws, cs)} {pair(wl + ws, cl + cs)} {1e6 * (cl + cs) / (2 * n):9.1f} {r_text}"
+              f" {1e3 * wd:9.1f} /{1e3 * cd:8.1f} {rd_text}")
+    print("   (least of each step; t(4N)/t(N) of the CPU load+solve time and of the CPU solve(diagnostics=True) time; 4 is linear;"
+          " 4096 -> 10,000 scaled to a 4x step)\n")
 
-    (w_cli, c_cli), (w_floor, c_floor) = cli_times(args.runs)
+    (wl, cl), (ws, cs) = t["network load"], t["network solve"]
+    print("2. Network: 32 robots, 64 pairs (ring + chords), 5 touches per pair; wall / CPU")
+    print(f"   load {1e3 * wl:.1f} / {1e3 * cl:.1f} ms, joint fit + loops (solve) {1e3 * ws:.1f} / {1e3 * cs:.1f} ms, "
+          f"total {1e3 * (wl + ws):.1f} / {1e3 * (cl + cs):.1f} ms; {n_loops} independent loops tested\n")
+    targets.append(("network, 32 robots with 64 pairs: load + joint fit + loops < 1 s CPU", f"{cl + cs:.2f} s",
+                    cl + cs < TARGETS["network load+solve (s)"]))
+
+    (w_cli, c_cli), (w_floor, c_floor) = t["cli"], t["floor"]
     print("3. Start-up: basecal solve sample_sessions/hbs150_paper.yaml (subprocess); s, wall / CPU")
     print(f"   basecal solve {w_cli:.3f} / {c_cli:.3f}; python -c 'import numpy, yaml, scipy.optimize' {w_floor:.3f} / {c_floor:.3f}; "
           f"ratio {w_cli / w_floor:.2f} / {c_cli / c_floor:.2f}\n")
     targets.append(("basecal solve on the paper sample <= 1.5 x the import floor (CPU)", f"{c_cli / c_floor:.2f} x",
                     c_cli / c_floor <= TARGETS["CLI / import floor"]))
 
-    nested = "[" * 10_000
-    deep = "[" * 100_000
-    t_nested, t_deep = refusal_time(nested, args.runs), refusal_time(deep, args.runs)
+    t_nested, t_deep = t["nested"][1], t["deep"][1]
     print("4. Hostile input refused (CPU)")
     print(f"   10 kB of nested '[': {1e3 * t_nested:.2f} ms; 100,000 nested '[': {1e3 * t_deep:.2f} ms\n")
     targets.append(("10 kB of nested brackets refused < 0.5 s", f"{1e3 * t_nested:.2f} ms", t_nested < TARGETS["nested 10 kB refused (s)"]))
