@@ -27,9 +27,14 @@ machine can run the code at; higher values are typically caused by other
 processes interfering"); a median keeps half of that noise, and single runs
 of the ratio swung from 4.1 to 6.1 here.  CPU time rather than wall time:
 the wall time of a run also counts the time other processes held the core
-(up to 2x here).  The repetitions are interleaved (run 1 of every N, then
-run 2 of every N, ...; the CLI and its floor alternate likewise), so a drift
-of the machine's load hits every N alike instead of biasing one ratio.  The
+(up to 2x here).  The repetitions are interleaved: each round runs every case
+once (load, solve, diagnostic solve of every N, the network, the CLI, its floor,
+the nested files), then the next round, so a drift of the machine's load hits
+every case alike instead of biasing one ratio.  CPU time is not immune to the
+load either: OpenBLAS' helper threads spin while they wait for work, longer
+when the cores are contended (the network's joint fit: 0.32 s CPU of which
+0.08 s on helper threads, against 0.18-0.24 s with ``OPENBLAS_NUM_THREADS=1``,
+on the loaded machine).  The
 cyclic garbage collector stays on, as it is for a user (``solve`` and
 ``load_session`` pause it while they run; the collection they owe then starts
 as they return, in the timed call).
