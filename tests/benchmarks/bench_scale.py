@@ -1,6 +1,6 @@
 """Scale benchmark: load and solve times against the size of a session, start-up, refusing a hostile file.
 
-    python tests/benchmarks/bench_scale.py [--runs 5] [--max-n 10000]
+    python tests/benchmarks/bench_scale.py [--runs 7] [--max-n 10000]
 
 1. A positioner with N touches per axis spread over the paper's arcs (tilt
    -30..60 deg, turn 0..240 deg; noise 0.1 mm), N = 4 ... 10,000: times of
@@ -189,7 +189,7 @@ def refusal(text: str) -> tuple[float, float]:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--runs", type=int, default=5)
+    ap.add_argument("--runs", type=int, default=7)
     ap.add_argument("--max-n", type=int, default=10_000)
     args = ap.parse_args(argv)
     parser = "libyaml (yaml.CSafeLoader)" if session_file.libyaml_available() else "pure-Python PyYAML (no libyaml)"
