@@ -21,7 +21,7 @@ from core.errors import CalibrationError, Problem
 from core.model.paths import SessionPath
 from core.model.session import Session
 
-__all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "solve", "with_circle_uncertainty"]
+__all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "collector_paused", "solve", "with_circle_uncertainty"]
 
 def with_circle_uncertainty(pos, session: Session, where: str, fit: PositionerFit) -> tuple[PositionerFit, list[Problem]]:
     """A ``fit: circle`` result with its sigma, by propagating the touch errors through the
