@@ -49,9 +49,11 @@ class SpacedAxis(pg.AxisItem):
                 spacing = step * 10.0 ** exponent
                 px = spacing / span * size
                 values = np.arange(math.ceil(lo / spacing), math.floor((lo + span) / spacing) + 1) * spacing
+                at = (values - lo) / span * size
+                if spacing < span and self._too_close(values, at, size, px, scale, spacing):
+                    continue  # without measuring every label (thousands at the finest spacings: ~25 ms per paint)
                 sizes = self.label_extents(self.tickStrings(list(values), scale, spacing))
                 # pyqtgraph drops a label that sticks out of the axis (with a grid, the plot is as long): the others
-                at = (values - lo) / span * size
                 shown = [w for x, w in zip(at, sizes) if w / 2 <= x <= size - w / 2]
                 # neighbours centred ``px`` apart: each needs half its own size, plus the gap
                 need = max((0.5 * (a + b) for a, b in zip(shown, shown[1:])), default=0.0) + LABEL_GAP
@@ -59,3 +61,14 @@ class SpacedAxis(pg.AxisItem):
                     minor = spacing / (2.0 if step == 5.0 else 5.0 if step == 1.0 else 4.0)
                     return [(spacing, 0.0), (minor, 0.0)]
             exponent += 1
+
+    def _too_close(self, values: np.ndarray, at: np.ndarray, size: float, px: float, scale: float, spacing: float) -> bool:
+        """Whether two neighbouring labels in the middle of the axis, both shown, already need more than ``px``."""
+        k = len(values) // 2
+        if px < LABEL_GAP:
+            return True
+        if k < 1:
+            return False
+        a, b = self.label_extents(self.tickStrings([float(values[k - 1]), float(values[k])], scale, spacing))
+        inside = a / 2 <= at[k - 1] <= size - a / 2 and b / 2 <= at[k] <= size - b / 2
+        return inside and px < 0.5 * (a + b) + LABEL_GAP

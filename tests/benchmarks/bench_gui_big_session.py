@@ -22,9 +22,11 @@ code is 1 when one is missed.  Timings depend on the machine and on its load
 from __future__ import annotations
 
 import argparse
+import collections
 import os
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -43,6 +45,46 @@ from calib_gui.main_window import MainWindow  # noqa: E402
 from tests.gui.session.test_big_session import Heartbeat, big_session_file, settled  # noqa: E402
 
 
+class StackSampler:
+    """Samples the GUI thread's Python stack every millisecond on a thread of its own (``--profile``): for each
+    long gap of a heartbeat, :meth:`report` says what the GUI thread was running (the frames inside the slot
+    Qt called, innermost last, with the share of the gap's samples)."""
+
+    def __init__(self) -> None:
+        self.main = threading.main_thread().ident
+        self.samples: list[tuple[float, tuple[str, ...], int]] = []
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        me = threading.get_ident()
+        while not self._stop.wait(0.001):
+            frames = sys._current_frames()
+            f = frames.get(self.main)
+            stack = []
+            while f is not None and f.f_code.co_name not in ("run_until",):
+                stack.append(f"{Path(f.f_code.co_filename).stem}.{f.f_code.co_name}:{f.f_lineno}")
+                f = f.f_back
+            busy = sum(1 for t in frames if t not in (self.main, me))
+            self.samples.append((time.perf_counter(), tuple(reversed(stack)), busy))
+
+    def stop(self) -> None:
+        self._stop.set()
+        self._thread.join()
+
+    def report(self, gaps: list[tuple[float, float, float]], depth: int = 9) -> str:
+        out = []
+        for t0, t1, busy in gaps:
+            inside = [(st, b) for t, st, b in self.samples if t0 <= t <= t1]
+            out.append(f"  gap {1000 * (t1 - t0):.0f} ms (GUI thread busy {busy:.0f} ms), {len(inside)} samples, "
+                       f"other threads {max((b for _, b in inside), default=0)}")
+            counts = collections.Counter(st[1:][:depth] for st, _ in inside)
+            for st, n in counts.most_common(6):
+                out.append(f"    {100 * n / max(1, len(inside)):3.0f}%  " + " > ".join(st))
+        return "\n".join(out)
+
+
 def run_until(app: QApplication, done, timeout_s: float = 300.0) -> float:
     """Run the event loop until ``done()``; the seconds it took."""
     t0 = time.perf_counter()
@@ -52,8 +94,10 @@ def run_until(app: QApplication, done, timeout_s: float = 300.0) -> float:
     return time.perf_counter() - t0
 
 
-def measure(app: QApplication, folder: Path, per_axis: int, view: bool) -> dict[str, tuple[float, float]]:
-    """{step: (worst gap ms, seconds until settled / ms until shown)} for one size and view state."""
+def measure(app: QApplication, folder: Path, per_axis: int, view: bool,
+            sampler: StackSampler | None = None) -> dict[str, tuple[float, float, float]]:
+    """{step: (worst gap ms, seconds until settled / ms until shown, GUI thread's busiest gap ms)} for one size
+    and view state; with a ``sampler``, what ran in each gap over 100 ms is printed."""
     path = big_session_file(folder, 2 * per_axis)
     settings = QSettings(str(folder / f"{per_axis}-{view}.ini"), QSettings.Format.IniFormat)
     w = MainWindow(SessionController(None, None), settings, recovery=None)
@@ -71,7 +115,9 @@ def measure(app: QApplication, folder: Path, per_axis: int, view: bool) -> dict[
     took = run_until(app, lambda: w.ctl.path == path and settled(w))
     run_until(app, lambda: False, 0.3)  # what follows the last signal (repaints)
     beat.stop()
-    out["open"] = (beat.worst, took)
+    out["open"] = (beat.worst, took, beat.worst_busy)
+    if sampler is not None:
+        print(f"open {per_axis} {view}:\n{sampler.report(beat.gaps)}", flush=True)
     model = w.positioner_tab.views[0].point_model()
     column = model.column_of("xyz.0")
     for step in ("edit", "undo"):
@@ -88,7 +134,9 @@ def measure(app: QApplication, folder: Path, per_axis: int, view: bool) -> dict[
         run_until(app, lambda: settled(w))
         run_until(app, lambda: False, 0.3)
         beat.stop()
-        out[step] = (beat.worst, shown)
+        out[step] = (beat.worst, shown, beat.worst_busy)
+        if sampler is not None:
+            print(f"{step} {per_axis} {view}:\n{sampler.report(beat.gaps)}", flush=True)
     w.ctl.mark_clean()
     w.close()
     w.deleteLater()
@@ -100,21 +148,27 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--per-axis", default="1000,5000,10000", help="touches per axis, comma-separated")
     ap.add_argument("--target-ms", type=float, default=100.0)
+    ap.add_argument("--profile", action="store_true", help="print what the GUI thread ran in each long gap")
+    ap.add_argument("--view", choices=("both", "closed", "front"), default="both", help="the 3-D view's states to run")
     args = ap.parse_args(argv)
     sizes = [int(v) for v in args.per_axis.split(",") if v.strip()]
     app = QApplication.instance() or QApplication(sys.argv[:1])
     missed = False
-    print(f"longest event-loop gap (ms); open: s to settled; edit/undo: ms to new results on screen; "
+    print(f"longest event-loop gap / the GUI thread's busiest gap (ms); open: s to settled; edit/undo: ms to new results on screen; "
           f"load {os.getloadavg()[0]:.1f}", flush=True)
     print(f"{'per axis':>9} {'3-D view':>9} {'open':>14} {'edit':>16} {'undo':>16}")
     with tempfile.TemporaryDirectory() as tmp:
         for per_axis in sizes:
-            for view in (False, True):
-                r = measure(app, Path(tmp), per_axis, view)
-                missed |= any(gap > args.target_ms for gap, _ in r.values())
+            for view in {"both": (False, True), "closed": (False,), "front": (True,)}[args.view]:
+                sampler = StackSampler() if args.profile else None
+                r = measure(app, Path(tmp), per_axis, view, sampler)
+                if sampler is not None:
+                    sampler.stop()
+                missed |= any(gap > args.target_ms for gap, _, _ in r.values())
                 print(f"{per_axis:>9} {'in front' if view else 'closed':>9} "
-                      f"{r['open'][0]:6.0f} ({r['open'][1]:4.1f} s) "
-                      f"{r['edit'][0]:6.0f} ({r['edit'][1]:5.0f} ms) {r['undo'][0]:6.0f} ({r['undo'][1]:5.0f} ms)",
+                      f"{r['open'][0]:6.0f}/{r['open'][2]:3.0f} ({r['open'][1]:4.1f} s) "
+                      f"{r['edit'][0]:6.0f}/{r['edit'][2]:3.0f} ({r['edit'][1]:5.0f} ms) "
+                      f"{r['undo'][0]:6.0f}/{r['undo'][2]:3.0f} ({r['undo'][1]:5.0f} ms)",
                       flush=True)
     print(f"target: no gap over {args.target_ms:.0f} ms: {'missed' if missed else 'met'}")
     return 1 if missed else 0

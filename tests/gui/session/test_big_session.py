@@ -25,28 +25,41 @@ OPEN_GAP_MS = 750.0
 
 
 class Heartbeat:
-    """Ticks every 10 ms; ``worst`` is the longest gap between two ticks (ms)."""
+    """Ticks every 10 ms; ``worst`` is the longest gap between two ticks (ms, wall clock), ``worst_busy`` the
+    most CPU time the GUI thread itself used within one gap (ms, :func:`time.thread_time`: what it computed,
+    not the time it waited for the GIL or for a core), ``gaps`` every gap over ``keep_ms`` as
+    ``(start, end, busy ms)`` on the :func:`time.perf_counter` clock."""
 
-    def __init__(self) -> None:
+    def __init__(self, keep_ms: float = 100.0) -> None:
         self.timer = QTimer()
         self.timer.setInterval(10)
         self.timer.timeout.connect(self._tick)
+        self.keep_ms = keep_ms
         self.last = 0.0
+        self.last_cpu = 0.0
         self.worst = 0.0
+        self.worst_busy = 0.0
         self.ticks = 0
+        self.gaps: list[tuple[float, float, float]] = []
 
     def _tick(self) -> None:
-        now = time.perf_counter()
+        now, cpu = time.perf_counter(), time.thread_time()
         if self.last:
-            self.worst = max(self.worst, (now - self.last) * 1000.0)
-        self.last = now
+            gap, busy = (now - self.last) * 1000.0, (cpu - self.last_cpu) * 1000.0
+            self.worst = max(self.worst, gap)
+            self.worst_busy = max(self.worst_busy, busy)
+            if gap > self.keep_ms:
+                self.gaps.append((self.last, now, busy))
+        self.last, self.last_cpu = now, cpu
         self.ticks += 1
 
     def start(self) -> None:
-        """Start (again): ``worst`` and ``ticks`` count from now."""
+        """Start (again): ``worst``, ``worst_busy``, ``gaps`` and ``ticks`` count from now."""
         self.last = 0.0
         self.worst = 0.0
+        self.worst_busy = 0.0
         self.ticks = 0
+        self.gaps = []
         self.timer.start()
 
     def stop(self) -> None:
