@@ -20,6 +20,9 @@ on a worker thread, one at a time; an answer for an older edit is dropped
 (the newest results then ask again), and they arrive with ``diagnosticsChanged``.  A field edit keeps the diagnostics on
 screen until the new ones arrive (the touch paths they name are still right);
 an edit that moves touch paths drops them at once (:meth:`SolveScheduler.drop_diagnostics`).
+While :attr:`SolveScheduler.defer_diagnosis` says the window is busy with the new results (drawing a big
+session's 3-D scene), a big session's diagnosis waits for it: a diagnosis holding the GIL on a worker made
+every call from Qt into Python on the GUI thread wait, so drawing that scene stalled the window twice as long.
 
 A change of world re-expresses the results on screen in the new world's base
 (:func:`core.calibration.cell.reexpress`) instead of solving again, since the
@@ -30,6 +33,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import (
@@ -224,10 +228,14 @@ class SolveScheduler(QObject):
         self._diag_timer.setSingleShot(True)
         self._diag_timer.setInterval(DIAGNOSE_DELAY_MS)
         self._diag_timer.timeout.connect(self._diagnose)
+        self._deferred = False  # a diagnosis waits for resume_diagnosis()
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.setInterval(0)
         self._timer.timeout.connect(self._solve)
+        #: Asked before a big session's diagnosis starts: while it returns True the diagnosis waits (the
+        #: window calls :meth:`resume_diagnosis` when done).  None: never wait.
+        self.defer_diagnosis: Callable[[], bool] | None = None
 
     # ------------------------------------------------------------------ state
     @property
@@ -402,12 +410,17 @@ class SolveScheduler(QObject):
 
     # ------------------------------------------------------------ diagnostics
     @Slot()
-    def _diagnose(self) -> None:
-        """Diagnose the results on screen on a worker thread (never on the GUI thread: they can take seconds)."""
+    def _diagnose(self, force: bool = False) -> None:
+        """Diagnose the results on screen on a worker thread (never on the GUI thread: they can take seconds);
+        a big session's waits while :attr:`defer_diagnosis` says so, unless ``force``."""
         self._diag_timer.stop()
         results = self._results
         if results is None or self._published != self._generation or self._timer.isActive() or self._running is not None:
             return  # a newer solve is on its way and will ask again
+        if (not force and self.defer_diagnosis is not None and _touch_count(results.session) > BIG_SESSION_TOUCHES
+                and self.defer_diagnosis()):
+            self._deferred = True
+            return  # resume_diagnosis() asks again
         if self._diagnosing is None:
             self._diagnosing = self._generation
             self._diag_t0 = time.perf_counter()
@@ -416,6 +429,12 @@ class SolveScheduler(QObject):
             QThreadPool.globalInstance().start(_DiagnoseJob(job_results, self._generation, self._relay))
         else:
             self._diag_timer.start()  # one at a time: try again after the running one (whose answer is stale)
+
+    def resume_diagnosis(self) -> None:
+        """What :attr:`defer_diagnosis` waited for is done: start the deferred diagnosis (after the usual pause)."""
+        if self._deferred:
+            self._deferred = False
+            self._diag_timer.start()
 
     @Slot(int, object, object)
     def _on_diagnosed(self, generation: int, diag: Diagnostics | None, exc: Exception | None) -> None:
@@ -438,12 +457,14 @@ class SolveScheduler(QObject):
         A diagnostics run waiting for its delay is started at once.
         """
         deadline = QDeadlineTimer(timeout_ms)
-        while self._timer.isActive() or self._running is not None or self._diag_timer.isActive() or self._diagnosing is not None:
+        while (self._timer.isActive() or self._running is not None or self._diag_timer.isActive()
+               or self._diagnosing is not None or self._deferred):
             if deadline.hasExpired():
                 return False
             QCoreApplication.processEvents()
-            if self._diag_timer.isActive() and not self._timer.isActive() and self._running is None:
-                self._diagnose()
+            if (self._diag_timer.isActive() or self._deferred) and not self._timer.isActive() and self._running is None:
+                self._deferred = False
+                self._diagnose(force=True)
             if self._running is not None or self._diagnosing is not None:
                 QThreadPool.globalInstance().waitForDone(10)
         return True

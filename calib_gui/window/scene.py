@@ -5,7 +5,9 @@
 ``robots_tab`` and ``show_status``).  :meth:`SceneUpdates._build_scene_timer`
 makes the debounce timer; a new result restarts it, and the scene is built
 :data:`SCENE_DELAY_MS` after the last one.  A new session or world frames the
-cell again once drawn, even after the operator moved the camera.
+cell again once drawn, even after the operator moved the camera.  A big session's diagnosis waits
+while the scene of new results is on its way and being drawn (see
+:attr:`calib_gui.session.scheduler.SolveScheduler.defer_diagnosis`).
 """
 from __future__ import annotations
 
@@ -53,6 +55,12 @@ class SceneUpdates:
         self.ctl.worldChanged.connect(self._world_changed)
         self.ctl.resultsChanged.connect(lambda _r: self._scene_timer.start())
         self.view3d_dock.visibilityChanged.connect(lambda shown: shown and self._scene_pending and self._update_scene())
+        self.ctl.scheduler.defer_diagnosis = self._drawing_scene
+
+    def _drawing_scene(self) -> bool:
+        """Whether the shown 3D view is about to draw, building or drawing the scene of new results."""
+        view = self.view3d
+        return view is not None and view.isVisible() and (self._scene_timer.isActive() or bool(getattr(view, "building", False)))
 
     def _update_scene(self, force: bool = False, background: bool = True) -> None:
         """Hand the 3D view a new scene (debounced; skipped while the view is hidden; a big one built on a worker)."""
@@ -61,6 +69,7 @@ class SceneUpdates:
             return
         if not force and not self.view3d.isVisible():
             self._scene_pending = True
+            self.ctl.scheduler.resume_diagnosis()
             return
         self._scene_pending = False
         try:
@@ -77,6 +86,7 @@ class SceneUpdates:
 
     def _scene_drawn(self, exc: Exception | None) -> None:
         """After a scene was drawn (or failed): frame a new cell, or say why the view was not updated."""
+        self.ctl.scheduler.resume_diagnosis()
         if exc is not None:
             if str(exc) != self.scene_error:
                 _log.warning("3D scene failed: %s", exc)

@@ -85,6 +85,45 @@ class StackSampler:
         return "\n".join(out)
 
 
+class SlotTracer:
+    """Records every call Qt makes into Python on the GUI thread (``--profile slots``, with
+    :func:`sys.setprofile`, which slows Python code down): :meth:`report` lists, for each long gap of a
+    heartbeat, the slowest of those calls (wall and GUI-thread CPU ms) and the time spent outside them
+    (Qt's own C++ work, or waiting for the GIL)."""
+
+    def __init__(self) -> None:
+        self.calls: list[tuple[float, float, float, str]] = []
+        self._open: dict[int, tuple[float, float]] = {}
+        sys.setprofile(self._event)
+
+    def _event(self, frame, event: str, _arg) -> None:
+        back = frame.f_back
+        if back is None or back.f_code.co_name != "run_until" or event not in ("call", "return"):
+            return
+        if event == "call":
+            self._open[id(frame)] = (time.perf_counter(), time.thread_time())
+            return
+        t0, c0 = self._open.pop(id(frame), (None, None))
+        if t0 is not None:
+            code = frame.f_code
+            self.calls.append((t0, time.perf_counter(), 1000 * (time.thread_time() - c0),
+                               f"{Path(code.co_filename).stem}.{code.co_qualname}"))
+
+    def stop(self) -> None:
+        sys.setprofile(None)
+
+    def report(self, gaps: list[tuple[float, float, float]]) -> str:
+        out = []
+        for g0, g1, busy in gaps:
+            inside = [(t1 - t0, cpu, name) for t0, t1, cpu, name in self.calls if t0 < g1 and t1 > g0]
+            python = sum(max(0.0, min(t1, g1) - max(t0, g0)) for t0, t1, _, _ in self.calls if t0 < g1 and t1 > g0)
+            out.append(f"  gap {1000 * (g1 - g0):.0f} ms (GUI thread busy {busy:.0f} ms): {len(inside)} calls "
+                       f"{1000 * python:.0f} ms, outside them {1000 * (g1 - g0 - python):.0f} ms")
+            for wall, cpu, name in sorted(inside, reverse=True)[:8]:
+                out.append(f"    {1000 * wall:6.1f} ms (cpu {cpu:5.1f})  {name}")
+        return "\n".join(out)
+
+
 def run_until(app: QApplication, done, timeout_s: float = 300.0) -> float:
     """Run the event loop until ``done()``; the seconds it took."""
     t0 = time.perf_counter()
@@ -95,7 +134,7 @@ def run_until(app: QApplication, done, timeout_s: float = 300.0) -> float:
 
 
 def measure(app: QApplication, folder: Path, per_axis: int, view: bool,
-            sampler: StackSampler | None = None) -> dict[str, tuple[float, float, float]]:
+            sampler: StackSampler | SlotTracer | None = None) -> dict[str, tuple[float, float, float]]:
     """{step: (worst gap ms, seconds until settled / ms until shown, GUI thread's busiest gap ms)} for one size
     and view state; with a ``sampler``, what ran in each gap over 100 ms is printed."""
     path = big_session_file(folder, 2 * per_axis)
@@ -148,7 +187,8 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--per-axis", default="1000,5000,10000", help="touches per axis, comma-separated")
     ap.add_argument("--target-ms", type=float, default=100.0)
-    ap.add_argument("--profile", action="store_true", help="print what the GUI thread ran in each long gap")
+    ap.add_argument("--profile", choices=("stacks", "slots"),
+                    help="print what the GUI thread ran in each long gap: sampled stacks, or the calls from Qt")
     ap.add_argument("--view", choices=("both", "closed", "front"), default="both", help="the 3-D view's states to run")
     args = ap.parse_args(argv)
     sizes = [int(v) for v in args.per_axis.split(",") if v.strip()]
@@ -160,7 +200,7 @@ def main(argv: list[str] | None = None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for per_axis in sizes:
             for view in {"both": (False, True), "closed": (False,), "front": (True,)}[args.view]:
-                sampler = StackSampler() if args.profile else None
+                sampler = {"stacks": StackSampler, "slots": SlotTracer}[args.profile]() if args.profile else None
                 r = measure(app, Path(tmp), per_axis, view, sampler)
                 if sampler is not None:
                     sampler.stop()

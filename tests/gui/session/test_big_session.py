@@ -15,8 +15,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QTimer
+from PySide6.QtCore import QThreadPool, QTimer
 
+from calib_gui.session.scheduler import DIAGNOSE_DELAY_MS
 from core.io.session_file import save_session
 from tests.support.synthetic_extra import positioner_session
 
@@ -128,3 +129,35 @@ def test_opening_10000_touches_with_the_3d_view_in_front_has_no_long_stall(main_
     assert len(drawn.getData()[0]) == 10_000  # every touch drawn, none merged or left out
     assert "touch labels hidden (10000 touches)" in w.view3d.notes_label.text()  # labels capped, with the count
     assert beat.worst < OPEN_GAP_MS, f"the event loop stalled {beat.worst:.0f} ms"
+
+
+def test_a_big_sessions_diagnosis_waits_while_the_window_asks_and_starts_when_resumed(qtbot):
+    from calib_gui.controller import SessionController
+
+    rng = np.random.default_rng(3)
+    session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
+    ctl = SessionController(None, None)
+    busy = [True]
+    ctl.scheduler.defer_diagnosis = lambda: busy[0]
+    ctl.set_session(session)
+    qtbot.waitUntil(lambda: ctl.scheduler.results_current, timeout=60_000)
+    qtbot.wait(3 * DIAGNOSE_DELAY_MS)
+    # not started: it would be running on the pool or done
+    assert ctl.diagnostics is None and QThreadPool.globalInstance().activeThreadCount() == 0
+    assert ctl.diagnostics_pending  # still to come
+    busy[0] = False
+    ctl.scheduler.resume_diagnosis()
+    qtbot.waitUntil(lambda: ctl.diagnostics_current, timeout=60_000)
+    assert len(ctl.diagnostics.touches) == 1200
+
+
+def test_waiting_for_idle_does_not_wait_for_a_deferred_diagnosis(qtbot):
+    from calib_gui.controller import SessionController
+
+    rng = np.random.default_rng(4)
+    session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
+    ctl = SessionController(None, None)
+    ctl.scheduler.defer_diagnosis = lambda: True  # never resumed
+    ctl.set_session(session)
+    assert ctl.wait_idle(60_000)
+    assert ctl.diagnostics_current  # wait_idle (screenshots, exports, tests) diagnoses at once
