@@ -53,6 +53,12 @@ from .cells import (
 from .editing import CellEditing
 from .paste import PasteMixin
 
+#: The roles :meth:`PointTableModel.data` answers (as ints: a paint asks thousands of times).
+_DATA_ROLES = frozenset(int(r) for r in (
+    SOURCE_ROLE, Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole, Qt.ItemDataRole.CheckStateRole,
+    Qt.ItemDataRole.TextAlignmentRole, Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ForegroundRole,
+    Qt.ItemDataRole.ToolTipRole))
+
 
 class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableModel):
     """Base of the touch and pair tables: one touch list of the session (by :class:`ListRef`).
@@ -146,8 +152,8 @@ class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableMod
         return f
 
     def data(self, index: Index, role: int = Qt.ItemDataRole.DisplayRole) -> Any:
-        if not index.isValid() or index.row() >= len(self.touches):
-            return None
+        if role not in _DATA_ROLES or not index.isValid() or index.row() >= len(self.touches):
+            return None  # the delegate asks ~8 roles per cell per paint: font, decoration... answered at once
         touch = self.touches[index.row()]
         col = self.columns[index.column()]
         row = index.row()

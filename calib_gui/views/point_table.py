@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QEvent, QItemSelectionModel, QModelIndex, QObject, QPersistentModelIndex, Qt, Signal
+from PySide6.QtCore import QEvent, QItemSelectionModel, QModelIndex, QObject, QPersistentModelIndex, QSize, Qt, Signal
 from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractItemDelegate,
@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
     QLineEdit,
     QStyle,
     QStyledItemDelegate,
+    QStyleOptionHeader,
     QTableView,
     QToolTip,
     QWidget,
@@ -40,6 +41,8 @@ Index = QModelIndex | QPersistentModelIndex
 
 #: Rows (the first and last halves) whose values set the number columns' widths.
 SIZE_SAMPLE_ROWS = 40
+#: Qt's header measures this many sections at each end for its size hint (each asking the model ~9 roles).
+QT_HEADER_SAMPLE = 100
 #: Style of an editor holding a value the cell refuses.
 INVALID_EDITOR_STYLE = "QLineEdit { background: #ffd0d0; color: #5c0000; }"
 _COMMIT_KEYS = (Qt.Key.Key_Return, Qt.Key.Key_Enter, Qt.Key.Key_Tab, Qt.Key.Key_Backtab)
@@ -97,6 +100,36 @@ class PointDelegate(QStyledItemDelegate):
             QToolTip.hideText()
 
 
+class RowHeader(QHeaderView):
+    """The vertical header, as wide as the row numbers of :data:`SIZE_SAMPLE_ROWS` rows with an outlier mark.
+
+    Qt's header measures 200 sections for its size hint, asking the model ~9 roles each (~1,800 calls
+    into Python, ~20 ms, after every change of the header's data: each new result and diagnosis of a big
+    session); with more rows than that it measures :data:`SIZE_SAMPLE_ROWS` and the last row's number
+    with a mark (so the columns do not move when a mark appears).
+    """
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(Qt.Orientation.Vertical, parent)
+        self.setSectionsClickable(True)  # as QTableView's own vertical header
+        self.setHighlightSections(True)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt name
+        m = self.model()
+        n = m.rowCount() if m is not None else 0
+        if n <= 2 * QT_HEADER_SAMPLE:
+            return super().sizeHint()
+        half = SIZE_SAMPLE_ROWS // 2
+        display, vertical = Qt.ItemDataRole.DisplayRole, Qt.Orientation.Vertical
+        texts = [str(m.headerData(r, vertical, display) or "") for r in (*range(half), *range(n - half, n))]
+        texts.append(f"{OUTLIER_MARK} {n}")
+        opt = QStyleOptionHeader()
+        self.initStyleOption(opt)
+        opt.fontMetrics = self.fontMetrics()
+        opt.text = max(texts, key=opt.fontMetrics.horizontalAdvance)
+        return self.style().sizeFromContents(QStyle.ContentsType.CT_HeaderSection, opt, QSize(), self)
+
+
 class PointTableView(QTableView):
     """A table for keyboard-only point entry (see the module docstring).
 
@@ -122,6 +155,7 @@ class PointTableView(QTableView):
         delegate = PointDelegate(self)
         delegate.refused.connect(self.message)
         self.setItemDelegate(delegate)
+        self.setVerticalHeader(RowHeader(self))
         self.verticalHeader().setDefaultSectionSize(24)
         self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
         self.horizontalHeader().setStretchLastSection(True)
@@ -304,4 +338,4 @@ class PointTableView(QTableView):
             QGuiApplication.clipboard().setText(m.copy_text(self.selectedIndexes()))
 
 
-__all__ = ["PointDelegate", "PointTableView"]
+__all__ = ["PointDelegate", "PointTableView", "RowHeader"]

@@ -119,8 +119,10 @@ class SlotTracer:
             python = sum(max(0.0, min(t1, g1) - max(t0, g0)) for t0, t1, _, _ in self.calls if t0 < g1 and t1 > g0)
             out.append(f"  gap {1000 * (g1 - g0):.0f} ms (GUI thread busy {busy:.0f} ms): {len(inside)} calls "
                        f"{1000 * python:.0f} ms, outside them {1000 * (g1 - g0 - python):.0f} ms")
-            for wall, cpu, name in sorted(inside, reverse=True)[:8]:
+            for wall, cpu, name in sorted(inside, reverse=True)[:5]:
                 out.append(f"    {1000 * wall:6.1f} ms (cpu {cpu:5.1f})  {name}")
+            many = collections.Counter(name for _, _, name in inside).most_common(4)
+            out.append("    most called: " + ", ".join(f"{name} x{n}" for name, n in many))
         return "\n".join(out)
 
 

@@ -161,3 +161,21 @@ def test_waiting_for_idle_does_not_wait_for_a_deferred_diagnosis(qtbot):
     ctl.set_session(session)
     assert ctl.wait_idle(60_000)
     assert ctl.diagnostics_current  # wait_idle (screenshots, exports, tests) diagnoses at once
+
+
+def test_a_big_tables_row_header_is_sized_from_samples_with_room_for_a_mark(qtbot):
+    from calib_gui.controller import SessionController
+    from calib_gui.models.cells import OUTLIER_MARK
+    from calib_gui.models.touch_tables import TouchTableModel
+    from calib_gui.views.point_table import PointTableView
+
+    rng = np.random.default_rng(5)
+    ctl = SessionController(None, None)
+    ctl.set_session(positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 1500)), (0.0, 100.0, 200.0)))
+    view = PointTableView()
+    qtbot.addWidget(view)
+    model = TouchTableModel(ctl, 0, 0, view)
+    view.setModel(model)
+    width = view.verticalHeader().sizeHint().width()
+    # Qt's own measures the 200 first and last rows (~1,800 calls into the model) and leaves no room for a mark
+    assert width > view.fontMetrics().horizontalAdvance(f"{OUTLIER_MARK} 1500")
