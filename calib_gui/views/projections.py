@@ -110,7 +110,9 @@ class Projections:
         Items are created on first use and kept in pools per projection; an item
         a scene does not need is hidden (hidden items do not count in the auto
         range).  Z values keep the drawing order whatever order the pools grew in.  ``point_groups``:
-        :meth:`point_groups` of the scene when it was computed already (on a worker thread).
+        :meth:`point_groups` of the scene when it was computed already (on a worker thread).  The same as
+        :meth:`begin` and then :meth:`draw_plane` for each projection (which a big scene does one per
+        event-loop turn).
         """
         if scene is None:
             for pw in self.plots.values():
@@ -119,73 +121,87 @@ class Projections:
             self._axis_units = None
             self.items = {}
             return
+        shared = self.begin(scene, point_groups)
+        for name, _, _, _ in PROJECTIONS:
+            self.draw_plane(name, shared, labels)
+
+    def begin(self, scene: Scene, point_groups: tuple | None = None) -> dict:
+        """Start drawing ``scene``: the axis titles, and the arrays the projections share (for :meth:`draw_plane`);
+        :attr:`items` holds only the projections drawn since."""
         if self._axis_units != scene.units:
             for name, _, _, _ in PROJECTIONS:
                 pi = self.plots[name].getPlotItem()
                 pi.setLabel("bottom", f"{name[0]} [{scene.units}]")
                 pi.setLabel("left", f"{name[1]} [{scene.units}]")
             self._axis_units = scene.units
-        # per-scene arrays shared by the three projections
-        cone_lines = nan_join([o for c in scene.cones for o in c.outline]) if scene.cones else None
-        axis_lines = None
+        shared: dict = {"scene": scene, "cones": None, "axes": None}
+        if scene.cones:
+            shared["cones"] = nan_join([o for c in scene.cones for o in c.outline])
         if scene.axes:
             polys = []
             for a in scene.axes:
                 polys.append(np.array([a.start, a.end]))
                 polys += [a.head[k:k + 2] for k in range(0, len(a.head), 2)]
-            axis_lines = nan_join(polys)
-        triad_lines = [nan_join([t.segments()[axis] for t in scene.triads]) for axis in range(3)] if scene.triads else []
-        circles = [np.asarray(c.points, float) for c in scene.circles]
-        cloud = len(scene.points) > QUANTISE_POINTS
-        if cloud:
-            sorted_points, groups = point_groups if point_groups is not None else self.point_groups(scene)
+            shared["axes"] = nan_join(polys)
+        shared["triads"] = [nan_join([t.segments()[axis] for t in scene.triads]) for axis in range(3)] if scene.triads else []
+        shared["circles"] = [np.asarray(c.points, float) for c in scene.circles]
+        shared["cloud"] = len(scene.points) > QUANTISE_POINTS
+        if shared["cloud"]:
+            shared["groups"] = point_groups if point_groups is not None else self.point_groups(scene)
         else:
-            pens, brushes = self._point_styles(scene)
+            shared["styles"] = self._point_styles(scene)
         self.items = {}
-        for name, i, j, _ in PROJECTIONS:
-            pool = self._pools.setdefault(name, {})
-            used: dict[str, int] = {}
-            drawn: dict = {}
+        return shared
 
-            def curve(key: str, xyz: np.ndarray, rgba, width: float) -> pg.PlotDataItem:
-                item = self._pooled(name, pool, used, key, lambda: pg.PlotDataItem(connect="finite"))
-                item.setData(xyz[:, i], xyz[:, j], pen=self._pen(tuple(rgba), width), connect="finite")
-                return item
+    def draw_plane(self, name: str, shared: dict, labels: list[Label]) -> None:
+        """Draw one projection (``XY``, ``XZ`` or ``YZ``) of what :meth:`begin` returned."""
+        i, j = next((i, j) for n, i, j, _ in PROJECTIONS if n == name)
+        scene: Scene = shared["scene"]
+        pool = self._pools.setdefault(name, {})
+        used: dict[str, int] = {}
+        drawn: dict = {}
 
-            if cone_lines is not None:
-                drawn["cones"] = curve("cones", cone_lines, scene.cones[0].rgba[:3] + (0.9,), 1.0)
-            drawn["circles"] = [curve("circles", xyz, c.rgba, 2.5) for xyz, c in zip(circles, scene.circles)]
-            if axis_lines is not None:
-                drawn["axes"] = curve("axes", axis_lines, scene.axes[0].rgba, 1.5)
-            drawn["triads"] = [curve("triads", xyz, TRIAD_RGBA[axis], 2.5) for axis, xyz in enumerate(triad_lines)]
-            if cloud:
-                item = self._pooled(name, pool, used, "cloud", lambda: PointCloudItem(POINT_SIZE))
-                plane = sorted_points[:, [i, j]]
-                item.set_groups([(plane[a:b], rim, fill) for a, b, rim, fill in groups])
-                drawn["points"] = item
-            elif len(scene.points):
-                sp = self._pooled(name, pool, used, "points", lambda: pg.ScatterPlotItem(size=POINT_SIZE))
-                sp.setData(x=scene.points[:, i], y=scene.points[:, j], size=POINT_SIZE, pen=pens, brush=brushes,
-                           data=list(scene.point_names))
-                drawn["points"] = sp
-            texts = []
-            for lab in labels:
-                t = self._pooled(name, pool, used, "labels", self._new_label)
-                if t.toPlainText() != lab.text:
-                    t.setText(lab.text)
-                rgba = tuple(lab.rgba)
-                if getattr(t, "_basecal_rgba", None) != rgba:
-                    t.setColor(qcolor(rgba))
-                    t._basecal_rgba = rgba
-                texts.append(t)
-            drawn["labels"] = texts
-            for key, items in pool.items():  # what this scene does not need (leaders: drawn by layout_labels)
-                if key == "leaders":
-                    continue
-                for item in items[used.get(key, 0):]:
-                    if item.isVisible():
-                        item.setVisible(False)
-            self.items[name] = drawn
+        def curve(key: str, xyz: np.ndarray, rgba, width: float) -> pg.PlotDataItem:
+            item = self._pooled(name, pool, used, key, lambda: pg.PlotDataItem(connect="finite"))
+            item.setData(xyz[:, i], xyz[:, j], pen=self._pen(tuple(rgba), width), connect="finite")
+            return item
+
+        if shared["cones"] is not None:
+            drawn["cones"] = curve("cones", shared["cones"], scene.cones[0].rgba[:3] + (0.9,), 1.0)
+        drawn["circles"] = [curve("circles", xyz, c.rgba, 2.5) for xyz, c in zip(shared["circles"], scene.circles)]
+        if shared["axes"] is not None:
+            drawn["axes"] = curve("axes", shared["axes"], scene.axes[0].rgba, 1.5)
+        drawn["triads"] = [curve("triads", xyz, TRIAD_RGBA[axis], 2.5) for axis, xyz in enumerate(shared["triads"])]
+        if shared["cloud"]:
+            sorted_points, groups = shared["groups"]
+            item = self._pooled(name, pool, used, "cloud", lambda: PointCloudItem(POINT_SIZE))
+            plane = sorted_points[:, [i, j]]
+            item.set_groups([(plane[a:b], rim, fill) for a, b, rim, fill in groups])
+            drawn["points"] = item
+        elif len(scene.points):
+            pens, brushes = shared["styles"]
+            sp = self._pooled(name, pool, used, "points", lambda: pg.ScatterPlotItem(size=POINT_SIZE))
+            sp.setData(x=scene.points[:, i], y=scene.points[:, j], size=POINT_SIZE, pen=pens, brush=brushes,
+                       data=list(scene.point_names))
+            drawn["points"] = sp
+        texts = []
+        for lab in labels:
+            t = self._pooled(name, pool, used, "labels", self._new_label)
+            if t.toPlainText() != lab.text:
+                t.setText(lab.text)
+            rgba = tuple(lab.rgba)
+            if getattr(t, "_basecal_rgba", None) != rgba:
+                t.setColor(qcolor(rgba))
+                t._basecal_rgba = rgba
+            texts.append(t)
+        drawn["labels"] = texts
+        for key, items in pool.items():  # what this scene does not need (leaders: drawn by layout_labels)
+            if key == "leaders":
+                continue
+            for item in items[used.get(key, 0):]:
+                if item.isVisible():
+                    item.setVisible(False)
+        self.items[name] = drawn
 
     def layout_labels(self, labels: list[Label]) -> dict[str, int]:
         """Place the drawn labels without overlap at the current ranges; how many were left out per projection."""
@@ -230,15 +246,21 @@ class Projections:
 
     # -- framing ---------------------------------------------------------------------------
 
-    def auto_range(self) -> None:
+    def auto_range(self, planes: tuple[str, ...] | None = None) -> None:
+        """Frame everything drawn, in ``planes`` (default: every projection)."""
         for name in self.plots:
-            self.view_box(name).autoRange(padding=0.08)
+            if planes is None or name in planes:
+                self.view_box(name).autoRange(padding=0.08)
 
-    def frame_box(self, lo: np.ndarray, hi: np.ndarray, margin: float, floor: float) -> None:
-        """Show the box ``lo``..``hi`` grown by ``margin``, each half side at least ``floor``."""
+    def frame_box(self, lo: np.ndarray, hi: np.ndarray, margin: float, floor: float,
+                  planes: tuple[str, ...] | None = None) -> None:
+        """Show the box ``lo``..``hi`` grown by ``margin``, each half side at least ``floor`` (in ``planes``,
+        default: every projection)."""
         half = np.maximum(0.5 * margin * (hi - lo), floor)
         mid = (lo + hi) / 2.0
         for name, i, j, _ in PROJECTIONS:
+            if planes is not None and name not in planes:
+                continue
             self.view_box(name).setRange(xRange=(mid[i] - half[i], mid[i] + half[i]),
                                          yRange=(mid[j] - half[j], mid[j] + half[j]), padding=0.0)
 

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QEvent, QObject, QSize, Qt, QTimer
+from PySide6.QtCore import QCoreApplication, QDeadlineTimer, QEvent, QObject, QSize, Qt, QTimer
 from PySide6.QtGui import QImage
 from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
@@ -40,6 +40,9 @@ MAX_POINT_LABELS = 12
 MAX_EVERY_LABELS = 200
 #: Scenes of sessions with more touches than this are built on a worker thread (see show_results).
 BACKGROUND_SCENE_TOUCHES = 1000
+#: Pause (ms) between the projections of a scene drawn in steps: a real timer, so that timers already due
+#: (and input) run in between, not only the paint (a 0-ms one ran before them).
+STEP_MS = 1
 #: Room around what is framed (the active positioner or pair): its box grows by this factor.
 FRAME_MARGIN = 1.25
 
@@ -95,6 +98,8 @@ class View3D(QWidget):
         self._builder = SceneBuilder(self)
         self._geometry = SceneGeometry()
         self._prepared: dict[str, Any] = {}  # what a worker computed for the scene about to be drawn
+        self._steps = 0  # bumped by each new scene: a scene drawn in steps stops when it changes
+        self._stepping = False  # a scene is being drawn in steps (_draw_in_steps)
         if self.uses_gl:
             from .gl_scene import GLScene  # imports pyqtgraph.opengl: only with a usable context
 
@@ -133,6 +138,8 @@ class View3D(QWidget):
         ``reset=False`` keeps the camera.
         """
         self._builder.cancel()  # this scene is newer than one still building
+        self._steps += 1  # and than one being drawn in steps
+        self._stepping = False
         prepared, self._prepared = self._prepared, {}
         self.scene = scene
         self._geometry.use(scene, prepared.get("geometry"))
@@ -141,6 +148,15 @@ class View3D(QWidget):
             self._projections.draw(scene, labels, prepared.get("point_groups"))
         else:
             self._gl.draw(scene, labels, self._gl_hidden)
+        self._set_notes(scene, labels)
+        if reset:
+            self.reset_view()
+        elif reset is None and not self.user_moved:
+            self._frame(self.focus)
+        else:
+            self._layout_labels_2d()
+
+    def _set_notes(self, scene: Scene | None, labels: list) -> None:
         notes = notes_text(scene)
         hidden = _point_label_count(scene) - sum(lab.kind == "point" for lab in labels) if scene is not None else 0
         if hidden and self.point_labels:
@@ -150,28 +166,62 @@ class View3D(QWidget):
             notes += "\n" + tr("touch labels hidden ({0} touches): View > Label every touch").format(hidden)
         self._notes = notes
         self.notes_label.setText(notes)
-        if reset:
-            self.reset_view()
-        elif reset is None and not self.user_moved:
-            self._frame(self.focus)
-        else:
+
+    def _draw_in_steps(self, scene: Scene, done: Callable[[], None]) -> None:
+        """:meth:`set_scene` (framing as by default) one projection per event-loop turn, then ``done()``.
+
+        Drawing a big scene's three projections and painting them took ~80 ms of the GUI thread in one
+        turn (10,000 touches); each projection is now drawn, framed and painted on its own turn.  With
+        OpenGL it is :meth:`set_scene` at once.  A newer scene (or :meth:`set_scene`) drops the rest.
+        """
+        if self._projections is None:
+            self.set_scene(scene)
+            done()
+            return
+        self._builder.cancel()
+        self._steps += 1
+        ticket = self._steps
+        self._stepping = True
+        prepared, self._prepared = self._prepared, {}
+        self.scene = scene
+        self._geometry.use(scene, prepared.get("geometry"))
+        labels = self.drawn_labels(scene)
+        projections = self._projections
+        shared = projections.begin(scene, prepared.get("point_groups"))
+        planes = [name for name, _, _, _ in PROJECTIONS]
+
+        def step(k: int) -> None:
+            if ticket != self._steps or self.scene is not scene:
+                return  # a newer scene took over
+            projections.draw_plane(planes[k], shared, labels)
+            if not self.user_moved:
+                self._frame(self.focus, planes=(planes[k],))
+            if k + 1 < len(planes):
+                QTimer.singleShot(STEP_MS, self, lambda: step(k + 1))
+                return
+            self._stepping = False
+            self._set_notes(scene, labels)
             self._layout_labels_2d()
+            done()
+
+        step(0)
 
     def show_results(self, results: Results, done: Callable[[Exception | None], None], *,
                      background: bool = True) -> bool:
         """Build the scene of ``results`` (of ``results.session``) and draw it as :meth:`set_scene` does.
 
         A session of more than :data:`BACKGROUND_SCENE_TOUCHES` touches is built on a worker thread
-        (``background=False``: here, e.g. to flush before a screenshot); ``done(error)`` is called once it is
-        drawn, or with the exception when :func:`~core.present.scene.build_scene` failed.  Returns True
+        (``background=False``: here, e.g. to flush before a screenshot) and drawn in steps
+        (:meth:`_draw_in_steps`); ``done(error)`` is called once it is drawn, or with the exception when :func:`~core.present.scene.build_scene` failed.  Returns True
         when the build runs in the background (``done`` comes later), False when it is done already.
         """
         if background and _touch_count(results) > BACKGROUND_SCENE_TOUCHES:
             def drawn(scene: Scene | None, error: Exception | None, prepared: object) -> None:
-                if scene is not None:
-                    self._prepared = prepared if isinstance(prepared, dict) else {}
-                    self.set_scene(scene)
-                done(error)
+                if scene is None:
+                    done(error)
+                    return
+                self._prepared = prepared if isinstance(prepared, dict) else {}
+                self._draw_in_steps(scene, lambda: done(None))
 
             self._builder.build(results, drawn, self._prepare_scene)
             return True
@@ -187,12 +237,16 @@ class View3D(QWidget):
 
     @property
     def building(self) -> bool:
-        """Whether a scene is being built on a worker thread (:meth:`show_results`)."""
-        return self._builder.busy
+        """Whether a scene is being built on a worker thread or drawn in steps (:meth:`show_results`)."""
+        return self._builder.busy or self._stepping
 
     def wait_built(self, timeout_ms: int = 10_000) -> bool:
         """Wait (running the event loop) until a scene building in the background is drawn; True when it is."""
-        return self._builder.wait(timeout_ms)
+        deadline = QDeadlineTimer(timeout_ms)
+        self._builder.wait(timeout_ms)
+        while self._stepping and not deadline.hasExpired():
+            QCoreApplication.processEvents()
+        return not self.building
 
     def set_focus(self, key: str | None) -> None:
         """What is being worked on (a scene key, None: everything); framed now unless the operator moved the camera."""
@@ -256,8 +310,9 @@ class View3D(QWidget):
         self.user_moved = False
         self._frame(None)
 
-    def _frame(self, key: str | None) -> None:
-        """Frame the items of ``key`` (with :data:`FRAME_MARGIN`), or the whole scene for None or an absent key."""
+    def _frame(self, key: str | None, planes: tuple[str, ...] | None = None) -> None:
+        """Frame the items of ``key`` (with :data:`FRAME_MARGIN`), or the whole scene for None or an absent key
+        (in the fallback's ``planes`` only, default all)."""
         box = self._geometry.get(self.scene, "focus_box", key) if self.scene is not None and key else None
         margin = FRAME_MARGIN if box is not None else 1.0
         if box is None and self.scene is not None:
@@ -274,9 +329,10 @@ class View3D(QWidget):
                     centre, radius = (lo + hi) / 2.0, max(0.5 * margin * float(np.linalg.norm(hi - lo)), floor, 1e-6)
                 self._gl.frame_sphere(centre, radius)  # the bounding sphere fits the vertical field of view
             elif box is None or key is None:
-                self._projections.auto_range()
+                self._projections.auto_range(planes)
             else:
-                self._projections.frame_box(box[0], box[1], margin, 0.5 * 0.1 * self._geometry.get(self.scene, "bounds")[1] / 2.0)
+                self._projections.frame_box(box[0], box[1], margin, 0.5 * 0.1 * self._geometry.get(self.scene, "bounds")[1] / 2.0,
+                                            planes)
         finally:
             self._framing = False
         self._layout_labels_2d()

@@ -125,8 +125,9 @@ def test_opening_10000_touches_with_the_3d_view_in_front_has_no_long_stall(main_
     assert len(w.ctl.diagnostics.touches) == 10_000
     model = w.positioner_tab.views[0].point_model()
     assert model.diagnostic(0) is not None and model.diagnostic(4999) is not None  # the table shows the verdicts
-    drawn = w.view3d.items["XY"]["points"]
-    assert len(drawn.getData()[0]) == 10_000  # every touch drawn, none merged or left out
+    for plane in ("XY", "XZ", "YZ"):  # drawn one per event-loop turn, all of them by the time it settled
+        drawn = w.view3d.items[plane]["points"]
+        assert len(drawn.getData()[0]) == 10_000  # every touch drawn, none merged or left out
     assert "touch labels hidden (10000 touches)" in w.view3d.notes_label.text()  # labels capped, with the count
     assert beat.worst < OPEN_GAP_MS, f"the event loop stalled {beat.worst:.0f} ms"
 
