@@ -118,7 +118,9 @@ class ProblemList(QLabel):
             return describe_where(session, w) + ": " if w else ""
         self.lines = [f"\u2716 error: {where(w)}{m}" for w, m in errors] + [f"\u26a0 {where(w)}{m}" for w, m in warnings]
         self.setText("\n".join(self.lines))
-        self.setStyleSheet("color: #8e1b1b;" if errors else "color: #7a4f00;")
+        style = "color: #8e1b1b;" if errors else "color: #7a4f00;"
+        if self.styleSheet() != style:  # setting it again re-polishes the widget (~9 ms after each solve)
+            self.setStyleSheet(style)
         self.setVisible(bool(self.lines))
 
 

@@ -48,7 +48,7 @@ from PySide6.QtCore import (
 )
 
 from core.calibration.cell import reexpress
-from core.errors import BaseCalError
+from core.errors import BaseCalError, Problem
 from core.model.session import Session, validate_session
 from core.solve import Results, solve
 
@@ -114,12 +114,14 @@ class _SolveJob(QRunnable):
         self._relay = relay
 
     def run(self) -> None:  # worker thread
+        # the session's own checks too (~15 ms for 10,000 touches): the copy is the document as of this generation
         try:
             with collector_paused(freeze_after=_touch_count(self._session) > BIG_SESSION_TOUCHES):
+                checked = validate_session(self._session)
                 result, error = solve(self._session), None
         except Exception as exc:  # noqa: BLE001 - reported on the GUI thread
-            result, error = None, exc
-        _emit(self._relay, "done", self._generation, result, error)
+            checked, result, error = None, None, exc
+        _emit(self._relay, "done", self._generation, (result, checked), error)
 
 
 class _DiagnosticsOnScreen:
@@ -152,9 +154,11 @@ class _DiagnosticsOnScreen:
         return True
 
 
-def _problems(session: Session, results: Results | None, exc: Exception | None) -> list[tuple[str, str]]:
-    """(where, message) of the session's validation problems, the solve's failure ``exc`` and the results' errors."""
-    problems = [(p.where, p.message) for p in validate_session(session)]
+def _problems(session: Session, results: Results | None, exc: Exception | None,
+              checked: list[Problem] | None = None) -> list[tuple[str, str]]:
+    """(where, message) of the session's validation problems (``checked``: found already), the solve's failure
+    ``exc`` and the results' errors."""
+    problems = [(p.where, p.message) for p in (validate_session(session) if checked is None else checked)]
     if exc is not None:
         if not isinstance(exc, BaseCalError):
             _log.error("solve failed", exc_info=exc)
@@ -380,7 +384,9 @@ class SolveScheduler(QObject):
         QThreadPool.globalInstance().start(_SolveJob(copy, self._generation, self._relay))
 
     @Slot(int, object, object)
-    def _on_background_done(self, generation: int, results: Results | None, exc: Exception | None) -> None:
+    def _on_background_done(self, generation: int, answer: tuple[Results | None, list[Problem] | None],
+                            exc: Exception | None) -> None:
+        results, checked = answer
         self._running = None
         if generation != self._generation:  # the session changed meanwhile: this answer is stale
             if self._published != self._generation:
@@ -389,11 +395,12 @@ class SolveScheduler(QObject):
         self.last_solve_ms = (time.perf_counter() - self._t0) * 1000.0
         self._published = generation
         self._results_private = True  # solved on the job's own snapshot
-        self._publish(results, exc)
+        self._publish(results, exc, checked=checked)
 
-    def _publish(self, results: Results | None, exc: Exception | None, *, diagnose_again: bool = True) -> None:
+    def _publish(self, results: Results | None, exc: Exception | None, *, diagnose_again: bool = True,
+                 checked: list[Problem] | None = None) -> None:
         session = self._doc.session
-        problems = _problems(session, results, exc)
+        problems = _problems(session, results, exc, checked)
         self._results = results
         self._problems = problems
         if results is None:

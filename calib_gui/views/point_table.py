@@ -113,12 +113,33 @@ class RowHeader(QHeaderView):
         super().__init__(Qt.Orientation.Vertical, parent)
         self.setSectionsClickable(True)  # as QTableView's own vertical header
         self.setHighlightSections(True)
+        self._hint: QSize | None = None  # until the header's data, the rows or the font change
+
+    def setModel(self, model: Any) -> None:  # noqa: N802 - Qt name
+        super().setModel(model)
+        self._hint = None
+        if model is not None:
+            for sig in (model.headerDataChanged, model.modelReset, model.rowsInserted, model.rowsRemoved, model.layoutChanged):
+                sig.connect(self._forget_hint)
+
+    def _forget_hint(self, *_args: Any) -> None:
+        self._hint = None
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt name
+        if event.type() in (QEvent.Type.FontChange, QEvent.Type.StyleChange):
+            self._hint = None
+        super().changeEvent(event)
 
     def sizeHint(self) -> QSize:  # noqa: N802 - Qt name
         m = self.model()
         n = m.rowCount() if m is not None else 0
         if n <= 2 * QT_HEADER_SAMPLE:
             return super().sizeHint()
+        if self._hint is None:
+            self._hint = self._measure(m, n)
+        return QSize(self._hint)
+
+    def _measure(self, m: Any, n: int) -> QSize:
         half = SIZE_SAMPLE_ROWS // 2
         display, vertical = Qt.ItemDataRole.DisplayRole, Qt.Orientation.Vertical
         texts = [str(m.headerData(r, vertical, display) or "") for r in (*range(half), *range(n - half, n))]
