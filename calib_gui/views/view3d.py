@@ -156,7 +156,8 @@ class View3D(QWidget):
         else:
             self._layout_labels_2d()
 
-    def _set_notes(self, scene: Scene | None, labels: list) -> None:
+    def _set_notes(self, scene: Scene | None, labels: list, show: bool = True) -> None:
+        """The notes of ``scene`` drawn with ``labels`` (what is not shown, and why), shown unless ``show`` is False."""
         notes = notes_text(scene)
         hidden = _point_label_count(scene) - sum(lab.kind == "point" for lab in labels) if scene is not None else 0
         if hidden and self.point_labels:
@@ -165,7 +166,8 @@ class View3D(QWidget):
         elif hidden:
             notes += "\n" + tr("touch labels hidden ({0} touches): View > Label every touch").format(hidden)
         self._notes = notes
-        self.notes_label.setText(notes)
+        if show:
+            self.notes_label.setText(notes)
 
     def _draw_in_steps(self, scene: Scene, done: Callable[[], None]) -> None:
         """:meth:`set_scene` (framing as by default) one projection per event-loop turn, then ``done()``.
@@ -200,8 +202,8 @@ class View3D(QWidget):
                 QTimer.singleShot(STEP_MS, self, lambda: step(k + 1))
                 return
             self._stepping = False
-            self._set_notes(scene, labels)
-            self._layout_labels_2d()
+            self._set_notes(scene, labels, show=False)
+            self._layout_labels_2d()  # shows the notes once (a change of their height resizes every projection)
             done()
 
         step(0)
@@ -390,6 +392,8 @@ class View3D(QWidget):
             return
         self._relayout.stop()
         hidden = self._projections.layout_labels(self.drawn_labels(self.scene))
+        if self._stepping:
+            return  # the notes are of the whole scene: set once its last projection is drawn
         self.hidden_labels = max(hidden.values(), default=0)
         text = self._notes
         if any(hidden.values()):

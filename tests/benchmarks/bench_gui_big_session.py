@@ -91,6 +91,9 @@ class SlotTracer:
     heartbeat, the slowest of those calls (wall and GUI-thread CPU ms) and the time spent outside them
     (Qt's own C++ work, or waiting for the GIL)."""
 
+    #: The functions that run the event loop (a call made from Qt has one of them as its caller frame).
+    loops = ("run_until",)
+
     def __init__(self) -> None:
         self.calls: list[tuple[float, float, float, str]] = []
         self._open: dict[int, tuple[float, float]] = {}
@@ -98,7 +101,7 @@ class SlotTracer:
 
     def _event(self, frame, event: str, _arg) -> None:
         back = frame.f_back
-        if back is None or back.f_code.co_name != "run_until" or event not in ("call", "return"):
+        if back is None or back.f_code.co_name not in self.loops or event not in ("call", "return"):
             return
         if event == "call":
             self._open[id(frame)] = (time.perf_counter(), time.thread_time())

@@ -1,13 +1,15 @@
 """A 10,000-touch session opened in the GUI: the file is read, solved, diagnosed and its 3-D scene built on
 worker threads, so the event loop keeps running while it loads (a QTimer heartbeat measures the gaps between
-its ticks) and everything arrives.
+its ticks) and everything arrives; an edit and its undo likewise.
 
-The target is no gap over 100 ms (issues 14 and 17); it is measured, with edits and undo and at other sizes, by
-``python tests/benchmarks/bench_gui_big_session.py``.  On the shared 2-core development machine the longest gap
-of an open with the 2-D view in front is 120-300 ms depending on the machine's load, so the test asserts the
-looser :data:`OPEN_GAP_MS`; before this work it was 0.9 s with the 3-D view closed and 2.8 s with it in front
-(column sizing over every row, pyqtgraph's per-point scatter styles, the scene built on the GUI thread), which
-this bound catches."""
+The target is no gap over 100 ms (issues 14 and 17).  A gap's wall time on the shared 2-core development
+machine depends mostly on what else runs there: with the load average at 3-5 a gap in which the GUI thread
+computed 40 ms lasts 100-300 ms, because the thread waits for a core.  So the tests assert the target on the
+GUI thread's own CPU time within each gap (:attr:`Heartbeat.worst_busy`, :data:`BUSY_MS`), which other
+processes do not change, and a looser bound on the wall time (:data:`GAP_MS`) that still catches work done
+on the GUI thread instead of a worker.  Before this work an open took 0.9 s with the 3-D view closed and
+2.8 s with it in front (column sizing over every row, pyqtgraph's per-point scatter styles, the scene built
+on the GUI thread); ``python tests/benchmarks/bench_gui_big_session.py`` measures both at other sizes."""
 from __future__ import annotations
 
 import time
@@ -15,14 +17,17 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PySide6.QtCore import QThreadPool, QTimer
+from PySide6.QtCore import Qt, QThreadPool, QTimer
 
 from calib_gui.session.scheduler import DIAGNOSE_DELAY_MS
 from core.io.session_file import save_session
 from tests.support.synthetic_extra import positioner_session
 
-#: The longest event-loop gap (ms) a 10,000-touch open may cause here (the target, 100 ms, is the benchmark's).
-OPEN_GAP_MS = 750.0
+#: The most CPU time (ms) the GUI thread may spend between two heartbeat ticks (the target of issues 14 and 17;
+#: measured 25-55 ms at 5,000 touches per axis, open, edit and undo, with the 3-D view in front).
+BUSY_MS = 100.0
+#: The longest event-loop gap (ms, wall clock) allowed on this loaded machine (measured 60-300 ms).
+GAP_MS = 600.0
 
 
 class Heartbeat:
@@ -99,17 +104,19 @@ def open_and_watch(w, qtbot, path: Path) -> Heartbeat:
 def test_opening_10000_touches_keeps_the_window_responsive(main_window, qtbot, tmp_path):
     path = big_session_file(tmp_path, 10_000)
     w = main_window(None)
-    w.view3d_dock.hide()  # View > 3D view off (the 3-D view itself still stalls: see the next test)
+    w.view3d_dock.hide()  # View > 3D view off (with it in front: the next test)
     beat = open_and_watch(w, qtbot, path)
     assert len(w.ctl.session.positioners[0].axes[0].touches) == 5000
     assert w.positioner_tab.views[0].point_model().rowCount() == 5000
     assert w.ctl.results is not None and w.ctl.results.positioner("HBS150") is not None
     assert len(w.ctl.diagnostics.touches) == 10_000
     assert beat.ticks > 100  # the loop ran all along (a GUI-thread read would give a handful of ticks)
+    assert beat.worst_busy < BUSY_MS, f"the GUI thread worked {beat.worst_busy:.0f} ms in one go"
+    assert beat.worst < GAP_MS, f"the event loop stalled {beat.worst:.0f} ms"
 
 
 @pytest.mark.slow
-def test_opening_10000_touches_with_the_3d_view_in_front_has_no_long_stall(main_window, qtbot, tmp_path):
+def test_10000_touches_opened_edited_and_undone_with_the_3d_view_in_front_have_no_long_stall(main_window, qtbot, tmp_path):
     path = big_session_file(tmp_path, 10_000)
     w = main_window(None)
     w.view3d_dock.show()
@@ -122,6 +129,7 @@ def test_opening_10000_touches_with_the_3d_view_in_front_has_no_long_stall(main_
     qtbot.waitUntil(lambda: w.ctl.path == path and settled(w), timeout=180_000)
     qtbot.wait(300)  # the repaints that follow
     beat.stop()
+    steps = {"open": (beat.worst, beat.worst_busy)}
     assert len(w.ctl.diagnostics.touches) == 10_000
     model = w.positioner_tab.views[0].point_model()
     assert model.diagnostic(0) is not None and model.diagnostic(4999) is not None  # the table shows the verdicts
@@ -129,7 +137,24 @@ def test_opening_10000_touches_with_the_3d_view_in_front_has_no_long_stall(main_
         drawn = w.view3d.items[plane]["points"]
         assert len(drawn.getData()[0]) == 10_000  # every touch drawn, none merged or left out
     assert "touch labels hidden (10000 touches)" in w.view3d.notes_label.text()  # labels capped, with the count
-    assert beat.worst < OPEN_GAP_MS, f"the event loop stalled {beat.worst:.0f} ms"
+    index = model.index(3, model.column_of("xyz.0"))
+    typed = float(model.data(index, Qt.ItemDataRole.EditRole)) + 0.5
+    for step in ("edit", "undo"):
+        before, diagnosed = w.ctl.results, w.ctl.diagnostics
+        beat.start()
+        if step == "edit":
+            assert model.setData(index, str(typed), Qt.ItemDataRole.EditRole)
+        else:
+            w.ctl.undo_stack.undo()
+        qtbot.waitUntil(lambda: w.ctl.results is not before and w.ctl.diagnostics is not diagnosed and settled(w),
+                        timeout=60_000)
+        qtbot.wait(300)
+        beat.stop()
+        steps[step] = (beat.worst, beat.worst_busy)
+    assert w.ctl.session.positioners[0].axes[0].touches[3].xyz[0] == pytest.approx(typed - 0.5)  # undone
+    numbers = ", ".join(f"{k} {gap:.0f} ms (GUI thread {busy:.0f} ms)" for k, (gap, busy) in steps.items())
+    assert all(busy < BUSY_MS for _, busy in steps.values()), f"the GUI thread worked too long in one go: {numbers}"
+    assert all(gap < GAP_MS for gap, _ in steps.values()), f"the event loop stalled: {numbers}"
 
 
 def test_a_big_sessions_diagnosis_waits_while_the_window_asks_and_starts_when_resumed(qtbot):
