@@ -1,23 +1,33 @@
 """How long the GUI's event loop stalls with a big session: open, edit one cell, undo.
 
     python tests/benchmarks/bench_gui_big_session.py [--per-axis 1000,5000,10000] [--target-ms 100]
+        [--view both|closed|front] [--profile stacks|slots]
 
 Offscreen Qt with the 3-D view's 2-D fallback.  For each size (touches per
 axis of a two-axis positioner, ``tests/support`` generator) and with the 3-D
 view closed and in front, a 10 ms QTimer heartbeat records the longest gap
-between its ticks (ms) while:
+between its ticks (ms, wall clock) and the most CPU time the GUI thread itself
+used within one gap (ms: what it computed, not what it waited for a core or
+the GIL) while:
 
 * ``open``: the file is read, solved and diagnosed (on worker threads) and
   everything is on screen (tables, results, diagnostics, the scene);
 * ``edit``: one X cell of the first axis table is typed (``setData``), until
   the new results and diagnostics are on screen; ``shown`` is the time from the
-  edit to the new results on screen (issue 17: within about 100 ms);
+  edit to the new results on screen (issue 14: within about 100 ms);
 * ``undo``: the same for Ctrl+Z.
 
 The target (issues 14 and 17) is no gap over ``--target-ms`` (100 ms); the exit
 code is 1 when one is missed.  Timings depend on the machine and on its load
 (a 2-core machine shared with other work stalls more): not a test.  The test
-``tests/gui/session/test_big_session.py`` asserts a looser bound on the open.
+``tests/gui/session/test_big_session.py`` asserts the target on the GUI thread's
+CPU time and a looser bound on the wall time.
+
+``--profile`` says what ran in each gap over 100 ms: ``stacks`` samples the
+GUI thread's Python stack every millisecond (where time goes inside a slot),
+``slots`` records every call Qt made into Python (which slots, paints and model
+calls, with their wall and CPU time, and the time outside them: Qt's own work
+or waiting); both slow the GUI down, so compare their numbers with each other.
 """
 from __future__ import annotations
 
