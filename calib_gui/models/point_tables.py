@@ -183,6 +183,12 @@ class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableMod
             return self.tooltip(touch, row, col)
         return None
 
+    def number_text(self, row: int, column: int) -> str:
+        """The text a number cell shows (its DisplayRole), without a QModelIndex: sizing the columns asks
+        for hundreds."""
+        value = get_field(self.touches[row], self.columns[column].key)
+        return format_number(value)
+
     # -- controller notifications
     def _on_touches_changed(self, ref: ListRef, rows: list[int]) -> None:
         self.forget_row_states()

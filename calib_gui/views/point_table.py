@@ -226,11 +226,10 @@ class PointTableView(QTableView):
         rows = range(n) if n <= SIZE_SAMPLE_ROWS else [*range(half), *range(n - half, n)]
         # the item delegate's room around a text: the focus frame margin on each side, plus the grid line
         pad = 2 * (self.style().pixelMetric(QStyle.PixelMetric.PM_FocusFrameHMargin, None, self) + 1) + 1
-        display = Qt.ItemDataRole.DisplayRole
         for c, col in enumerate(m.columns):
             width = fm.horizontalAdvance(col.header) + 8
             if col.kind == "number":  # as wide as the widest value typed (a 4-digit coordinate before any is)
-                widest = max((fm.horizontalAdvance(m.data(m.index(r, c), display) or "") for r in rows), default=0)
+                widest = max((fm.horizontalAdvance(m.number_text(r, c)) for r in rows), default=0)
                 width = max(width, fm.horizontalAdvance("-0000.000") + 8, widest + pad)
             self.setColumnWidth(c, width)
         # room for an outlier mark beside the row number: the columns do not jump when one appears
