@@ -53,11 +53,19 @@ from .cells import (
 from .editing import CellEditing
 from .paste import PasteMixin
 
+_DISPLAY, _EDIT, _CHECK, _ALIGN, _BACKGROUND, _FOREGROUND, _TOOLTIP = (int(r) for r in (
+    Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole, Qt.ItemDataRole.CheckStateRole, Qt.ItemDataRole.TextAlignmentRole,
+    Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ForegroundRole, Qt.ItemDataRole.ToolTipRole))
 #: The roles :meth:`PointTableModel.data` answers (as ints: a paint asks thousands of times).
-_DATA_ROLES = frozenset(int(r) for r in (
-    SOURCE_ROLE, Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole, Qt.ItemDataRole.CheckStateRole,
-    Qt.ItemDataRole.TextAlignmentRole, Qt.ItemDataRole.BackgroundRole, Qt.ItemDataRole.ForegroundRole,
-    Qt.ItemDataRole.ToolTipRole))
+_DATA_ROLES = frozenset((int(SOURCE_ROLE), _DISPLAY, _EDIT, _CHECK, _ALIGN, _BACKGROUND, _FOREGROUND, _TOOLTIP))
+_RIGHT = Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter
+_HORIZONTAL = Qt.Orientation.Horizontal
+_NO_FLAGS = Qt.ItemFlag.NoItemFlags
+#: A cell's flags by (editable, a check box).
+_FLAGS = {(editable, check): Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
+          | (Qt.ItemFlag.ItemIsEditable if editable else _NO_FLAGS) | (Qt.ItemFlag.ItemIsUserCheckable if check else _NO_FLAGS)
+          for editable in (False, True) for check in (False, True)}
+_CHECKED, _UNCHECKED = Qt.CheckState.Checked, Qt.CheckState.Unchecked
 
 
 class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableModel):
@@ -128,58 +136,58 @@ class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableMod
         return 0 if parent.isValid() else len(self.columns)
 
     def headerData(self, section: int, orientation: Qt.Orientation, role: int = Qt.ItemDataRole.DisplayRole) -> Any:
-        if orientation == Qt.Orientation.Horizontal and 0 <= section < len(self.columns):
-            col = self.columns[section]
-            if role == Qt.ItemDataRole.DisplayRole:
-                return col.header
-            if role == Qt.ItemDataRole.ToolTipRole:
+        if role != _DISPLAY and role != _TOOLTIP:
+            return None  # the vertical header's size hint asks ~10 roles per row: the others answered at once
+        if orientation == _HORIZONTAL:
+            if 0 <= section < len(self.columns):
+                col = self.columns[section]
+                if role == _DISPLAY:
+                    return col.header
                 return COLUMN_HELP.get(col.kind, "") + (f" (in {col.unit})" if col.unit else "")
-        if orientation != Qt.Orientation.Vertical or role not in (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.ToolTipRole):
-            return None  # the vertical header's size hint asks ~10 roles of 200 rows: the others answered at once
+            return None
         if 0 <= section < len(self.touches):
             return self.row_header(section, role)
-        return str(section + 1) if role == Qt.ItemDataRole.DisplayRole else None
+        return str(section + 1) if role == _DISPLAY else None
 
     def flags(self, index: Index) -> Qt.ItemFlag:
         if not index.isValid():
-            return Qt.ItemFlag.NoItemFlags
+            return _NO_FLAGS
         col = self.columns[index.column()]
-        f = Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable
-        if col.editable:
-            f |= Qt.ItemFlag.ItemIsEditable
-        if col.kind == "enabled":
-            f |= Qt.ItemFlag.ItemIsUserCheckable
-        return f
+        return _FLAGS[(col.editable, col.kind == "enabled")]
 
     def data(self, index: Index, role: int = Qt.ItemDataRole.DisplayRole) -> Any:
-        if role not in _DATA_ROLES or not index.isValid() or index.row() >= len(self.touches):
-            return None  # the delegate asks ~8 roles per cell per paint: font, decoration... answered at once
-        touch = self.touches[index.row()]
-        col = self.columns[index.column()]
+        # roles as ints and answers made once: the delegate asks ~8 roles per cell per paint, and each look-up
+        # or ``|`` of a Qt enum costs microseconds (a big table's repaint asks ~900 times)
+        if role not in _DATA_ROLES or not index.isValid():
+            return None  # font, decoration... answered at once
         row = index.row()
-        R = Qt.ItemDataRole
+        touches = self.touches
+        if row >= len(touches):
+            return None
+        touch = touches[row]
+        col = self.columns[index.column()]
         if role == SOURCE_ROLE:
             return touch.source or "typed"
-        if role in (R.DisplayRole, R.EditRole):
+        if role == _DISPLAY or role == _EDIT:
             if col.kind == "enabled":
                 return None
             if col.kind == "residual":
                 r = self.row_state(row)[0]
                 if r is None:
                     return ""
-                mark = {"outlier": OUTLIER_MARK, "suspect": SUSPECT_MARK}.get(self.flag(row)) if role == R.DisplayRole else None
+                mark = {"outlier": OUTLIER_MARK, "suspect": SUSPECT_MARK}.get(self.flag(row)) if role == _DISPLAY else None
                 return f"{mark} {r:.3f}" if mark else f"{r:.3f}"
             value = get_field(touch, col.key)
             return format_number(value) if col.kind == "number" else (value or "")
-        if role == R.CheckStateRole and col.kind == "enabled":
-            return Qt.CheckState.Checked if touch.enabled else Qt.CheckState.Unchecked
-        if role == R.TextAlignmentRole and col.kind in ("number", "residual"):
-            return Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter
-        if role == R.BackgroundRole:
+        if role == _CHECK and col.kind == "enabled":
+            return _CHECKED if touch.enabled else _UNCHECKED
+        if role == _ALIGN and col.kind in ("number", "residual"):
+            return _RIGHT
+        if role == _BACKGROUND:
             return self.background(touch, row, col)
-        if role == R.ForegroundRole and not touch.enabled:
+        if role == _FOREGROUND and not touch.enabled:
             return QBrush(DISABLED_FG)
-        if role == R.ToolTipRole:
+        if role == _TOOLTIP:
             return self.tooltip(touch, row, col)
         return None
 
