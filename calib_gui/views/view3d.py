@@ -250,11 +250,12 @@ class View3D(QWidget):
             QCoreApplication.processEvents()
         return not self.building
 
-    def set_focus(self, key: str | None) -> None:
-        """What is being worked on (a scene key, None: everything); framed now unless the operator moved the camera."""
+    def set_focus(self, key: str | None, frame: bool = True) -> None:
+        """What is being worked on (a scene key, None: everything); framed now unless the operator moved the camera
+        (or ``frame`` is False: a new scene, which frames it, is on its way)."""
         changed = key != self.focus
         self.focus = key
-        if changed and self.scene is not None and not self.user_moved:
+        if frame and changed and self.scene is not None and not self.user_moved:
             self._frame(key)
 
     def frame_all(self) -> None:

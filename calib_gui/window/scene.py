@@ -73,11 +73,14 @@ class SceneUpdates:
             return
         self._scene_pending = False
         try:
-            if hasattr(self.view3d, "set_focus"):
-                self.view3d.set_focus(self.focus_key())
             if hasattr(self.view3d, "show_results"):  # calls _scene_drawn once drawn
+                # the new scene frames the focus: framing the old one first only repainted it (while a worker
+                # built the new one, fighting over the GIL: ~100-250 ms with 10,000 touches)
+                self.view3d.set_focus(self.focus_key(), frame=False)
                 self.view3d.show_results(results, self._scene_drawn, background=background)
                 return
+            if hasattr(self.view3d, "set_focus"):
+                self.view3d.set_focus(self.focus_key())
             self.view3d.set_scene(build_scene(self.ctl.session, results))
         except Exception as exc:  # noqa: BLE001 - the rest of the window keeps working
             self._scene_drawn(exc)

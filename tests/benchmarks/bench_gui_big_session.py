@@ -83,11 +83,12 @@ class StackSampler:
         self._stop.set()
         self._thread.join()
 
-    def report(self, gaps: list[tuple[float, float, float]], depth: int = 9) -> str:
+    def report(self, gaps: list[tuple[float, float, float, float]], depth: int = 9) -> str:
         out = []
-        for t0, t1, busy in gaps:
+        for t0, t1, busy, process in gaps:
             inside = [(st, b) for t, st, b in self.samples if t0 <= t <= t1]
-            out.append(f"  gap {1000 * (t1 - t0):.0f} ms (GUI thread busy {busy:.0f} ms), {len(inside)} samples, "
+            out.append(f"  gap {1000 * (t1 - t0):.0f} ms (GUI thread busy {busy:.0f} ms, process {process:.0f} ms), "
+                       f"{len(inside)} samples, "
                        f"other threads {max((b for _, b in inside), default=0)}")
             counts = collections.Counter(st[1:][:depth] for st, _ in inside)
             for st, n in counts.most_common(6):
@@ -125,12 +126,13 @@ class SlotTracer:
     def stop(self) -> None:
         sys.setprofile(None)
 
-    def report(self, gaps: list[tuple[float, float, float]]) -> str:
+    def report(self, gaps: list[tuple[float, float, float, float]]) -> str:
         out = []
-        for g0, g1, busy in gaps:
+        for g0, g1, busy, process in gaps:
             inside = [(t1 - t0, cpu, name) for t0, t1, cpu, name in self.calls if t0 < g1 and t1 > g0]
             python = sum(max(0.0, min(t1, g1) - max(t0, g0)) for t0, t1, _, _ in self.calls if t0 < g1 and t1 > g0)
-            out.append(f"  gap {1000 * (g1 - g0):.0f} ms (GUI thread busy {busy:.0f} ms): {len(inside)} calls "
+            out.append(f"  gap {1000 * (g1 - g0):.0f} ms (GUI thread busy {busy:.0f} ms, process {process:.0f} ms): "
+                       f"{len(inside)} calls "
                        f"{1000 * python:.0f} ms, outside them {1000 * (g1 - g0 - python):.0f} ms")
             for wall, cpu, name in sorted(inside, reverse=True)[:5]:
                 out.append(f"    {1000 * wall:6.1f} ms (cpu {cpu:5.1f})  {name}")

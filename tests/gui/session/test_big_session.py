@@ -34,7 +34,8 @@ class Heartbeat:
     """Ticks every 10 ms; ``worst`` is the longest gap between two ticks (ms, wall clock), ``worst_busy`` the
     most CPU time the GUI thread itself used within one gap (ms, :func:`time.thread_time`: what it computed,
     not the time it waited for the GIL or for a core), ``gaps`` every gap over ``keep_ms`` as
-    ``(start, end, busy ms)`` on the :func:`time.perf_counter` clock."""
+    ``(start, end, busy ms, process ms)`` on the :func:`time.perf_counter` clock (process: the CPU time of every
+    thread of the process: far under the gap, the process waited for a core)."""
 
     def __init__(self, keep_ms: float = 100.0) -> None:
         self.timer = QTimer()
@@ -46,17 +47,18 @@ class Heartbeat:
         self.worst = 0.0
         self.worst_busy = 0.0
         self.ticks = 0
-        self.gaps: list[tuple[float, float, float]] = []
+        self.last_process = 0.0
+        self.gaps: list[tuple[float, float, float, float]] = []
 
     def _tick(self) -> None:
-        now, cpu = time.perf_counter(), time.thread_time()
+        now, cpu, process = time.perf_counter(), time.thread_time(), time.process_time()
         if self.last:
             gap, busy = (now - self.last) * 1000.0, (cpu - self.last_cpu) * 1000.0
             self.worst = max(self.worst, gap)
             self.worst_busy = max(self.worst_busy, busy)
             if gap > self.keep_ms:
-                self.gaps.append((self.last, now, busy))
-        self.last, self.last_cpu = now, cpu
+                self.gaps.append((self.last, now, busy, (process - self.last_process) * 1000.0))
+        self.last, self.last_cpu, self.last_process = now, cpu, process
         self.ticks += 1
 
     def start(self) -> None:
