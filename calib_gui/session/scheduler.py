@@ -100,7 +100,8 @@ class _DiagnoseJob(QRunnable):
     def run(self) -> None:  # worker thread
         try:
             with collector_paused(freeze_after=_touch_count(self._results.session) > BIG_SESSION_TOUCHES):
-                result, error = _run_diagnose(self._results), None
+                diag = _run_diagnose(self._results)
+                result, error = (diag, {t.where: t for t in diag.touches}), None  # the look-up table too: 10,000 touches
         except Exception as exc:  # noqa: BLE001 - reported on the GUI thread
             result, error = None, exc
         _emit(self._relay, "diagnosed", self._generation, result, error)
@@ -134,15 +135,17 @@ class _DiagnosticsOnScreen:
         self.failed = -1  # generation whose diagnosis raised
         self.error = ""
 
-    def set(self, generation: int, diag: Diagnostics | None, exc: Exception | None) -> None:
-        """Put the answer for ``generation`` on screen (``exc``: the diagnosis raised, logged unless a BaseCalError)."""
+    def set(self, generation: int, diag: Diagnostics | None, exc: Exception | None,
+            touches: dict[str, TouchDiagnostic] | None = None) -> None:
+        """Put the answer for ``generation`` on screen (``exc``: the diagnosis raised, logged unless a BaseCalError;
+        ``touches``: ``diag``'s touches by path, when made already)."""
         if exc is not None:
             if not isinstance(exc, BaseCalError):
                 _log.error("diagnostics failed (the tables fall back to the residual size)", exc_info=exc)
             self.failed, self.error = generation, f"diagnostics failed: {exc}"
         self.diagnostics = diag
         self.generation = generation
-        self.touches = {t.where: t for t in diag.touches} if diag is not None else {}
+        self.touches = ({t.where: t for t in diag.touches} if touches is None else touches) if diag is not None else {}
 
     def forget(self) -> bool:
         """Forget the diagnostics on screen; True when there were some."""
@@ -444,12 +447,14 @@ class SolveScheduler(QObject):
             self._diag_timer.start()
 
     @Slot(int, object, object)
-    def _on_diagnosed(self, generation: int, diag: Diagnostics | None, exc: Exception | None) -> None:
+    def _on_diagnosed(self, generation: int, answer: tuple[Diagnostics, dict[str, TouchDiagnostic]] | None,
+                      exc: Exception | None) -> None:
+        diag, touches = answer if answer is not None else (None, None)
         self._diagnosing = None
         self.last_diagnose_ms = (time.perf_counter() - self._diag_t0) * 1000.0
         if generation != self._generation or self._published != generation:
             return  # stale: the results it was computed for are gone; the new ones scheduled their own
-        self._diag.set(generation, diag, exc)
+        self._diag.set(generation, diag, exc, touches)
         self.diagnosticsChanged.emit(diag)
 
     @Slot()
