@@ -240,8 +240,9 @@ class SolveScheduler(QObject):
         self._timer.setSingleShot(True)
         self._timer.setInterval(0)
         self._timer.timeout.connect(self._solve)
-        #: Asked before a big session's diagnosis starts: while it returns True the diagnosis waits (the
-        #: window calls :meth:`resume_diagnosis` when done).  None: never wait.
+        #: Asked before a big session's diagnosis starts: while it returns True the diagnosis waits, asking
+        #: again after each :data:`DIAGNOSE_DELAY_MS` (the window calls :meth:`resume_diagnosis` when done,
+        #: which restarts that pause).  None: never wait.
         self.defer_diagnosis: Callable[[], bool] | None = None
 
     # ------------------------------------------------------------------ state
@@ -430,7 +431,8 @@ class SolveScheduler(QObject):
         if (not force and self.defer_diagnosis is not None and _touch_count(results.session) > BIG_SESSION_TOUCHES
                 and self.defer_diagnosis()):
             self._deferred = True
-            return  # resume_diagnosis() asks again
+            self._diag_timer.start()  # asks again after the pause (or sooner: resume_diagnosis)
+            return
         if self._diagnosing is None:
             self._diagnosing = self._generation
             self._diag_t0 = time.perf_counter()

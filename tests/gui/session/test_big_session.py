@@ -207,3 +207,19 @@ def test_a_big_tables_row_header_is_sized_from_samples_with_room_for_a_mark(qtbo
     width = view.verticalHeader().sizeHint().width()
     # Qt's own measures the 200 first and last rows (~1,800 calls into the model) and leaves no room for a mark
     assert width > view.fontMetrics().horizontalAdvance(f"{OUTLIER_MARK} 1500")
+
+
+def test_a_deferred_diagnosis_starts_once_the_window_is_no_longer_busy_even_unresumed(qtbot):
+    from calib_gui.controller import SessionController
+
+    rng = np.random.default_rng(6)
+    session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
+    ctl = SessionController(None, None)
+    busy = [True]
+    ctl.scheduler.defer_diagnosis = lambda: busy[0]
+    ctl.set_session(session)
+    qtbot.waitUntil(lambda: ctl.scheduler.results_current, timeout=60_000)
+    qtbot.wait(3 * DIAGNOSE_DELAY_MS)
+    assert ctl.diagnostics is None
+    busy[0] = False  # e.g. a scene drawn in steps was replaced: nobody calls resume_diagnosis()
+    qtbot.waitUntil(lambda: ctl.diagnostics_current, timeout=60_000)
