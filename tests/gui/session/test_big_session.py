@@ -19,7 +19,11 @@ import numpy as np
 import pytest
 from PySide6.QtCore import Qt, QThreadPool, QTimer
 
+from calib_gui.controller import SessionController
+from calib_gui.models.cells import OUTLIER_MARK
+from calib_gui.models.touch_tables import TouchTableModel
 from calib_gui.session.scheduler import DIAGNOSE_DELAY_MS
+from calib_gui.views.point_table import PointTableView
 from core.io.session_file import save_session
 from tests.support.synthetic_extra import positioner_session
 
@@ -160,8 +164,6 @@ def test_10000_touches_opened_edited_and_undone_with_the_3d_view_in_front_have_n
 
 
 def test_a_big_sessions_diagnosis_waits_while_the_window_asks_and_starts_when_resumed(qtbot):
-    from calib_gui.controller import SessionController
-
     rng = np.random.default_rng(3)
     session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
     ctl = SessionController(None, None)
@@ -180,8 +182,6 @@ def test_a_big_sessions_diagnosis_waits_while_the_window_asks_and_starts_when_re
 
 
 def test_waiting_for_idle_does_not_wait_for_a_deferred_diagnosis(qtbot):
-    from calib_gui.controller import SessionController
-
     rng = np.random.default_rng(4)
     session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
     ctl = SessionController(None, None)
@@ -192,11 +192,6 @@ def test_waiting_for_idle_does_not_wait_for_a_deferred_diagnosis(qtbot):
 
 
 def test_a_big_tables_row_header_is_sized_from_samples_with_room_for_a_mark(qtbot):
-    from calib_gui.controller import SessionController
-    from calib_gui.models.cells import OUTLIER_MARK
-    from calib_gui.models.touch_tables import TouchTableModel
-    from calib_gui.views.point_table import PointTableView
-
     rng = np.random.default_rng(5)
     ctl = SessionController(None, None)
     ctl.set_session(positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 1500)), (0.0, 100.0, 200.0)))
@@ -210,8 +205,6 @@ def test_a_big_tables_row_header_is_sized_from_samples_with_room_for_a_mark(qtbo
 
 
 def test_a_deferred_diagnosis_starts_once_the_window_is_no_longer_busy_even_unresumed(qtbot):
-    from calib_gui.controller import SessionController
-
     rng = np.random.default_rng(6)
     session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
     ctl = SessionController(None, None)

@@ -1,6 +1,9 @@
 """The 2-D projections' tick labels never touch, in the narrow 3-D dock of a 1280x800 window and at 1920x1080."""
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pytest
 from PySide6.QtGui import QImage, QPainter
 from PySide6.QtWidgets import QApplication
@@ -54,3 +57,31 @@ def test_spacing_grows_with_the_label_width(qapp):
     assert 20 < wide < 40  # the font this reasoning assumes
     assert axis.tickSpacing(0.0, 3000.0, 130.0)[0][0] == 1000.0
     assert axis.tickSpacing(0.0, 3000.0, 1300.0)[0][0] == 100.0
+
+
+def _smallest_spacing_by_brute_force(axis: SpacedAxis, lo: float, hi: float, size: float) -> float:
+    """Every 1-2-5 spacing from a thousandth of the span up, each label measured: the first that fits."""
+    span, scale = hi - lo, axis.autoSIPrefixScale * axis.scale
+    exponent = math.floor(math.log10(span)) - 3
+    while True:
+        for step in (1.0, 2.0, 5.0):
+            spacing = step * 10.0 ** exponent
+            values = np.arange(math.ceil(lo / spacing), math.floor(hi / spacing) + 1) * spacing
+            sizes = axis.label_extents(axis.tickStrings(list(values), scale, spacing))
+            at = (values - lo) / span * size
+            shown = [w for x, w in zip(at, sizes) if w / 2 <= x <= size - w / 2]
+            need = max((0.5 * (a + b) for a, b in zip(shown, shown[1:])), default=0.0) + LABEL_GAP
+            if spacing / span * size >= need or spacing >= span:
+                return spacing
+        exponent += 1
+
+
+@pytest.mark.parametrize("orientation", ["bottom", "left"])
+def test_the_spacing_is_the_smallest_that_fits_without_measuring_every_label(qtbot, orientation):
+    axis = SpacedAxis(orientation)
+    rng = np.random.default_rng(7)
+    for _ in range(150):
+        lo, span = rng.uniform(-3000, 3000), 10 ** rng.uniform(-2, 4)
+        size = float(rng.choice([3, 20, 80, 130, 300, 600, 1500]))
+        assert axis.tickSpacing(lo, lo + span, size)[0][0] == pytest.approx(
+            _smallest_spacing_by_brute_force(axis, lo, lo + span, size)), (lo, span, size)
