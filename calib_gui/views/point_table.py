@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QEvent, QItemSelectionModel, QModelIndex, QObject, QPersistentModelIndex, Qt, Signal
+from PySide6.QtCore import QEvent, QItemSelectionModel, QModelIndex, QObject, QPersistentModelIndex, QSize, Qt, Signal
 from PySide6.QtGui import QAction, QGuiApplication, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractItemDelegate,
@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
     QLineEdit,
     QStyle,
     QStyledItemDelegate,
+    QStyleOptionHeader,
     QTableView,
     QToolTip,
     QWidget,
@@ -40,6 +41,8 @@ Index = QModelIndex | QPersistentModelIndex
 
 #: Rows (the first and last halves) whose values set the number columns' widths.
 SIZE_SAMPLE_ROWS = 40
+#: Qt's header measures this many sections at each end for its size hint (each asking the model ~9 roles).
+QT_HEADER_SAMPLE = 100
 #: Style of an editor holding a value the cell refuses.
 INVALID_EDITOR_STYLE = "QLineEdit { background: #ffd0d0; color: #5c0000; }"
 _COMMIT_KEYS = (Qt.Key.Key_Return, Qt.Key.Key_Enter, Qt.Key.Key_Tab, Qt.Key.Key_Backtab)
@@ -97,6 +100,57 @@ class PointDelegate(QStyledItemDelegate):
             QToolTip.hideText()
 
 
+class RowHeader(QHeaderView):
+    """The vertical header, as wide as the row numbers of :data:`SIZE_SAMPLE_ROWS` rows with an outlier mark.
+
+    Qt's header measures 200 sections for its size hint, asking the model ~9 roles each (~1,800 calls
+    into Python, ~20 ms, after every change of the header's data: each new result and diagnosis of a big
+    session); with more rows than that it measures :data:`SIZE_SAMPLE_ROWS` and the last row's number
+    with a mark (so the columns do not move when a mark appears).
+    """
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(Qt.Orientation.Vertical, parent)
+        self.setSectionsClickable(True)  # as QTableView's own vertical header
+        self.setHighlightSections(True)
+        self._hint: QSize | None = None  # until the header's data, the rows or the font change
+
+    def setModel(self, model: Any) -> None:  # noqa: N802 - Qt name
+        super().setModel(model)
+        self._hint = None
+        if model is not None:
+            for sig in (model.headerDataChanged, model.modelReset, model.rowsInserted, model.rowsRemoved, model.layoutChanged):
+                sig.connect(self._forget_hint)
+
+    def _forget_hint(self, *_args: Any) -> None:
+        self._hint = None
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt name
+        if event.type() in (QEvent.Type.FontChange, QEvent.Type.StyleChange):
+            self._hint = None
+        super().changeEvent(event)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt name
+        m = self.model()
+        n = m.rowCount() if m is not None else 0
+        if n <= 2 * QT_HEADER_SAMPLE:
+            return super().sizeHint()
+        if self._hint is None:
+            self._hint = self._measure(m, n)
+        return QSize(self._hint)
+
+    def _measure(self, m: Any, n: int) -> QSize:
+        half = SIZE_SAMPLE_ROWS // 2
+        display, vertical = Qt.ItemDataRole.DisplayRole, Qt.Orientation.Vertical
+        texts = [str(m.headerData(r, vertical, display) or "") for r in (*range(half), *range(n - half, n))]
+        texts.append(f"{OUTLIER_MARK} {n}")
+        opt = QStyleOptionHeader()
+        self.initStyleOption(opt)
+        opt.fontMetrics = self.fontMetrics()
+        opt.text = max(texts, key=opt.fontMetrics.horizontalAdvance)
+        return self.style().sizeFromContents(QStyle.ContentsType.CT_HeaderSection, opt, QSize(), self)
+
+
 class PointTableView(QTableView):
     """A table for keyboard-only point entry (see the module docstring).
 
@@ -122,6 +176,7 @@ class PointTableView(QTableView):
         delegate = PointDelegate(self)
         delegate.refused.connect(self.message)
         self.setItemDelegate(delegate)
+        self.setVerticalHeader(RowHeader(self))
         self.verticalHeader().setDefaultSectionSize(24)
         self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Interactive)
         self.horizontalHeader().setStretchLastSection(True)
@@ -171,11 +226,10 @@ class PointTableView(QTableView):
         rows = range(n) if n <= SIZE_SAMPLE_ROWS else [*range(half), *range(n - half, n)]
         # the item delegate's room around a text: the focus frame margin on each side, plus the grid line
         pad = 2 * (self.style().pixelMetric(QStyle.PixelMetric.PM_FocusFrameHMargin, None, self) + 1) + 1
-        display = Qt.ItemDataRole.DisplayRole
         for c, col in enumerate(m.columns):
             width = fm.horizontalAdvance(col.header) + 8
             if col.kind == "number":  # as wide as the widest value typed (a 4-digit coordinate before any is)
-                widest = max((fm.horizontalAdvance(m.data(m.index(r, c), display) or "") for r in rows), default=0)
+                widest = max((fm.horizontalAdvance(m.number_text(r, c)) for r in rows), default=0)
                 width = max(width, fm.horizontalAdvance("-0000.000") + 8, widest + pad)
             self.setColumnWidth(c, width)
         # room for an outlier mark beside the row number: the columns do not jump when one appears
@@ -314,4 +368,4 @@ class PointTableView(QTableView):
             QGuiApplication.clipboard().setText(m.copy_text(self.selectedIndexes()))
 
 
-__all__ = ["PointDelegate", "PointTableView"]
+__all__ = ["PointDelegate", "PointTableView", "RowHeader"]
