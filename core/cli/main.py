@@ -38,6 +38,9 @@ def exit_code(results: Any, diagnostics: Any = None) -> int:
 SUBCOMMAND_MODULES = ("core.cli.sensor", "core.cli.robot", "core.cli.export", "core.cli.plan", "core.cli.diagnostics",
                       "core.cli.network", "core.cli.diff")
 
+#: The commands this module defines itself (``basecal solve FILE`` needs no other sub-command module).
+BUILTIN_COMMANDS = ("solve", "fk")
+
 
 def _write(text: str, output: str | None) -> None:
     """``text`` to ``-o FILE`` (a one-line BaseCalError when it cannot be written) or to standard output."""
@@ -122,7 +125,9 @@ def cmd_fk(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(subcommands: bool = True) -> argparse.ArgumentParser:
+    """The ``basecal`` parser; without ``subcommands`` only ``solve`` and ``fk`` (the modules of the others,
+    sensor and robot drivers among them, are not imported: ``basecal solve`` starts faster)."""
     parser = argparse.ArgumentParser(prog="basecal", description="Base-frame calibration of multi-robot cells and positioners.")
     parser.add_argument("--version", action="version", version=f"basecal {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
@@ -146,7 +151,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     import importlib
 
-    for name in SUBCOMMAND_MODULES:
+    for name in SUBCOMMAND_MODULES if subcommands else ():
         try:
             module = importlib.import_module(name)
         except ModuleNotFoundError as exc:
@@ -159,8 +164,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 def run(argv: Sequence[str] | None = None) -> int:
     """Parse ``argv`` and run the command; returns the exit code."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    words = list(sys.argv[1:] if argv is None else argv)
+    command = next((w for w in words if not w.startswith("-")), None)
+    parser = build_parser(subcommands=command not in BUILTIN_COMMANDS)
+    args = parser.parse_args(words)
     try:
         return int(args.func(args))
     except BaseCalError as exc:

@@ -104,3 +104,16 @@ def test_version_and_bug_exit_code(monkeypatch, capsys):
     assert run(["solve", str(SAMPLES / "dual_rb08.yaml")]) == 1
     err = capsys.readouterr().err
     assert "internal error (ZeroDivisionError: boom)" in err and "Traceback" not in err
+
+
+def test_solve_imports_no_other_command_module_and_help_lists_every_command():
+    """``basecal solve`` builds only its own parser: the sensor, robot, export... command modules (and the
+    drivers they import) are not loaded; ``basecal --help`` still names every command."""
+    code = ("import sys; from core.cli.main import SUBCOMMAND_MODULES, run; "
+            f"rc = run(['solve', {str(SAMPLES / 'hbs150_paper.yaml')!r}]); "
+            "print('LOADED', [m for m in SUBCOMMAND_MODULES if m in sys.modules], rc)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120, cwd=ROOT)
+    assert out.stdout.strip().splitlines()[-1] == "LOADED [] 0", out.stderr
+    helped = basecal("--help")
+    for command in ("solve", "fk", "export", "plan", "check", "sensor", "robot", "where", "loops", "diff"):
+        assert command in helped.stdout
