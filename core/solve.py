@@ -6,10 +6,6 @@ is reported in ``Results.errors`` while the others still solve.
 from __future__ import annotations
 
 import dataclasses
-import gc
-import threading
-from collections.abc import Iterator
-from contextlib import contextmanager
 
 from core.analysis.diagnostics import circle_mode_uncertainty, diagnose
 from core.calibration.cell import place_frames
@@ -20,8 +16,9 @@ from core.calibration.track import calibrate_track_pair, calibrate_tracks, pair_
 from core.errors import CalibrationError, Problem
 from core.model.paths import SessionPath
 from core.model.session import Session
+from core.runtime import collector_paused
 
-__all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "collector_paused", "solve", "with_circle_uncertainty"]
+__all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "solve", "with_circle_uncertainty"]
 
 def with_circle_uncertainty(pos, session: Session, where: str, fit: PositionerFit) -> tuple[PositionerFit, list[Problem]]:
     """A ``fit: circle`` result with its sigma, by propagating the touch errors through the
@@ -34,45 +31,15 @@ def with_circle_uncertainty(pos, session: Session, where: str, fit: PositionerFi
     return dataclasses.replace(fit, axes=axes, sigma=extra, frame_covariances=tuple(frame_covs)), []
 
 
-_pause_lock = threading.Lock()
-_pause_depth = 0
-_pause_was_enabled = True
-
-
-@contextmanager
-def collector_paused() -> Iterator[None]:
-    """No automatic cyclic garbage collection inside (calls may overlap, in threads: restored when the last ends).
-
-    A solve with diagnostics makes several objects per touch that live until it returns, and
-    the collector's full collections walk every tracked object: at 10,000 touches per axis
-    six of them took 0.47 s of a 2.0 s diagnostic solve, at 1024 one took 27 ms
-    (``gc.callbacks``), and their number grows with the session until its objects outnumber
-    those of the loaded modules, so the collector made the cost grow faster than the touches
-    from 1024 to 10,000.  Reference counting still frees what a solve makes: it leaves 4
-    objects in cycles, whatever the size (``gc.collect()`` after a solve with the collector off).
-    """
-    global _pause_depth, _pause_was_enabled
-    with _pause_lock:
-        if _pause_depth == 0:
-            _pause_was_enabled = gc.isenabled()
-            gc.disable()
-        _pause_depth += 1
-    try:
-        yield
-    finally:
-        with _pause_lock:
-            _pause_depth -= 1
-            if _pause_depth == 0 and _pause_was_enabled:
-                gc.enable()
-
-
 def solve(session: Session, *, diagnostics: bool = False) -> Results:
     """Solve every positioner and pair of ``session`` and place all frames in the world.
 
     ``diagnostics=True`` adds :func:`core.analysis.diagnostics.diagnose` (normalised residuals,
     outliers, leave-one-out, the paper's 3-touch solutions, geometry warnings, checks)
     as ``Results.diagnostics``; it costs a few milliseconds more.  The cyclic garbage
-    collector is paused meanwhile (:func:`collector_paused`).
+    collector is paused meanwhile (:func:`core.runtime.collector_paused`: a solve with
+    diagnostics makes several objects per touch, and full collections walking them made
+    the cost grow faster than the touches).
     """
     with collector_paused():
         return _solve(session, diagnostics)

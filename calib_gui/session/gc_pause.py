@@ -31,6 +31,8 @@ import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+from core.runtime import collector_paused as core_collector_paused
+
 __all__ = ["JOB_SWITCH_INTERVAL_S", "active_jobs", "collector_paused"]
 
 #: The interpreter's switch interval (s) while a worker job runs (see the module docstring).
@@ -38,34 +40,31 @@ JOB_SWITCH_INTERVAL_S = 0.0001
 
 _lock = threading.Lock()
 _depth = 0
-_was_enabled = True
 _freeze = False
 _interval = 0.005
 
 
 @contextmanager
 def collector_paused(freeze_after: bool) -> Iterator[None]:
-    """No automatic cyclic collection inside; ``freeze_after``: freeze the survivors when the last job ends."""
-    global _depth, _was_enabled, _freeze, _interval
+    """No automatic cyclic collection inside (:func:`core.runtime.collector_paused`, which the core's own
+    loading and solving also take); ``freeze_after``: freeze the survivors when the last job ends."""
+    global _depth, _freeze, _interval
     with _lock:
         if _depth == 0:
-            _was_enabled = gc.isenabled()
             _freeze = False
-            gc.disable()
             _interval = sys.getswitchinterval()
             sys.setswitchinterval(min(_interval, JOB_SWITCH_INTERVAL_S))
         _depth += 1
         _freeze |= freeze_after
     try:
-        yield
+        with core_collector_paused():
+            yield
     finally:
         with _lock:
             _depth -= 1
             if _depth == 0:
                 if _freeze:
                     gc.freeze()
-                if _was_enabled:
-                    gc.enable()
                 sys.setswitchinterval(_interval)
 
 

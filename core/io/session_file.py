@@ -24,10 +24,8 @@ Saving (:mod:`core.io.session_writer`) is atomic: a temp file in the same folder
 """
 from __future__ import annotations
 
-import gc
 import os
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -42,6 +40,7 @@ from core.io.source_lines import SourceLines
 from core.model.session import (
     Session,
 )
+from core.runtime import collector_paused
 
 #: Migrations from older format versions: ``{old_version: function(raw dict) -> raw dict of old_version + 1}``.
 MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {}
@@ -117,30 +116,13 @@ def _compose_checked(text: str, file: str) -> yaml.Node:
         return _compose_with(_PURE, text, file)
 
 
-@contextmanager
-def _gc_paused() -> Iterator[None]:
-    """Pause the cyclic garbage collector while a document's nodes are built.
-
-    They are hundreds of thousands of small acyclic objects; each full collection
-    walks all that are alive, which made composing super-linear (10,000 touches
-    per axis: 1.9 s with the collector, 0.3 s without).
-    """
-    was_enabled = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was_enabled:
-            gc.enable()
-
-
 def loads_session(text: str | bytes, file: str = "<session>") -> Session:
     """Parse session text.  Raises :class:`SessionError` (one line) on any problem.
 
     Touches in the writer's own form are read from the text (:mod:`core.io.dense_touches`);
     whenever that reading is not complete and clean, the text is read again from its nodes alone.
     """
-    with _gc_paused():
+    with collector_paused():
         text = check_text(text, file)
         dense = scan(text)
         if dense is not None:

@@ -8,6 +8,7 @@ import threading
 import pytest
 
 import core
+from core.runtime import collector_paused
 
 solve_module = importlib.import_module("core.solve")  # the module (``core.solve`` is also the function)
 
@@ -60,12 +61,12 @@ def test_overlapping_pauses_restore_the_collector_when_the_last_ends(collector_s
     inside, leave = threading.Event(), threading.Event()
 
     def other() -> None:
-        with solve_module.collector_paused():
+        with collector_paused():
             inside.set()
             leave.wait(5)
 
     t = threading.Thread(target=other)
-    with solve_module.collector_paused():
+    with collector_paused():
         t.start()
         assert inside.wait(5)
     assert not gc.isenabled()  # the other pause is still running
