@@ -17,6 +17,7 @@ from core.errors import CalibrationError, Problem
 from core.model.paths import SessionPath
 from core.model.session import Session
 from core.note import Note
+from core.runtime import collector_paused
 
 __all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "solve", "with_circle_uncertainty"]
 
@@ -36,8 +37,16 @@ def solve(session: Session, *, diagnostics: bool = False) -> Results:
 
     ``diagnostics=True`` adds :func:`core.analysis.diagnostics.diagnose` (normalised residuals,
     outliers, leave-one-out, the paper's 3-touch solutions, geometry warnings, checks)
-    as ``Results.diagnostics``; it costs a few milliseconds more.
+    as ``Results.diagnostics``; it costs a few milliseconds more.  The cyclic garbage
+    collector is paused meanwhile (:func:`core.runtime.collector_paused`: a solve with
+    diagnostics makes several objects per touch, and full collections walking them made
+    the cost grow faster than the touches).
     """
+    with collector_paused():
+        return _solve(session, diagnostics)
+
+
+def _solve(session: Session, diagnostics: bool) -> Results:
     errors: list[Problem] = []
     warnings: list[Problem] = []
     positioners: list[tuple[int, PositionerFit]] = []

@@ -20,6 +20,9 @@ on a worker thread, one at a time; an answer for an older edit is dropped
 (the newest results then ask again), and they arrive with ``diagnosticsChanged``.  A field edit keeps the diagnostics on
 screen until the new ones arrive (the touch paths they name are still right);
 an edit that moves touch paths drops them at once (:meth:`SolveScheduler.drop_diagnostics`).
+While :attr:`SolveScheduler.defer_diagnosis` says the window is busy with the new results (drawing a big
+session's 3-D scene), a big session's diagnosis waits for it: a diagnosis holding the GIL on a worker made
+every call from Qt into Python on the GUI thread wait, so drawing that scene stalled the window twice as long.
 
 A change of world re-expresses the results on screen in the new world's base
 (:func:`core.calibration.cell.reexpress`) instead of solving again, since the
@@ -30,6 +33,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import (
@@ -46,7 +50,7 @@ from PySide6.QtCore import (
 from calib_gui.core_text import shown
 from calib_gui.tr import tr
 from core.calibration.cell import reexpress
-from core.errors import BaseCalError
+from core.errors import BaseCalError, Problem
 from core.model.session import Session, validate_session
 from core.solve import Results, solve
 
@@ -98,7 +102,8 @@ class _DiagnoseJob(QRunnable):
     def run(self) -> None:  # worker thread
         try:
             with collector_paused(freeze_after=_touch_count(self._results.session) > BIG_SESSION_TOUCHES):
-                result, error = _run_diagnose(self._results), None
+                diag = _run_diagnose(self._results)
+                result, error = (diag, {t.where: t for t in diag.touches}), None  # the look-up table too: 10,000 touches
         except Exception as exc:  # noqa: BLE001 - reported on the GUI thread
             result, error = None, exc
         _emit(self._relay, "diagnosed", self._generation, result, error)
@@ -112,12 +117,14 @@ class _SolveJob(QRunnable):
         self._relay = relay
 
     def run(self) -> None:  # worker thread
+        # the session's own checks too (~15 ms for 10,000 touches): the copy is the document as of this generation
         try:
             with collector_paused(freeze_after=_touch_count(self._session) > BIG_SESSION_TOUCHES):
+                checked = validate_session(self._session)
                 result, error = solve(self._session), None
         except Exception as exc:  # noqa: BLE001 - reported on the GUI thread
-            result, error = None, exc
-        _emit(self._relay, "done", self._generation, result, error)
+            checked, result, error = None, None, exc
+        _emit(self._relay, "done", self._generation, (result, checked), error)
 
 
 class _DiagnosticsOnScreen:
@@ -130,15 +137,17 @@ class _DiagnosticsOnScreen:
         self.failed = -1  # generation whose diagnosis raised
         self.error = ""
 
-    def set(self, generation: int, diag: Diagnostics | None, exc: Exception | None) -> None:
-        """Put the answer for ``generation`` on screen (``exc``: the diagnosis raised, logged unless a BaseCalError)."""
+    def set(self, generation: int, diag: Diagnostics | None, exc: Exception | None,
+            touches: dict[str, TouchDiagnostic] | None = None) -> None:
+        """Put the answer for ``generation`` on screen (``exc``: the diagnosis raised, logged unless a BaseCalError;
+        ``touches``: ``diag``'s touches by path, when made already)."""
         if exc is not None:
             if not isinstance(exc, BaseCalError):
                 _log.error("diagnostics failed (the tables fall back to the residual size)", exc_info=exc)
             self.failed, self.error = generation, f"diagnostics failed: {exc}"
         self.diagnostics = diag
         self.generation = generation
-        self.touches = {t.where: t for t in diag.touches} if diag is not None else {}
+        self.touches = ({t.where: t for t in diag.touches} if touches is None else touches) if diag is not None else {}
 
     def forget(self) -> bool:
         """Forget the diagnostics on screen; True when there were some."""
@@ -150,9 +159,11 @@ class _DiagnosticsOnScreen:
         return True
 
 
-def _problems(session: Session, results: Results | None, exc: Exception | None) -> list[tuple[str, str]]:
-    """(where, message) of the session's validation problems, the solve's failure ``exc`` and the results' errors."""
-    problems = [(p.where, p.message) for p in validate_session(session)]
+def _problems(session: Session, results: Results | None, exc: Exception | None,
+              checked: list[Problem] | None = None) -> list[tuple[str, str]]:
+    """(where, message) of the session's validation problems (``checked``: found already), the solve's failure
+    ``exc`` and the results' errors."""
+    problems = [(p.where, p.message) for p in (validate_session(session) if checked is None else checked)]
     if exc is not None:
         if not isinstance(exc, BaseCalError):
             _log.error("solve failed", exc_info=exc)
@@ -226,10 +237,15 @@ class SolveScheduler(QObject):
         self._diag_timer.setSingleShot(True)
         self._diag_timer.setInterval(DIAGNOSE_DELAY_MS)
         self._diag_timer.timeout.connect(self._diagnose)
+        self._deferred = False  # a diagnosis waits for resume_diagnosis()
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.setInterval(0)
         self._timer.timeout.connect(self._solve)
+        #: Asked before a big session's diagnosis starts: while it returns True the diagnosis waits, asking
+        #: again after each :data:`DIAGNOSE_DELAY_MS` (the window calls :meth:`resume_diagnosis` when done,
+        #: which restarts that pause).  None: never wait.
+        self.defer_diagnosis: Callable[[], bool] | None = None
 
     # ------------------------------------------------------------------ state
     @property
@@ -374,7 +390,9 @@ class SolveScheduler(QObject):
         QThreadPool.globalInstance().start(_SolveJob(copy, self._generation, self._relay))
 
     @Slot(int, object, object)
-    def _on_background_done(self, generation: int, results: Results | None, exc: Exception | None) -> None:
+    def _on_background_done(self, generation: int, answer: tuple[Results | None, list[Problem] | None],
+                            exc: Exception | None) -> None:
+        results, checked = answer
         self._running = None
         if generation != self._generation:  # the session changed meanwhile: this answer is stale
             if self._published != self._generation:
@@ -383,11 +401,12 @@ class SolveScheduler(QObject):
         self.last_solve_ms = (time.perf_counter() - self._t0) * 1000.0
         self._published = generation
         self._results_private = True  # solved on the job's own snapshot
-        self._publish(results, exc)
+        self._publish(results, exc, checked=checked)
 
-    def _publish(self, results: Results | None, exc: Exception | None, *, diagnose_again: bool = True) -> None:
+    def _publish(self, results: Results | None, exc: Exception | None, *, diagnose_again: bool = True,
+                 checked: list[Problem] | None = None) -> None:
         session = self._doc.session
-        problems = _problems(session, results, exc)
+        problems = _problems(session, results, exc, checked)
         self._results = results
         self._problems = problems
         if results is None:
@@ -404,12 +423,18 @@ class SolveScheduler(QObject):
 
     # ------------------------------------------------------------ diagnostics
     @Slot()
-    def _diagnose(self) -> None:
-        """Diagnose the results on screen on a worker thread (never on the GUI thread: they can take seconds)."""
+    def _diagnose(self, force: bool = False) -> None:
+        """Diagnose the results on screen on a worker thread (never on the GUI thread: they can take seconds);
+        a big session's waits while :attr:`defer_diagnosis` says so, unless ``force``."""
         self._diag_timer.stop()
         results = self._results
         if results is None or self._published != self._generation or self._timer.isActive() or self._running is not None:
             return  # a newer solve is on its way and will ask again
+        if (not force and self.defer_diagnosis is not None and _touch_count(results.session) > BIG_SESSION_TOUCHES
+                and self.defer_diagnosis()):
+            self._deferred = True
+            self._diag_timer.start()  # asks again after the pause (or sooner: resume_diagnosis)
+            return
         if self._diagnosing is None:
             self._diagnosing = self._generation
             self._diag_t0 = time.perf_counter()
@@ -419,13 +444,21 @@ class SolveScheduler(QObject):
         else:
             self._diag_timer.start()  # one at a time: try again after the running one (whose answer is stale)
 
+    def resume_diagnosis(self) -> None:
+        """What :attr:`defer_diagnosis` waited for is done: start the deferred diagnosis (after the usual pause)."""
+        if self._deferred:
+            self._deferred = False
+            self._diag_timer.start()
+
     @Slot(int, object, object)
-    def _on_diagnosed(self, generation: int, diag: Diagnostics | None, exc: Exception | None) -> None:
+    def _on_diagnosed(self, generation: int, answer: tuple[Diagnostics, dict[str, TouchDiagnostic]] | None,
+                      exc: Exception | None) -> None:
+        diag, touches = answer if answer is not None else (None, None)
         self._diagnosing = None
         self.last_diagnose_ms = (time.perf_counter() - self._diag_t0) * 1000.0
         if generation != self._generation or self._published != generation:
             return  # stale: the results it was computed for are gone; the new ones scheduled their own
-        self._diag.set(generation, diag, exc)
+        self._diag.set(generation, diag, exc, touches)
         self.diagnosticsChanged.emit(diag)
 
     @Slot()
@@ -440,12 +473,14 @@ class SolveScheduler(QObject):
         A diagnostics run waiting for its delay is started at once.
         """
         deadline = QDeadlineTimer(timeout_ms)
-        while self._timer.isActive() or self._running is not None or self._diag_timer.isActive() or self._diagnosing is not None:
+        while (self._timer.isActive() or self._running is not None or self._diag_timer.isActive()
+               or self._diagnosing is not None or self._deferred):
             if deadline.hasExpired():
                 return False
             QCoreApplication.processEvents()
-            if self._diag_timer.isActive() and not self._timer.isActive() and self._running is None:
-                self._diagnose()
+            if (self._diag_timer.isActive() or self._deferred) and not self._timer.isActive() and self._running is None:
+                self._deferred = False
+                self._diagnose(force=True)
             if self._running is not None or self._diagnosing is not None:
                 QThreadPool.globalInstance().waitForDone(10)
         return True

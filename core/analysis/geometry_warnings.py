@@ -1,29 +1,36 @@
 """Weak touch geometry (short arc, small radius, close joint values, collinear pair points), with the gain of a fix.
 
-The predicted sigma of each suggestion is computed by
-:mod:`core.analysis.planning` on a modified noise-free copy of the session.
+The predicted sigma of each suggestion is that of the known-angle fit of a
+modified noise-free copy of the session (:mod:`core.analysis.planning`), taken
+from the fit's Jacobian at the fitted geometry (:func:`linearised_prediction`).
 """
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from core.analysis.planning import (
+    DEG,
+    LINEAR,
+    ROTARY,
+    Block,
     PairPlan,
     PositionerLayout,
-    PositionerPrediction,
     blocks_of,
-    predict_blocks,
     predict_pair,
     rotation_condition,
 )
 from core.analysis.statistics import pair_used, rms_sigma
 from core.calibration.pairs import PairFit
-from core.calibration.positioner import PositionerFit
+from core.calibration.positioner import PositionerFit, check_block, feature_links
+from core.calibration.positioner_model import AxisModel, KnownAngleModel, Observation
+from core.calibration.positioner_uncertainty import propagate
 from core.errors import CalibrationError
+from core.geometry.transforms import unit
 from core.model.session import Positioner, Session
 from core.note import Note
 
@@ -59,10 +66,10 @@ class GeometryWarning:
 def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, session: Session) -> list[GeometryWarning]:
     """Weak geometry of each axis block, with the sigma a better plan would give.
 
-    The prediction re-runs the fit's covariance on a noise-free copy of the
-    session's touches (fitted geometry, :mod:`core.analysis.planning`), with the one
-    change the warning suggests; one touch sigma (the RMS of the used
-    touches) is assumed for the copy.  A rotary axis is warned of a short
+    The prediction is the covariance of the known-angle fit of a noise-free
+    copy of the session's touches (fitted geometry), with the one change the
+    warning suggests (:func:`linearised_prediction`); one touch sigma (the RMS
+    of the used touches) is assumed for the copy.  A rotary axis is warned of a short
     arc, a small radius and close joint values; a linear axis of a short
     travel (:data:`MIN_TRAVEL_MM`), with its direction sigma if it were
     touched :data:`TARGET_TRAVEL_MM` further too.
@@ -78,29 +85,52 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
 
     deg_to_unit = math.pi / 180.0 / session.units.angle_to_rad
 
-    def prediction(bl: list, lay: PositionerLayout) -> PositionerPrediction | None:
-        """The planner's prediction for the touch blocks ``bl`` (None when they cannot be solved)."""
+    def prediction(bl: list, lay: PositionerLayout) -> tuple[dict[str, float], ...] | None:
+        """The predicted sigma of each axis for the touch blocks ``bl`` (None when they cannot be solved)."""
         try:
-            return predict_blocks(lay, bl, sigma_mm)
-        except CalibrationError:
+            return linearised_prediction(lay, bl, sigma_mm)
+        except (CalibrationError, np.linalg.LinAlgError):
             return None
 
-    def value(p: PositionerPrediction | None, j: int, key: str) -> float | None:
+    plan: list[PlanInformation | None] = []  # the current plan's, built once for every axis and key
+
+    def current_plan() -> PlanInformation | None:
+        """The current plan's information (None when it cannot be solved)."""
+        if not plan:
+            try:
+                plan.append(PlanInformation(layout_mm, blocks, sigma_mm))
+            except (CalibrationError, np.linalg.LinAlgError):
+                plan.append(None)
+        return plan[0]
+
+    def changed(j: int, key: str, add: Block, remove: int | None = None) -> float | None:
+        """Predicted sigma (session units) of ``key`` of axis j for the current plan with touches ``add`` added to
+        block j and its touch ``remove`` left out."""
+        info = current_plan()
+        if info is None:
+            return None
+        try:
+            return value(info.predict(j, add, remove), j, key)
+        except (CalibrationError, np.linalg.LinAlgError):
+            return None
+
+    def value(p: tuple[dict[str, float], ...] | None, j: int, key: str) -> float | None:
         """Sigma (session units) of ``key`` of axis j in a prediction."""
         if p is None:
             return None
-        v = p.axes[j][key]
+        v = p[j][key]
         return v * deg_to_unit if key == "direction" else v / to_mm
 
     def predicted(bl: list, lay: PositionerLayout, j: int, key: str = "origin_across") -> float | None:
         """Predicted sigma (session units) of ``key`` of axis j for the touch blocks ``bl``."""
         return value(prediction(bl, lay), j, key)
 
-    now: list[PositionerPrediction | None] = []  # the current plan's prediction, computed once for every axis and key
+    now: list[tuple[dict[str, float], ...] | None] = []  # the current plan's prediction, computed once for every axis and key
 
     def current_of(j: int, key: str = "origin_across") -> float | None:
         if not now:
-            now.append(prediction(blocks, layout_mm))
+            info = current_plan()
+            now.append(None if info is None else info.predict())
         return value(now[0], j, key)
 
     for j, k in enumerate(fit.axis_indices):
@@ -113,12 +143,10 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
         ref = next(q for q, f in blocks[j] if f == feat)
         span = max(qs) - min(qs)
 
-        def with_touch(angle: float) -> list:
+        def touch_at(angle: float) -> Block:
             q = list(ref)
             q[j] = angle
-            new = [list(b) for b in blocks]
-            new[j].append((tuple(q), feat))
-            return new
+            return [(tuple(q), feat)]
 
         A = session.units.angle
 
@@ -129,7 +157,7 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
         if a.linear:  # joint values in mm; arcs, radii and angle gaps do not apply
             if span < MIN_TRAVEL_MM:
                 target = min(qs) + TARGET_TRAVEL_MM
-                pred, current = predicted(with_touch(target), layout_mm, j, "direction"), current_of(j, "direction")
+                pred, current = changed(j, "direction", touch_at(target)), current_of(j, "direction")
                 out.append(GeometryWarning(
                     "short_travel", where,
                     Note("axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis "
@@ -137,7 +165,7 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             continue
         if span < MIN_ARC_DEG:
             target = min(qs) + TARGET_ARC_DEG
-            pred, current = predicted(with_touch(target), layout_mm, j), current_of(j)
+            pred, current = changed(j, "origin_across", touch_at(target)), current_of(j)
             out.append(GeometryWarning(
                 "short_arc", where,
                 Note("axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma "
@@ -158,18 +186,118 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             gaps = [(w - s, s, w) for s, w in zip(distinct, distinct[1:])]
             g, s0, s1 = max(gaps)
             target = (s0 + s1) / 2
-            moved = [list(b) for b in blocks]
-            idx = next(i for i, (q, f) in enumerate(moved[j]) if abs(q[j] - v) < 1e-9 and f == feat)
-            q = list(moved[j][idx][0])
+            idx = next(i for i, (q, f) in enumerate(blocks[j]) if abs(q[j] - v) < 1e-9 and f == feat)
+            q = list(blocks[j][idx][0])
             q[j] = target
-            moved[j][idx] = (tuple(q), feat)
-            pred, current = predicted(moved, layout_mm, j), current_of(j)
+            pred, current = changed(j, "origin_across", [(tuple(q), feat)], remove=idx), current_of(j)
             out.append(GeometryWarning(
                 "close_joint_values", where,
                 Note("axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the "
                      "origin sigma across the axis goes from {4} to {5} {6}", a.name, ang(u), ang(v), ang(target), _fmt(current), _fmt(pred), L),
                 "origin_across", current, pred))
     return out
+
+
+def linearised_prediction(layout: PositionerLayout, blocks: Sequence[Block], sigma: float) -> tuple[dict[str, float], ...]:
+    """Predicted 1-sigma (mm, deg) of each axis of ``layout`` touched as ``blocks``, with touch sigma ``sigma`` (mm).
+
+    What :func:`core.analysis.planning.predict_blocks` predicts (the known-angle fit of the
+    noise-free touches those blocks give on ``layout``) without running the fit: noise-free
+    touches are fitted by the layout itself, so the fit's covariance is ``pinv(J^T J)`` (``J``
+    the weighted Jacobian of :class:`~core.calibration.positioner_model.KnownAngleModel`)
+    at the layout's parameters, propagated to the axes as the fit does.  One Jacobian instead
+    of a start estimate and Levenberg-Marquardt iterations, so linear in the touches; the
+    same values to the convergence tolerance of that fit.  The blocks are checked as the fit
+    checks them (``CalibrationError`` when they cannot determine an axis).
+    """
+    return PlanInformation(layout, blocks, sigma).predict()
+
+
+class PlanInformation:
+    """The noise-free touches of a plan on a layout as the known-angle fit sees them, for predictions
+    (:func:`linearised_prediction`) of that plan and of plans one touch away from it.
+
+    ``J^T J`` is a sum over the touches of their own three rows' ``J_i^T J_i``, so a plan
+    with a touch added or moved has that of this plan plus or minus those of the touches
+    changed: a prediction of it costs no pass over the touches.
+    """
+
+    def __init__(self, layout: PositionerLayout, blocks: Sequence[Block], sigma: float) -> None:
+        self.layout, self.blocks, self.sigma = layout, blocks, sigma
+        K = len(blocks)
+        self.by_block = {j: self._observations(j, block) for j, block in enumerate(blocks)}
+        for j in range(K):
+            self._check(j, self.by_block[j])
+        obs = [o for j in range(K) for o in self.by_block[j]]
+        self.links = feature_links(obs, K)
+        axes0 = [AxisModel(np.asarray(layout.points[j], dtype=np.float64), unit(layout.directions[j]),
+                           LINEAR if layout.linear(j) else ROTARY, layout.scales[j] if j < len(layout.scales) else 1.0)
+                 for j in range(K)]
+        self.model = KnownAngleModel(axes0, {f: np.asarray(layout.features[f][1], dtype=np.float64) for f in self.links}, obs,
+                                     self.links, list(range(K)))
+        self.x = self.model.x0()
+        J = self.model.jacobian(self.x)
+        self.information = J.T @ J
+        self.first = [self.by_block[j][0].feature for j in range(K)]
+        self.joints = np.array([o.joints for o in obs]).reshape(len(obs), K)  # of every touch, model units
+        self.start = [int(v) for v in np.cumsum([0] + [len(b) for b in blocks])]  # block j's first row in ``joints``
+
+    def _observations(self, j: int, block: Block) -> list[Observation]:
+        """Block ``j``'s touches (joint values as in a block, feature) as noise-free observations on the layout."""
+        K = len(self.blocks)
+        to_model = np.array([1.0 if self.layout.linear(k) else DEG for k in range(K)])
+        q = np.array([b[0] for b in block], dtype=np.float64).reshape(len(block), K) * to_model
+        feats = [f for _, f in block]
+        points = np.empty((len(block), 3))
+        for f in dict.fromkeys(feats):  # one batch per feature
+            rows = np.flatnonzero(np.array(feats) == f)
+            points[rows] = self.layout.locate_many(f, q[rows])
+        return [Observation(j, i, qi, p, self.sigma, f) for i, (qi, p, f) in enumerate(zip(q, points, feats))]
+
+    def _check(self, j: int, obs: list[Observation]) -> None:
+        name, linear = self.layout.axis_names[j], self.layout.linear(j)
+        check_block(name, obs, j, name, 1.0 if linear else 1.0 / DEG, "mm" if linear else "deg", linear=linear)
+
+    def predict(self, block: int | None = None, add: Block = (), remove: int | None = None) -> tuple[dict[str, float], ...]:
+        """Per axis, the predicted 1-sigma (mm, deg) of the plan, or of the plan with touches ``add``
+        (as in a block) added to block ``block`` and its touch ``remove`` (an index in it) left out."""
+        info = self.information
+        if block is not None:
+            added = self._observations(block, list(add))
+            if remove is not None:  # adding touches cannot make a block unsolvable, leaving one out can
+                self._check(block, [o for i, o in enumerate(self.by_block[block]) if i != remove] + added)
+            if not self._same_links(block, added, remove):  # the touches change the model: predict the plan anew
+                bl = [list(b) for b in self.blocks]
+                bl[block] = [t for i, t in enumerate(bl[block]) if i != remove] + list(add)
+                return linearised_prediction(self.layout, bl, self.sigma)
+            if added:
+                R = self._rows(added)
+                info = info + R.T @ R
+            if remove is not None:
+                R = self._rows([self.by_block[block][remove]])
+                info = info - R.T @ R
+        cov = np.linalg.pinv(info, rcond=1e-12)
+        per_axis, _, _ = propagate(self.model, self.x, cov, self.first)
+        return tuple({k: (v / DEG if k == "direction" else v) for k, v in a.items()} for a in per_axis)
+
+    def _rows(self, obs: list[Observation]) -> np.ndarray:
+        """The rows (3 per touch) of the plan's weighted Jacobian that touches ``obs`` would have."""
+        return KnownAngleModel(self.model.axes0, self.model.features0, obs, self.links, self.model.fitted).jacobian(self.x)
+
+    def _same_links(self, block: int, added: list[Observation], remove: int | None) -> bool:
+        """Whether each feature stays fixed to the same link (:func:`feature_links`) with these changes."""
+        names = self.model.feature_names
+        for f in {o.feature for o in added} | ({self.by_block[block][remove].feature} if remove is not None else set()):
+            if f not in self.links:
+                return False
+            keep = self.model.fidx == names.index(f)
+            if remove is not None:
+                keep[self.start[block] + remove] = False
+            q = np.vstack([self.joints[keep]] + [o.joints[None, :] for o in added if o.feature == f])
+            varying = [k for k in range(q.shape[1]) if len(q) and np.ptp(q[:, k]) > 1e-9]
+            if (max(varying) if varying else -1) != self.links[f]:
+                return False
+        return True
 
 
 def _fmt(v: float | None) -> str:

@@ -22,6 +22,7 @@ from core.analysis.statistics import (
     axis_changes_batch,
     frame_change,
     loo_fit_stats,
+    loo_fit_stats_many,
     pair_used,
     snoop,
     touch_diagnostics,
@@ -51,9 +52,11 @@ def _positioner_stats(pos: Positioner, p_index: int, fit: PositionerFit, session
         model, x = fit.model, fit.param_vector
         dist = np.linalg.norm(model.predict(x) - model.points, axis=1)
         stats = touch_statistics(model.jacobian(x), model.residuals(x), fit.covariance)
-        # one-step leave-one-out changes cov J_i^T S^+ r_i of all touches at once
-        steps = np.einsum("nkp,nk->np", np.array([st[4] for st in stats]).reshape(len(stats), 3, -1),
-                          np.array([st[3] for st in stats]).reshape(len(stats), 3)) @ fit.covariance.T
+        # one-step leave-one-out changes cov J_i^T S^+ r_i of all touches at once; einsum, not a matrix product:
+        # OpenBLAS runs a product of thousands of rows on two threads and the helper thread then spins
+        # (about 0.1 s of CPU, measured as process_time() - thread_time() at 4096 touches per axis)
+        steps = np.einsum("np,qp->nq", np.einsum("nkp,nk->np", np.array([st[4] for st in stats]).reshape(len(stats), 3, -1),
+                                                 np.array([st[3] for st in stats]).reshape(len(stats), 3)), fit.covariance)
         for o, d, (stat, rank, p, _, _), step in zip(model.obs, dist.tolist(), stats, steps):
             t = pos.axes[o.block].touches[o.index]
             out.append(TouchStat((o.block, o.index), f"{where0}.axes[{o.block}].touches[{o.index}]", t.label or f"{pos.axes[o.block].name} {o.index + 1}",
@@ -155,11 +158,12 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
         orig = np.stack([Y[:, DerivedLayout.origin(j)] for j in J], axis=1)
         U = np.stack([Y[:, DerivedLayout.direction(j)] for j in J], axis=1)
         changes = dict(zip([st.key for st in stepped], axis_changes_batch(orig, U, fit, ang)))
+        without = dict(zip([st.key for st in stepped], loo_fit_stats_many([max(chi2 - (st.chi2 or 0.0), 0.0) for st in stepped],
+                                                                          [dof - st.dof for st in stepped])))
     for st in stats:
         if loo == "linear" and st.step is not None:
             axes, shift, rot = changes[st.key]
-            loo_out[st.key] = ({"shift": shift, "rotation": rot * ang, "axes": axes,
-                                **loo_fit_stats(max(chi2 - (st.chi2 or 0.0), 0.0), dof - st.dof), "exact": False}, None)
+            loo_out[st.key] = ({"shift": shift, "rotation": rot * ang, "axes": axes, **without[st.key], "exact": False}, None)
         elif loo in ("refit", "linear"):
             new, err = _refit_positioner(pos, p_index, session, [st.key])
             if new is None:

@@ -476,7 +476,7 @@
         <translation>{0}[*] — BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/scene.py" line="83" />
+        <location filename="../../calib_gui/window/scene.py" line="96" />
         <source>3D view not updated: {0}</source>
         <extracomment>The 3D view is redrawn this long after the last result (one redraw per pause in typing; a redraw itself takes ~5-10 ms in the 2-D fallback, ~4 ms with OpenGL, on the sample cells).</extracomment>
         <translation>三维视图未更新：{0}</translation>
@@ -801,19 +801,19 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>OpenGL 不可用（无法激活 OpenGL 上下文）：显示二维投影</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/view3d.py" line="147" />
+        <location filename="../../calib_gui/views/view3d.py" line="164" />
         <source>touch labels: the first {0} drawn, {1} more hidden (too many to place)</source>
-        <extracomment>More labelled touches than this and touch labels are left out unless asked for (they hide each other). Even with every touch labelled, at most this many touch labels are drawn (the rest are counted in the notes): placing them without overlap grows with their number, and thousands could never be read anyway. Scenes of sessions with more touches than this are built on a worker thread (see show_results). Room around what is framed (the active positioner or pair): its box grows by this factor. Touch labels: None = only when there are few (see set_point_labels).</extracomment>
+        <extracomment>More labelled touches than this and touch labels are left out unless asked for (they hide each other). Even with every touch labelled, at most this many touch labels are drawn (the rest are counted in the notes): placing them without overlap grows with their number, and thousands could never be read anyway. Scenes of sessions with more touches than this are built on a worker thread (see show_results). Pause (ms) between the projections of a scene drawn in steps: a real timer, so that timers already due (and input) run in between, not only the paint (a 0-ms one ran before them). Room around what is framed (the active positioner or pair): its box grows by this factor. Touch labels: None = only when there are few (see set_point_labels).</extracomment>
         <translation>触点标签：显示前 {0} 个，另有 {1} 个隐藏（太多无法放置）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/view3d.py" line="150" />
+        <location filename="../../calib_gui/views/view3d.py" line="167" />
         <source>touch labels hidden ({0} touches): View &gt; Label every touch</source>
         <translation>触碰点标签已隐藏（{0} 个触碰点）：视图 &gt; 标注每个触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/view3d.py" line="340" />
-        <location filename="../../calib_gui/views/view3d.py" line="346" />
+        <location filename="../../calib_gui/views/view3d.py" line="401" />
+        <location filename="../../calib_gui/views/view3d.py" line="407" />
         <source>labels left out where they would overlap: </source>
         <translation>因会重叠而省略的标签：</translation>
     </message>
@@ -1119,17 +1119,17 @@ and guide the touches one by one</source>
         <translation>{0} 导轨</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="134" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="130" />
         <source>P1</source>
         <translation>P1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="147" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="143" />
         <source>the slave</source>
         <translation>从机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/touch_tables.py" line="148" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="144" />
         <source>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</source>
         <translation>{0} 的基座移动 {1:.2f} {2}（在触点质心处），转动 {3:.3f} {4}</translation>
     </message>
@@ -1308,12 +1308,12 @@ and guide the touches one by one</source>
         <translation>✖ 错误：{0}{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="219" />
+        <location filename="../../calib_gui/panels/common.py" line="221" />
         <source>Copied to the clipboard ({0})</source>
         <translation>已复制到剪贴板（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/common.py" line="221" />
+        <location filename="../../calib_gui/panels/common.py" line="223" />
         <source>Nothing to copy: not solved yet</source>
         <translation>无可复制内容：尚未求解</translation>
     </message>
@@ -1556,9 +1556,9 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/models/editing.py" line="62" />
-        <location filename="../../calib_gui/views/point_table.py" line="78" />
+        <location filename="../../calib_gui/views/point_table.py" line="81" />
         <source>{0}, row {1}: {2}</source>
-        <extracomment>Rows (the first and last halves) whose values set the number columns' widths. Style of an editor holding a value the cell refuses.</extracomment>
+        <extracomment>Rows (the first and last halves) whose values set the number columns' widths. Qt's header measures this many sections at each end for its size hint (each asking the model ~9 roles). Style of an editor holding a value the cell refuses.</extracomment>
         <translation>{0}，第 {1} 行：{2}</translation>
     </message>
     <message>
@@ -2096,72 +2096,84 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="65" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />
         <source>Add &amp;robot</source>
         <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>添加机器人(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="68" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="69" />
         <source>Remove robot</source>
         <translation>删除机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="70" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="71" />
         <source>Add p&amp;air</source>
         <translation>添加机器人对(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="73" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="74" />
         <source>Remove pair</source>
         <translation>删除机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="76" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
         <source>Robots</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="82" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="83" />
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>直接输入或按 F2 重命名机器人；其机器人对和变位机随之更新</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="100" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="101" />
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares：对全部触碰点做刚体拟合（默认）；
 paper：圆 P1..P3 + 方向 P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="105" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="102" />
+        <source>on a trac&amp;k</source>
+        <translation>在导轨上(&amp;K)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="104" />
+        <source>The slave rides a track (a linear 7th axis): each touch records the track value
+its pendant shows, and the fit finds the track's direction with the base</source>
+        <translation>从机器人在导轨上（直线第 7 轴）：每个触点记录示教器显示的导轨位置，
+拟合同时求出导轨方向和基坐标</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="111" />
         <source>Mas&amp;ter</source>
         <translation>主机器人(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="106" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="112" />
         <source>S&amp;lave</source>
         <translation>从机器人(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="110" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="116" />
         <source>Met&amp;hod</source>
         <translation>方法(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="116" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="122" />
         <source>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</source>
         <translation>还没有机器人对。请添加第二台机器人，然后“添加机器人对”（Ctrl+Shift+A）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="130" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="136" />
         <location filename="../../calib_gui/tabs/positioner.py" line="143" />
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="69" />
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="132" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="138" />
         <location filename="../../calib_gui/tabs/positioner.py" line="145" />
         <source>Diagnostics</source>
         <translation>诊断</translation>
@@ -2292,33 +2304,33 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/models/editing.py" line="123" />
-        <location filename="../../calib_gui/views/point_table.py" line="132" />
+        <location filename="../../calib_gui/views/point_table.py" line="187" />
         <source>Add row</source>
         <extracomment>The column a new row starts in once a key is typed (Enter on the last row), else None.</extracomment>
         <translation>添加行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="133" />
+        <location filename="../../calib_gui/views/point_table.py" line="188" />
         <source>Remove rows</source>
         <translation>删除行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="134" />
+        <location filename="../../calib_gui/views/point_table.py" line="189" />
         <source>Paste</source>
         <translation>粘贴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="135" />
+        <location filename="../../calib_gui/views/point_table.py" line="190" />
         <source>Copy</source>
         <translation>复制</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="247" />
+        <location filename="../../calib_gui/views/point_table.py" line="301" />
         <source>The last row is still empty: type its values first</source>
         <translation>最后一行仍为空：请先输入其数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/point_table.py" line="251" />
+        <location filename="../../calib_gui/views/point_table.py" line="305" />
         <source>End of the table: type to start a new row</source>
         <translation>已到表格末尾：输入即开始新行</translation>
     </message>
@@ -2765,7 +2777,7 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="110" />
-        <location filename="../../calib_gui/session/scheduler.py" line="172" />
+        <location filename="../../calib_gui/session/scheduler.py" line="183" />
         <source> (+{0} more)</source>
         <extracomment>Three solves in a row slower than this (ms) move later solves off the GUI thread. Diagnostics are computed this long (ms) after the last new result (one per pause in typing). Sessions with more touches than this are solved on a worker thread from the start. Leave-one-out variant of the live diagnostics (see :func:`core.analysis.diagnostics.diagnose`).</extracomment>
         <translation>（另有 {0} 项）</translation>
@@ -4971,8 +4983,9 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>触点与拟合模型之间的距离</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/point_tables.py" line="133" />
+        <location filename="../../calib_gui/models/point_tables.py" line="148" />
         <source> (in {0})</source>
+        <extracomment>The roles :meth:`PointTableModel.data` answers (as ints: a paint asks thousands of times). A cell's flags by (editable, a check box).</extracomment>
         <translation>（单位 {0}）</translation>
     </message>
     <message>
