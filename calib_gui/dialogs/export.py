@@ -25,7 +25,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from calib_gui.core_text import error_text
+from calib_gui.core_text import error_text, shown
 from calib_gui.tr import tr
 from core.errors import BaseCalError
 from core.export.bundle import export_bundle
@@ -99,7 +99,7 @@ def export_results(parent: QWidget, ctl: SessionController, dest: Path, operator
     if results.errors:
         text += " " + tr("(with {0} error(s))").format(len(results.errors))
     if out.warnings:
-        text += " \u2014 " + "; ".join(out.warnings)
+        text += " \u2014 " + "; ".join(shown(w) for w in out.warnings)
     show_status(text)
     return out
 
@@ -131,15 +131,15 @@ class ExportDoneDialog(QDialog):
         for f in out.files:
             p = Path(f)
             try:
-                shown = str(p.relative_to(self.folder))
+                name = str(p.relative_to(self.folder))
             except ValueError:
-                shown = str(p)
-            self.files.addItem(shown)
+                name = str(p)
+            self.files.addItem(name)
         lay.addWidget(self.files, 1)
         notes = []
         if errors:
             notes.append(tr("The results had {0} error(s): see the report.").format(errors))
-        notes += list(out.warnings)
+        notes += [shown(w) for w in out.warnings]
         self.notes = QLabel("\n".join(notes), self)
         self.notes.setWordWrap(True)
         self.notes.setStyleSheet("color: #7a4f00;")

@@ -71,7 +71,7 @@ def tolerances(pos: Any, keys: Sequence[str], where: str = "positioner") -> tupl
     """
     raw = pos.extra.get("tolerance", {})
     if not isinstance(raw, dict):
-        return {}, [f"{where}.tolerance: expected a mapping of quantity: tolerance, ignored"]
+        return {}, [Note("{0}.tolerance: expected a mapping of quantity: tolerance, ignored", where)]
     good: dict[str, float | int] = {}
     problems: list[str] = []
     for key in keys:
@@ -81,7 +81,7 @@ def tolerances(pos: Any, keys: Sequence[str], where: str = "positioner") -> tupl
         if _number(tol) and tol > 0:
             good[key] = tol
         else:
-            problems.append(f"{where}.tolerance.{key}: must be a positive number, got {tol!r}; ignored")
+            problems.append(Note("{0}.tolerance.{1}: must be a positive number, got {2!r}; ignored", where, key, tol))
     return good, problems
 
 

@@ -363,8 +363,8 @@ def _write_bundle(session: Session, results: Results, out: _Writer, sf: Path | N
                                                      fail=verdict.header_lines)
     warnings += notes
     if withhold:
-        warnings.append(f"controller files withheld: the calibration is marked FAIL ({verdict.header}); "
-                        f"{len(files)} file(s) not written (force writes them with the FAIL header)")
+        warnings.append(Note("controller files withheld: the calibration is marked FAIL ({0}); {1} file(s) not written (force "
+                             "writes them with the FAIL header)", verdict.header, len(files)))
     else:
         for rel, text in files.items():
             out.text(rel, text)
@@ -383,7 +383,7 @@ def _write_bundle(session: Session, results: Results, out: _Writer, sf: Path | N
         try:
             png_size(snapshot_png)
         except ValueError as exc:
-            warnings.append(f"snapshot ignored: {exc}")
+            warnings.append(Note("snapshot ignored: {0}", exc))
             snapshot_png = None
     report = build_report(session, results, operator=operator, created=now, session_file=sf, snapshot_png=snapshot_png,
                           verdict=verdict if verdict.failed else None)
@@ -400,19 +400,19 @@ def _render_pdf(report: Report, out: _Writer, renderer: PdfRenderer | None) -> l
         try:
             renderer = find_renderer("pdf")
         except Exception as exc:  # a broken plug-in must not lose the rest of the bundle
-            return [f"report.pdf not written: the PDF renderer could not be loaded ({type(exc).__name__}: {exc})"]
+            return [Note("report.pdf not written: the PDF renderer could not be loaded ({0}: {1})", type(exc).__name__, exc)]
         if renderer is None:
-            return [f"report.pdf not written: no PDF renderer installed (entry point 'pdf' in group {RENDERER_GROUP}); "
-                    f"report.html has the same record"]
+            return [Note("report.pdf not written: no PDF renderer installed (entry point 'pdf' in group {0}); report.html "
+                         "has the same record", RENDERER_GROUP)]
     try:
         renderer(report, path)
     except Exception as exc:
         if path.exists():
             path.unlink()
-        return [f"report.pdf not written: {type(exc).__name__}: {exc}"]
+        return [Note("report.pdf not written: {0}: {1}", type(exc).__name__, exc)]
     if not path.exists() or path.stat().st_size == 0:
         if path.exists():
             path.unlink()
-        return ["report.pdf not written: the renderer produced no file"]
+        return [Note("report.pdf not written: the renderer produced no file")]
     out.files.append(path)
     return []

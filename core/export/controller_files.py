@@ -189,8 +189,8 @@ def bundle_controller_files(results: object, source: str, unit_note: str = "", w
             elif vendor == "fanuc":
                 opts.update(when=when, max_uframes=max_uframes)
                 if len(fixed) > max_uframes:
-                    warnings.append(f"FANUC {R}: {max_uframes} user frames, {len(fixed) - max_uframes} frame(s) left out: "
-                                    + ", ".join(f.name for f in fixed[max_uframes:]))
+                    warnings.append(Note("FANUC {0}: {1} user frames, {2} frame(s) left out: {3}", R, max_uframes,
+                                         len(fixed) - max_uframes, ", ".join(f.name for f in fixed[max_uframes:])))
                     frames = fixed[:max_uframes]
             elif vendor == "yaskawa":
                 opts = {}
@@ -402,19 +402,19 @@ def patched_backup(comparisons: Sequence[BackupComparison]) -> tuple[dict[str, s
     for c in comparisons:
         new = {m.entry.key: m.frame.transform for m in c.matched if m.entry is not None}
         if not new:
-            notes.append(f"{c.file.path}: nothing matched, not patched")
+            notes.append(Note("{0}: nothing matched, not patched", c.file.path))
             continue
         if c.file.form == "fanuc_va":
-            notes.append(f"{c.file.path}: compared only (SYSFRAME.VA is a listing; load the TP program from the bundle)")
+            notes.append(Note("{0}: compared only (SYSFRAME.VA is a listing; load the TP program from the bundle)", c.file.path))
             continue
         for m in c.matched:
             if m.how == "number" and m.entry is not None and m.entry.label and not _label_eq(m.entry.label, m.frame.name):
-                notes.append(f"{c.file.path}:{m.entry.line}: {m.entry.key} {m.entry.label!r} is patched with {m.frame.name} "
-                             f"(matched by number: check it is that frame, or --map another)")
+                notes.append(Note("{0}:{1}: {2} {3!r} is patched with {4} (matched by number: check it is that frame, or --map "
+                                  "another)", c.file.path, m.entry.line, m.entry.key, m.entry.label, m.frame.name))
         try:
             text = patch(c.file, new)
         except ControllerFileError as exc:
-            notes.append(f"not patched: {exc}")
+            notes.append(Note("not patched: {0}", exc))
             continue
         rel = f"{PATCHED}/{c.relative}"
         n = 2
