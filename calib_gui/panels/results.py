@@ -144,6 +144,7 @@ class PositionerResultsPanel(ResultsPanel):
                            ("common_normal", QT_TR_NOOP("Common normal")), ("chi2", QT_TR_NOOP("chi\u00b2 / dof"))):
             self.fields[key] = QLabel(link)
             self.fields[key].setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+            self.fields[key].setWordWrap(True)  # a narrow column wraps between words, never cuts a number
             form.addRow(tr(label), self.fields[key])
         self.body.addWidget(link)
         nominal = QGroupBox(tr("Deviation from nominal"), self)

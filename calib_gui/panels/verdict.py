@@ -33,13 +33,13 @@ def bad_verdicts(diagnostics: Any) -> list[Any]:
 
 
 def suggestion_button_text(s: Any) -> str:
-    """``Apply: B3 Z -40.221 -> 40.221 (sign slip)``."""
+    """``Apply: B3 Z \u2192 40.221``: what the click types (what was typed, and the kind of slip, are in the
+    verdict line above the button and in its tooltip; a short button fits the results column at 1280 px)."""
     names = {"xyz": "XYZ", "master": "XYZ", "slave": "XYZ"}.get(s.field)
     comps = ", ".join((names[i] if names else f"J{i + 1}") for i in s.indices)
     side = f" {word(s.field)}" if s.field in ("master", "slave") else ""
-    typed = ", ".join(typed_text(v) for v in s.typed)
     new = ", ".join(typed_text(v) for v in s.suggested)
-    return tr("Apply: {0}{1} {2} {3} \u2192 {4} ({5})").format(s.label, side, comps, typed, new, word(s.kind))
+    return tr("Apply: {0}{1} {2} \u2192 {3}").format(s.label, side, comps, new)
 
 
 class VerdictBanner(QWidget):

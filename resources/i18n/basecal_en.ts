@@ -676,7 +676,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
         <translation>SUSPECT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="258" />
+        <location filename="../../calib_gui/panels/results.py" line="259" />
         <location filename="../../calib_gui/views/cell_graph.py" line="33" />
         <source>not solved</source>
         <translation>not solved</translation>
@@ -1736,7 +1736,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="85" />
-        <location filename="../../calib_gui/panels/results.py" line="244" />
+        <location filename="../../calib_gui/panels/results.py" line="245" />
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1769,14 +1769,14 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/results.py" line="60" />
-        <location filename="../../calib_gui/panels/results.py" line="218" />
+        <location filename="../../calib_gui/panels/results.py" line="219" />
         <source>Nominal</source>
         <extracomment>The actual values are in "Link geometry" just above (and in each row's tooltip).</extracomment>
         <translation>Nominal</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/results.py" line="60" />
-        <location filename="../../calib_gui/panels/results.py" line="206" />
+        <location filename="../../calib_gui/panels/results.py" line="207" />
         <source>Tolerance</source>
         <translation>Tolerance</translation>
     </message>
@@ -1836,132 +1836,132 @@ and guide the touches one by one</translation>
         <translation>chi² / dof</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="149" />
+        <location filename="../../calib_gui/panels/results.py" line="150" />
         <source>Deviation from nominal</source>
         <translation>Deviation from nominal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="151" />
+        <location filename="../../calib_gui/panels/results.py" line="152" />
         <source>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</source>
         <translation>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="130" />
         <location filename="../../calib_gui/core_notes.py" line="397" />
-        <location filename="../../calib_gui/panels/results.py" line="167" />
+        <location filename="../../calib_gui/panels/results.py" line="168" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="168" />
+        <location filename="../../calib_gui/panels/results.py" line="169" />
         <source>Nominal {0} from the drawing; empty for none</source>
         <translation>Nominal {0} from the drawing; empty for none</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="174" />
+        <location filename="../../calib_gui/panels/results.py" line="175" />
         <source>3 sigma</source>
         <translation>3 sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="175" />
+        <location filename="../../calib_gui/panels/results.py" line="176" />
         <source>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="182" />
+        <location filename="../../calib_gui/panels/results.py" line="183" />
         <source>Copy axes</source>
         <translation>Copy axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="182" />
+        <location filename="../../calib_gui/panels/results.py" line="183" />
         <source>Axis origins, directions and frames (in the chosen convention)</source>
         <translation>Axis origins, directions and frames (in the chosen convention)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="183" />
+        <location filename="../../calib_gui/panels/results.py" line="184" />
         <source>Copy link geometry</source>
         <translation>Copy link geometry</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="183" />
+        <location filename="../../calib_gui/panels/results.py" line="184" />
         <source>Link length, axis angle and common normal with sigma</source>
         <translation>Link length, axis angle and common normal with sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="210" />
+        <location filename="../../calib_gui/panels/results.py" line="211" />
         <source>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</source>
         <translation>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="241" />
+        <location filename="../../calib_gui/panels/results.py" line="242" />
         <source>No positioner: add one with 'Add positioner'</source>
         <translation>No positioner: add one with 'Add positioner'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="250" />
+        <location filename="../../calib_gui/panels/results.py" line="251" />
         <source>{0}: axes in {1}'s base ({2} fit)</source>
         <translation>{0}: axes in {1}'s base ({2} fit)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="253" />
+        <location filename="../../calib_gui/panels/results.py" line="254" />
         <source>Axis {0}: {1}</source>
         <translation>Axis {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="262" />
+        <location filename="../../calib_gui/panels/results.py" line="263" />
         <source>{0} {1} across / {2} along {3}</source>
         <translation>{0} {1} across / {2} along {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="267" />
+        <location filename="../../calib_gui/panels/results.py" line="268" />
         <source>{0} of {1}</source>
         <translation>{0} of {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="276" />
+        <location filename="../../calib_gui/panels/results.py" line="277" />
         <source>— (needs two solved axes)</source>
         <translation>— (needs two solved axes)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="287" />
+        <location filename="../../calib_gui/panels/results.py" line="288" />
         <source>Centre of the first feature's circle, on the axis line</source>
         <translation>Centre of the first feature's circle, on the axis line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="288" />
+        <location filename="../../calib_gui/panels/results.py" line="289" />
         <source>1-sigma of the origin across the axis (what matters) / along it</source>
         <translation>1-sigma of the origin across the axis (what matters) / along it</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="289" />
+        <location filename="../../calib_gui/panels/results.py" line="290" />
         <source>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</source>
         <translation>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="334" />
+        <location filename="../../calib_gui/panels/results.py" line="335" />
         <source>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</source>
         <translation>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="338" />
+        <location filename="../../calib_gui/panels/results.py" line="339" />
         <source>— no rule</source>
         <translation>— no rule</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="338" />
+        <location filename="../../calib_gui/panels/results.py" line="339" />
         <source>No sigma for this quantity: give a tolerance</source>
         <translation>No sigma for this quantity: give a tolerance</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="342" />
+        <location filename="../../calib_gui/panels/results.py" line="343" />
         <source>✔ PASS (≤ {0})</source>
         <translation>✔ PASS (≤ {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="342" />
+        <location filename="../../calib_gui/panels/results.py" line="343" />
         <source>✖ FAIL (&gt; {0})</source>
         <translation>✖ FAIL (&gt; {0})</translation>
     </message>
@@ -2762,8 +2762,8 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="42" />
-        <source>Apply: {0}{1} {2} {3} → {4} ({5})</source>
-        <translation>Apply: {0}{1} {2} {3} → {4} ({5})</translation>
+        <source>Apply: {0}{1} {2} → {3}</source>
+        <translation>Apply: {0}{1} {2} → {3}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="84" />

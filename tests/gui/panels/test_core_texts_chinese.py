@@ -163,7 +163,8 @@ def test_a_pair_verdict_and_its_suggestion_in_chinese(main_window, tmp_path, chi
     assert banner.verdict is not None
     label = banner.label.text()
     assert "主机器人 Y" in label and "两位数字颠倒" in label and english_words(label, {"A-B"}) == [], label
-    assert [english_words(b.text()) for b in banner.buttons] == [[]] and "数字对调" in banner.buttons[0].text()
+    assert [english_words(b.text()) for b in banner.buttons] == [[]] and "125.268" in banner.buttons[0].text()
+    assert "两位数字颠倒" in banner.buttons[0].toolTip()  # what was typed and the kind of slip: the line above, and the tooltip
     assert english_words(w.verdict_label.text(), {"A-B"}) == [] and "A-B" in w.verdict_label.text()
 
 

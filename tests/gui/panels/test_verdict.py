@@ -40,7 +40,8 @@ def test_b3_sign_slip_is_named_and_fixed_with_one_click(main_window, qtbot):
     assert banner.isVisibleTo(w) and "B3 is the outlier" in banner.label.text()
     assert len(banner.buttons) == 1
     button = banner.buttons[0]
-    assert button.text() == "Apply: B3 Z -40.221 \u2192 40.221 (sign)"
+    assert button.text() == "Apply: B3 Z \u2192 40.221"
+    assert "B3 Z: typed -40.221, the other touches say" in button.toolTip() and "sign slip?" in button.toolTip()
     assert np.abs(origins(w.ctl.results) - origins(clean)).max() > 0.1  # the slip really moved the fit (mm)
     assert w.ctl.undo_stack.count() == 0  # nothing changed without the click
 
@@ -66,3 +67,31 @@ def test_a_stale_suggestion_is_refused(main_window):
     assert not w.ctl.apply_suggestion(s)
     assert "B3 changed since the suggestion" in w.statusBar().currentMessage()
     assert w.ctl.session.positioners[0].axes[0].touches[2].xyz[2] == 40.2
+
+
+def test_the_verdict_and_its_button_fit_the_results_column_at_1280(main_window, qtbot, tmp_path):
+    """The application's own start at 1280x800 (3-D dock 300 px, touch tables whole): the results column
+    keeps 260 px, and the red verdict wraps in it while the suggestion's button fits (before, the button's
+    long text widened the column's contents: a sideways scroll bar and the verdict cut mid-number)."""
+    from PySide6.QtWidgets import QScrollArea
+
+    from core.io.session_file import save_session
+
+    path = tmp_path / "b3.yaml"
+    save_session(slipped(), path)
+    w = main_window(None, show=False)
+    w.resize(1280, 800)
+    w.show()
+    qtbot.waitExposed(w)
+    w.open_path(path)
+    qtbot.waitUntil(lambda: w.ctl.path == path and w.ctl.diagnostics is not None, timeout=30_000)
+    w.ctl.wait_idle(30_000)
+    for _ in range(6):
+        qtbot.wait(10)
+    panel = w.positioner_tab.results
+    banner = panel.verdict_banner
+    assert banner.isVisible() and len(banner.buttons) == 1
+    scroll = panel.findChild(QScrollArea)
+    assert scroll.horizontalScrollBar().maximum() == 0
+    assert banner.buttons[0].width() >= banner.buttons[0].sizeHint().width()  # the whole text
+    assert banner.label.width() <= scroll.viewport().width()
