@@ -58,6 +58,14 @@ class PairResultsPanel(ResultsPanel):
             self.fields[key].setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
             self.fields[key].setWordWrap(True)  # a narrow pane wraps between words, never cuts a number
             form.addRow(tr(label), self.fields[key])
+        # a slave on a track: the travel per unit of track value, in its base at track zero
+        self.fields["track"] = QLabel(self)
+        self.fields["track"].setObjectName("trackTravel")
+        self.fields["track"].setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.fields["track"].setWordWrap(True)
+        self.track_label = QLabel(tr("Track travel"), self)
+        form.addRow(self.track_label, self.fields["track"])
+        self.form = form
         self.body.addLayout(form)
         self.copy_button(tr("Copy pose"), tr("X, Y, Z and rotation in the chosen convention"), self.pose_copy)
         self.copy_button(tr("Copy 4x4"), tr("The transform as 4 tab-separated lines"), self.matrix_copy)
@@ -87,7 +95,19 @@ class PairResultsPanel(ResultsPanel):
             return
         pair = s.pairs[self.index]
         fit = self.fit()
-        self.title.setText(tr("{0}'s base in {1}'s base (p_{1} = T p_{0}), {2}").format(pair.slave, pair.master, method_name(pair.method)))
+        track = None if fit is None or fit.slave_track is None else next(
+            (t for t in self.ctl.results.tracks if t.robot == pair.slave), None)
+        if track is not None:
+            self.title.setText(tr("{0}'s base at track zero in {1}'s base (p_{1} = T p_{0}), {2}").format(
+                pair.slave, pair.master, method_name(pair.method)))
+        else:
+            self.title.setText(tr("{0}'s base in {1}'s base (p_{1} = T p_{0}), {2}").format(pair.slave, pair.master, method_name(pair.method)))
+        self.form.setRowVisible(self.track_label, track is not None)
+        if track is not None:
+            sg = track.sigma
+            d = ", ".join(f"{v:.5f}" for v in track.direction)
+            self.fields["track"].setText(tr("direction ({0}) in {1}'s base, {2} {3} {4}; scale {5} {2} {6} {7}/{7}").format(
+                d, pair.slave, PM, f"{sg['direction'] * ang:.4f}", A, f"{track.scale:.5f}", f"{sg['scale']:.5f}", L))
         if fit is None:
             self.pose_table.setColumnCount(0)
             self.matrix_table.clearContents()

@@ -598,7 +598,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
     </message>
     <message>
         <location filename="../../calib_gui/panels/cell_results.py" line="76" />
-        <location filename="../../calib_gui/panels/pair_results.py" line="63" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="71" />
         <source>Copy 4x4</source>
         <translation>Copy 4x4</translation>
     </message>
@@ -1715,43 +1715,58 @@ and guide the touches one by one</translation>
         <translation>Translation sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="62" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="66" />
+        <source>Track travel</source>
+        <translation>Track travel</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/pair_results.py" line="70" />
         <source>Copy pose</source>
         <translation>Copy pose</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="62" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="70" />
         <source>X, Y, Z and rotation in the chosen convention</source>
         <translation>X, Y, Z and rotation in the chosen convention</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="63" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="71" />
         <source>The transform as 4 tab-separated lines</source>
         <translation>The transform as 4 tab-separated lines</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="81" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="89" />
         <source>No robot pair: add one with 'Add pair'</source>
         <translation>No robot pair: add one with 'Add pair'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="85" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="93" />
         <location filename="../../calib_gui/panels/results.py" line="245" />
         <source>—</source>
         <translation>—</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="90" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="101" />
+        <source>{0}'s base at track zero in {1}'s base (p_{1} = T p_{0}), {2}</source>
+        <translation>{0}'s base at track zero in {1}'s base (p_{1} = T p_{0}), {2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/pair_results.py" line="104" />
         <source>{0}'s base in {1}'s base (p_{1} = T p_{0}), {2}</source>
         <translation>{0}'s base in {1}'s base (p_{1} = T p_{0}), {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="95" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="109" />
+        <source>direction ({0}) in {1}'s base, {2} {3} {4}; scale {5} {2} {6} {7}/{7}</source>
+        <translation>direction ({0}) in {1}'s base, {2} {3} {4}; scale {5} {2} {6} {7}/{7}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/pair_results.py" line="115" />
         <source>— (not solved)</source>
         <translation>— (not solved)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="110" />
+        <location filename="../../calib_gui/panels/pair_results.py" line="130" />
         <source>{0} (at the touch centroid)</source>
         <translation>{0} (at the touch centroid)</translation>
     </message>

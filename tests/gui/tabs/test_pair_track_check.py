@@ -49,3 +49,22 @@ def test_a_track_with_touches_of_its_own_is_not_taken_off_by_the_box(main_window
     assert tab.track_check.isChecked()  # refused: the box shows what the session says
     assert w.ctl.session.track_of("B") is not None
     assert any("robot B's track has 5 touches of its own" in m for m in messages)
+
+
+def test_the_pair_results_name_the_base_at_track_zero_and_the_track_travel(main_window):
+    import core
+
+    w = main_window(sample("track_positioner.yaml"))
+    w.tabs.setCurrentWidget(w.robots_tab)
+    panel = w.robots_tab.results
+    panel.refresh()
+    track = core.solve(core.load_session(sample("track_positioner.yaml"))).tracks[0]
+    assert panel.title.text().startswith("B's base at track zero in A's base")
+    text = panel.fields["track"].text()
+    assert panel.fields["track"].isVisibleTo(w)
+    assert ", ".join(f"{v:.5f}" for v in track.direction) in text and f"scale {track.scale:.5f}" in text and "mm/mm" in text
+    w2 = main_window(sample("dual_rb08.yaml"))  # fixed robots: no track row
+    w2.tabs.setCurrentWidget(w2.robots_tab)
+    w2.robots_tab.results.refresh()
+    assert not w2.robots_tab.results.fields["track"].isVisibleTo(w2)
+    assert w2.robots_tab.results.title.text().startswith("B's base in A's base")
