@@ -32,6 +32,16 @@ def application_look(qapp: QApplication) -> None:
     i18n.setup_fonts(qapp)
 
 
+@pytest.fixture
+def chinese(qapp: QApplication) -> Iterator[None]:
+    """The GUI in Simplified Chinese for one test (English again after it)."""
+    from calib_gui import i18n
+
+    assert i18n.install_translator("zh_CN")
+    yield
+    i18n.install_translator("en")
+
+
 @pytest.fixture(autouse=True)
 def isolated_qsettings(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Path]:
     """Every QSettings a test (or the code under test) opens lives in a temp folder, never the user's."""

@@ -11,7 +11,6 @@ from itertools import chain
 import pytest
 
 import core
-from calib_gui import i18n
 from calib_gui.core_notes import CORE_TEMPLATES
 from calib_gui.core_text import WORDS, error_text, shown, word
 from calib_gui.views.cell_graph import CORE_LOOP_TEXTS
@@ -31,12 +30,6 @@ from .conftest import sample
 LISTED = set(chain.from_iterable(CORE_TEMPLATES.values())) | set(CORE_NOTES) | set(CORE_LOOP_TEXTS)
 CJK = re.compile(r"[\u4e00-\u9fff]")
 
-
-@pytest.fixture
-def chinese(qapp):
-    assert i18n.install_translator("zh_CN")
-    yield
-    i18n.install_translator("en")
 
 
 # -- every template is listed -------------------------------------------------------------------------------------

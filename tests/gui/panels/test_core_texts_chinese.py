@@ -16,12 +16,6 @@ from ..conftest import sample
 CJK = re.compile(r"[\u4e00-\u9fff]")
 
 
-@pytest.fixture
-def chinese(qapp):
-    assert i18n.install_translator("zh_CN")
-    yield
-    i18n.install_translator("en")
-
 
 #: Proper nouns, units and identifiers that are the same in every language (the session's own words too).
 LATIN = {"mm", "deg", "rad", "sigma", "RMS", "LOO", "chi2", "HBS150", "tilt", "turn", "known_angles", "least_squares",

@@ -59,12 +59,6 @@ def untranslated(dock: QDockWidget, allowed: set[str] = frozenset()) -> list[tup
     return [(name, text) for name, text in shown_texts(dock) if english_words(text, set(allowed))]
 
 
-@pytest.fixture
-def chinese():
-    assert i18n.install_translator("zh_CN")
-    yield
-    i18n.install_translator("en")
-
 
 def template() -> Session:
     tilt = [Touch([None, None], [None] * 3, label=f"B{i + 1}", feature="B") for i in range(4)]

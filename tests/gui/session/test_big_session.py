@@ -163,8 +163,9 @@ def test_10000_touches_opened_edited_and_undone_with_the_3d_view_in_front_have_n
     assert all(gap < GAP_MS for gap, _ in steps.values()), f"the event loop stalled: {numbers}"
 
 
-def test_a_big_sessions_diagnosis_waits_while_the_window_asks_and_starts_when_resumed(qtbot):
-    rng = np.random.default_rng(3)
+def solved_with_diagnosis_deferred(qtbot, seed: int) -> tuple[SessionController, list[bool]]:
+    """A 1,200-touch session solved while the window asks to defer its diagnosis (``busy[0]`` says whether it still does)."""
+    rng = np.random.default_rng(seed)
     session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
     ctl = SessionController(None, None)
     busy = [True]
@@ -172,6 +173,11 @@ def test_a_big_sessions_diagnosis_waits_while_the_window_asks_and_starts_when_re
     ctl.set_session(session)
     qtbot.waitUntil(lambda: ctl.scheduler.results_current, timeout=60_000)
     qtbot.wait(3 * DIAGNOSE_DELAY_MS)
+    return ctl, busy
+
+
+def test_a_big_sessions_diagnosis_waits_while_the_window_asks_and_starts_when_resumed(qtbot):
+    ctl, busy = solved_with_diagnosis_deferred(qtbot, 3)
     # not started: it would be running on the pool or done
     assert ctl.diagnostics is None and QThreadPool.globalInstance().activeThreadCount() == 0
     assert ctl.diagnostics_pending  # still to come
@@ -205,14 +211,7 @@ def test_a_big_tables_row_header_is_sized_from_samples_with_room_for_a_mark(qtbo
 
 
 def test_a_deferred_diagnosis_starts_once_the_window_is_no_longer_busy_even_unresumed(qtbot):
-    rng = np.random.default_rng(6)
-    session = positioner_session(rng, 0.1, tuple(np.linspace(-30, 60, 600)), tuple(np.linspace(0, 300, 600)))
-    ctl = SessionController(None, None)
-    busy = [True]
-    ctl.scheduler.defer_diagnosis = lambda: busy[0]
-    ctl.set_session(session)
-    qtbot.waitUntil(lambda: ctl.scheduler.results_current, timeout=60_000)
-    qtbot.wait(3 * DIAGNOSE_DELAY_MS)
+    ctl, busy = solved_with_diagnosis_deferred(qtbot, 6)
     assert ctl.diagnostics is None
     busy[0] = False  # e.g. a scene drawn in steps was replaced: nobody calls resume_diagnosis()
     qtbot.waitUntil(lambda: ctl.diagnostics_current, timeout=60_000)
