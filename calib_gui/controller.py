@@ -323,7 +323,7 @@ class SessionController(StructureEdits, SessionFiles, LaserAlignment, RobotRecor
         except Exception as exc:  # noqa: BLE001 - reported like any solve failure
             if not isinstance(exc, BaseCalError):
                 _log.error("solve for export failed", exc_info=exc)
-            self._sched.report_error(f"could not solve: {exc}")
+            self._sched.report_error(tr("could not solve: {0}").format(error_text(exc)))
             return None
 
     def wait_idle(self, timeout_ms: int = 5000) -> bool:

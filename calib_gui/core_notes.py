@@ -117,6 +117,16 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("{0} {1}: typed {2}, the other touches say {3}: {4}?"),
         QT_TR_NOOP("{0} {1}{2}"),
     ),
+    "core/analysis/units_check.py": (
+        QT_TR_NOOP("degrees"),
+        QT_TR_NOOP("every joint value is within +-2*pi (arcs of a few degrees)"),
+        QT_TR_NOOP("joint values up to {0:.4g} exceed 2*pi"),
+        QT_TR_NOOP("lengths look like m but the session says mm: every coordinate is within {0:.3g} mm, implausible for a robot cell (a reach of less than {1:g} mm)"),
+        QT_TR_NOOP("lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0} ({2:,.0f} m), implausible for a robot cell (> {3:g} m)"),
+        QT_TR_NOOP("lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0}, implausible for a robot cell (> {2:g} m)"),
+        QT_TR_NOOP("radians"),
+        QT_TR_NOOP("{0}: joint values look like {1} but the session says {2} ({3}): refit with {4} is consistent (chi2 {5:.0f} / {6})"),
+    ),
     "core/analysis/verdict.py": (
         QT_TR_NOOP("inconsistent: loop misses by {0} {1} against {2} expected; do not load"),
         QT_TR_NOOP("inconsistent: residuals {0} {1} against {2} expected; do not load"),

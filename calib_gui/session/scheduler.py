@@ -47,7 +47,7 @@ from PySide6.QtCore import (
     Slot,
 )
 
-from calib_gui.core_text import shown
+from calib_gui.core_text import error_text, shown
 from calib_gui.tr import tr
 from core.calibration.cell import reexpress
 from core.errors import BaseCalError, Problem
@@ -144,7 +144,7 @@ class _DiagnosticsOnScreen:
         if exc is not None:
             if not isinstance(exc, BaseCalError):
                 _log.error("diagnostics failed (the tables fall back to the residual size)", exc_info=exc)
-            self.failed, self.error = generation, f"diagnostics failed: {exc}"
+            self.failed, self.error = generation, tr("diagnostics failed: {0}").format(error_text(exc))
         self.diagnostics = diag
         self.generation = generation
         self.touches = ({t.where: t for t in diag.touches} if touches is None else touches) if diag is not None else {}
@@ -167,7 +167,7 @@ def _problems(session: Session, results: Results | None, exc: Exception | None,
     if exc is not None:
         if not isinstance(exc, BaseCalError):
             _log.error("solve failed", exc_info=exc)
-        problems.append(("", f"could not solve: {exc}"))
+        problems.append(("", tr("could not solve: {0}").format(error_text(exc))))
     if results is not None:
         problems += [(e.where, e.message) for e in results.errors]
     return problems

@@ -23,6 +23,7 @@ from typing import Any
 from core.calibration.chi2 import ppf
 from core.calibration.positioner import calibrate_positioner
 from core.model.session import Session, Units
+from core.note import Note
 
 #: Coordinates beyond this (in metres) are not a robot cell: the lengths are in a smaller unit.
 MAX_CELL_M = 50.0
@@ -66,14 +67,17 @@ def length_slips(session: Session) -> list[UnitSlip]:
     big_mm = max(values) * to_mm
     L = session.units.length
     if big_mm > MAX_CELL_M * 1000.0 and L != "mm":
-        return [UnitSlip("units.length", "length", "mm", L,
-                         f"lengths look like mm but the session says {L}: coordinates reach {max(values):,.0f} {L}"
-                         + ("" if L == "m" else f" ({big_mm / 1000.0:,.0f} m)")
-                         + f", implausible for a robot cell (> {MAX_CELL_M:g} m)")]
+        if L == "m":
+            text = Note("lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0}, implausible for a "
+                        "robot cell (> {2:g} m)", L, max(values), MAX_CELL_M)
+        else:
+            text = Note("lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0} ({2:,.0f} m), "
+                        "implausible for a robot cell (> {3:g} m)", L, max(values), big_mm / 1000.0, MAX_CELL_M)
+        return [UnitSlip("units.length", "length", "mm", L, text)]
     if big_mm < MIN_CELL_MM and L == "mm":
         return [UnitSlip("units.length", "length", "m", L,
-                         f"lengths look like m but the session says mm: every coordinate is within {max(values):.3g} mm, "
-                         f"implausible for a robot cell (a reach of less than {MIN_CELL_MM:g} mm)")]
+                         Note("lengths look like m but the session says mm: every coordinate is within {0:.3g} mm, "
+                              "implausible for a robot cell (a reach of less than {1:g} mm)", max(values), MIN_CELL_MM))]
     return []
 
 
@@ -108,11 +112,12 @@ def angle_slips(session: Session, results: Any) -> list[UnitSlip]:
         refit = _chi2(trial, idx)
         if refit is None or not _consistent(*refit):
             continue
-        why = (f"joint values up to {max(joints):.4g} exceed 2*pi" if declared == "rad"
-               else "every joint value is within +-2*pi (arcs of a few degrees)")
+        why = (Note("joint values up to {0:.4g} exceed 2*pi", max(joints)) if declared == "rad"
+               else Note("every joint value is within +-2*pi (arcs of a few degrees)"))
+        looks = Note("degrees") if other == "deg" else Note("radians")
         out.append(UnitSlip(f"positioners[{idx}]", "angle", other, declared,
-                            f"{fit.name}: joint values look like {'degrees' if other == 'deg' else 'radians'} but the session "
-                            f"says {declared} ({why}): refit with {other} is consistent (chi2 {refit[0]:.0f} / {refit[1]})"))
+                            Note("{0}: joint values look like {1} but the session says {2} ({3}): refit with {4} is "
+                                 "consistent (chi2 {5:.0f} / {6})", fit.name, looks, declared, why, other, refit[0], refit[1])))
     return out
 
 

@@ -176,3 +176,19 @@ def test_a_refused_sensor_url_says_why_in_chinese(qtbot, chinese):
     finally:
         panel.shutdown()
         forget_boards()
+
+
+@pytest.mark.parametrize("case", ["degrees in a rad session", "radians in a deg session", "mm under length: m"])
+def test_unit_slips_are_said_in_chinese(tmp_path, chinese, case):
+    """A unit slip reaches the GUI in the export's FAIL question: its message, with the slip's own words
+    ('degrees', the reason), in Chinese; the numbers and units kept."""
+    from calib_gui.core_text import shown
+    from core.analysis.units_check import unit_slips
+    from tests.hostile import sessions
+    from tests.hostile.test_02_false_pass import CASES
+
+    s = core.load_session(sessions.write(tmp_path, "cell.yaml", CASES[case][0]()))
+    (slip,) = unit_slips(s, core.solve(s))
+    text = shown(slip.message)
+    assert CJK.search(text) and english_words(text, {"pi", "deg", "rad", "HBS150"}) == [], text
+    assert str(slip.message).startswith(("HBS150: joint values look like", "lengths look like"))  # English as before
