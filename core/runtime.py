@@ -15,7 +15,7 @@ import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-__all__ = ["collector_paused"]
+__all__ = ["collector_paused", "pauses"]
 
 _lock = threading.Lock()
 _depth = 0
@@ -42,3 +42,9 @@ def collector_paused() -> Iterator[None]:
             _depth -= 1
             if _depth == 0 and _was_enabled:
                 gc.enable()
+
+
+def pauses() -> int:
+    """How many :func:`collector_paused` are open now, in any thread (0: the collector is as it was set)."""
+    with _lock:
+        return _depth

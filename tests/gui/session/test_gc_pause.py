@@ -11,16 +11,17 @@ import pytest
 from PySide6.QtCore import QThreadPool
 
 from calib_gui.session.gc_pause import JOB_SWITCH_INTERVAL_S, active_jobs, collector_paused
+from core.runtime import pauses
 
 
 @pytest.fixture(autouse=True)
 def no_job_running() -> None:
     """Worker jobs an earlier GUI test started (a solve, a diagnosis, an autosave) have ended: none holds the pause."""
     assert QThreadPool.globalInstance().waitForDone(60_000)
-    deadline = time.monotonic() + 30  # and any job on a plain thread
-    while active_jobs() and time.monotonic() < deadline:
+    deadline = time.monotonic() + 30  # and any job on a plain thread, or a core load or solve (they pause it too)
+    while (active_jobs() or pauses()) and time.monotonic() < deadline:
         time.sleep(0.01)
-    assert active_jobs() == 0, "a worker job of an earlier test did not end within 30 s"
+    assert active_jobs() == 0 and pauses() == 0, "a worker job of an earlier test did not end within 30 s"
 
 
 def test_overlapping_jobs_keep_the_collector_off_until_the_last_ends_then_freeze_the_survivors():
