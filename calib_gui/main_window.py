@@ -28,11 +28,12 @@ The Positioner and Multi-robot tabs each get a
 """
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QSettings, QSize, Qt, QTimer
+from PySide6.QtCore import QProcess, QSettings, QSize, Qt, QTimer
 from PySide6.QtGui import QCloseEvent, QDragEnterEvent, QDropEvent, QGuiApplication
 from PySide6.QtWidgets import QApplication, QMainWindow, QMessageBox, QTabWidget, QWidget
 
@@ -102,6 +103,7 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
                  alignment: Any = "auto", view3d_factory: Callable[[QWidget], QWidget] | None = None,
                  autosave_ms: int = 3000, robot: Any = "auto") -> None:
         super().__init__()
+        self._asked_to_close = False  # True once restart() asked about unsaved changes
         self.ctl = controller
         self.settings = settings
         self.setObjectName("BaseCalMainWindow")
@@ -239,11 +241,34 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
         self.setWindowModified(self.ctl.dirty)
 
     def set_language(self, code: str) -> None:
-        """Remember the GUI language; it applies at the next start (the status line says so)."""
+        """Remember the GUI language; it applies at the next start, which is offered now (:meth:`restart`)."""
+        changed = code != i18n.language(self.settings)
         self.settings.setValue(i18n.SETTINGS_KEY, code)
         for c, a in self.language_actions.items():
             a.setChecked(c == code)
         self.show_status(tr("Language: {0}. It applies when BaseCal is started again.").format(i18n.LANGUAGES[code]))
+        if not changed:
+            return
+        B = QMessageBox.StandardButton
+        answer = QMessageBox.question(self, tr("Language"), tr("Start BaseCal again now, in {0}? The session file is opened "
+                                                               "again; unsaved changes are asked about first.").format(
+                                          i18n.LANGUAGES[code]), B.Yes | B.No, B.No)
+        if answer == B.Yes:
+            self.restart()
+
+    def restart(self) -> bool:
+        """Start BaseCal again with this session's file and close this window (unsaved changes are asked about
+        first, as when closing); False when the operator cancels or the new process cannot start."""
+        if not self.maybe_save():
+            return False
+        path = self.ctl.path
+        args = ["-m", "calib_gui.app"] + ([str(path)] if path is not None else [])
+        if not QProcess.startDetached(sys.executable, args):
+            self.show_status(tr("Could not start BaseCal again: start it yourself to use the new language"))
+            return False
+        self._asked_to_close = True  # asked above: closing does not ask again
+        self.close()
+        return True
 
     def _point_labels(self, every: bool, save: bool = True) -> None:
         if self.view3d is not None and hasattr(self.view3d, "set_point_labels"):
@@ -277,7 +302,7 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
         self._sized_docks = True
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt name
-        if not self.maybe_save():
+        if not self._asked_to_close and not self.maybe_save():
             event.ignore()
             return
         self.settings.setValue("window/geometry", self.saveGeometry())

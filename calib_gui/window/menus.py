@@ -102,7 +102,7 @@ def _fill(menu: Any, actions: tuple[QAction | None, ...]) -> None:
 
 
 def _language_menu(w: Any, view_menu: Any) -> None:
-    w.language_menu = view_menu.addMenu(tr("&Language (applies at next start)"))
+    w.language_menu = view_menu.addMenu(tr("&Language (applies at next start)"))  # which is offered at once
     w.language_actions = {}
     group = QActionGroup(w)
     current = i18n.language(w.settings)

@@ -235,20 +235,35 @@
         <translation>BaseCal sessions (*.yaml *.yml);;Point files (*.csv *.txt);;All files (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="156" />
+        <location filename="../../calib_gui/main_window.py" line="158" />
         <source>&amp;Positioner</source>
         <extracomment>First start: this share of the screen's available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>&amp;Positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="157" />
+        <location filename="../../calib_gui/main_window.py" line="159" />
         <source>M&amp;ulti-robot</source>
         <translation>M&amp;ulti-robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="158" />
+        <location filename="../../calib_gui/main_window.py" line="160" />
         <source>&amp;Cell</source>
         <translation>&amp;Cell</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/main_window.py" line="253" />
+        <source>Language</source>
+        <translation>Language</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/main_window.py" line="253" />
+        <source>Start BaseCal again now, in {0}? The session file is opened again; unsaved changes are asked about first.</source>
+        <translation>Start BaseCal again now, in {0}? The session file is opened again; unsaved changes are asked about first.</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/main_window.py" line="267" />
+        <source>Could not start BaseCal again: start it yourself to use the new language</source>
+        <translation>Could not start BaseCal again: start it yourself to use the new language</translation>
     </message>
     <message>
         <location filename="../../calib_gui/window/docks.py" line="34" />
@@ -466,12 +481,12 @@
         <translation> Op&amp;erator </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="237" />
+        <location filename="../../calib_gui/main_window.py" line="239" />
         <source>Untitled</source>
         <translation>Untitled</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="238" />
+        <location filename="../../calib_gui/main_window.py" line="240" />
         <source>{0}[*] — BaseCal</source>
         <translation>{0}[*] — BaseCal</translation>
     </message>
@@ -482,7 +497,7 @@
         <translation>3D view not updated: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="246" />
+        <location filename="../../calib_gui/main_window.py" line="249" />
         <source>Language: {0}. It applies when BaseCal is started again.</source>
         <translation>Language: {0}. It applies when BaseCal is started again.</translation>
     </message>

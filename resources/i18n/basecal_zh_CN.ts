@@ -235,20 +235,35 @@
         <translation>BaseCal 会话 (*.yaml *.yml);;点文件 (*.csv *.txt);;所有文件 (*)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="156" />
+        <location filename="../../calib_gui/main_window.py" line="158" />
         <source>&amp;Positioner</source>
         <extracomment>First start: this share of the screen's available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>变位机(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="157" />
+        <location filename="../../calib_gui/main_window.py" line="159" />
         <source>M&amp;ulti-robot</source>
         <translation>多机器人(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="158" />
+        <location filename="../../calib_gui/main_window.py" line="160" />
         <source>&amp;Cell</source>
         <translation>工作站(&amp;C)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/main_window.py" line="253" />
+        <source>Language</source>
+        <translation>语言</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/main_window.py" line="253" />
+        <source>Start BaseCal again now, in {0}? The session file is opened again; unsaved changes are asked about first.</source>
+        <translation>现在以{0}重新启动 BaseCal？会话文件会重新打开；未保存的更改会先询问。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/main_window.py" line="267" />
+        <source>Could not start BaseCal again: start it yourself to use the new language</source>
+        <translation>无法重新启动 BaseCal：请手动启动以使用新语言</translation>
     </message>
     <message>
         <location filename="../../calib_gui/window/docks.py" line="34" />
@@ -466,12 +481,12 @@
         <translation> 操作员(&amp;E) </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="237" />
+        <location filename="../../calib_gui/main_window.py" line="239" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="238" />
+        <location filename="../../calib_gui/main_window.py" line="240" />
         <source>{0}[*] — BaseCal</source>
         <translation>{0}[*] — BaseCal</translation>
     </message>
@@ -482,7 +497,7 @@
         <translation>三维视图未更新：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="246" />
+        <location filename="../../calib_gui/main_window.py" line="249" />
         <source>Language: {0}. It applies when BaseCal is started again.</source>
         <translation>语言：{0}。重新启动 BaseCal 后生效。</translation>
     </message>

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 from PySide6.QtGui import QFont, QFontMetrics, QRawFont
-from PySide6.QtWidgets import QApplication
+from PySide6.QtWidgets import QApplication, QMessageBox
 
 from calib_gui import i18n
 
@@ -75,11 +75,13 @@ def test_ts_files_cover_the_sources_and_qm_files_are_current(tmp_path):
         assert qm.read_bytes() == i18n.qm_path(code).read_bytes(), f"{code}: the .qm is older than its .ts: run pyside6-lrelease"
 
 
-def test_language_is_remembered_and_chinese_shows_chinese_menus(main_window, settings):
+def test_language_is_remembered_and_chinese_shows_chinese_menus(main_window, settings, dialogs):
     w = main_window(None)
     assert set(w.language_actions) == set(i18n.LANGUAGES)
     assert w.language_menu.title() == "&Language (applies at next start)"  # the switch is not live: the menu says so
+    dialogs.answers.append(QMessageBox.StandardButton.No)  # "Start BaseCal again now?": later
     w.language_actions["zh_CN"].trigger()
+    assert dialogs.shown[-1][0] == "question" and "Start BaseCal again now, in" in dialogs.shown[-1][2]
     assert settings.value(i18n.SETTINGS_KEY) == "zh_CN" and i18n.language(settings) == "zh_CN"
     assert "applies when BaseCal is started again" in w.statusBar().currentMessage()
     assert w.language_actions["zh_CN"].isChecked() and not w.language_actions["en"].isChecked()
@@ -122,3 +124,26 @@ def test_a_chinese_positioner_name_is_shown(main_window, app_font):
     fm = QFontMetrics(combo.font())
     assert all(fm.inFontUcs4(ord(ch)) for ch in CHINESE_NAME)
     QApplication.processEvents()
+
+
+def test_choosing_a_language_offers_a_restart_that_reopens_the_session_file(main_window, settings, dialogs, monkeypatch, tmp_path):
+    from PySide6.QtCore import QProcess
+
+    started: list[tuple[str, list[str]]] = []
+    monkeypatch.setattr(QProcess, "startDetached", lambda program, args: started.append((program, list(args))) or True)
+    path = tmp_path / "cell.yaml"
+    path.write_text(sample("hbs150_paper.yaml").read_text(encoding="utf-8"), encoding="utf-8")
+    w = main_window(path)
+    w.ctl.rename_positioner(0, "P2")  # an unsaved change: asked about first
+    dialogs.answers.extend([QMessageBox.StandardButton.Yes, QMessageBox.StandardButton.Cancel])
+    w.language_actions["zh_CN"].trigger()
+    assert started == [] and w.isVisible()  # cancelled at "Save the changes?": nothing restarts, nothing lost
+    assert settings.value(i18n.SETTINGS_KEY) == "zh_CN"  # the choice is kept for the next start
+    dialogs.answers.extend([QMessageBox.StandardButton.Yes, QMessageBox.StandardButton.Save])
+    w.language_actions["en"].trigger()
+    assert started == [(sys.executable, ["-m", "calib_gui.app", str(path)])]
+    assert not w.isVisible() and "P2" in path.read_text(encoding="utf-8")  # saved, then closed without asking again
+    assert [k for k in dialogs.kinds()] == ["question", "question", "question", "question"]
+    assert settings.value(i18n.SETTINGS_KEY) == "en"
+    w.language_actions["en"].trigger()  # the language it already has: no question
+    assert len(dialogs.shown) == 4
