@@ -12,6 +12,7 @@ on the GUI thread instead of a worker.  Before this work an open took 0.9 s with
 on the GUI thread); ``python tests/benchmarks/bench_gui_big_session.py`` measures both at other sizes."""
 from __future__ import annotations
 
+import gc
 import time
 from pathlib import Path
 
@@ -128,6 +129,9 @@ def open_edit_undo_in_front(main_window, qtbot, path: Path) -> dict[str, tuple[f
     w.view3d_dock.raise_()
     assert not w.view3d.uses_gl  # offscreen: the 2-D fallback, which draws every point
     qtbot.waitUntil(lambda: settled(w), timeout=30_000)
+    # what earlier tests of this process left (their windows, sessions) is collected now, not by a full
+    # collection that would land on the GUI thread during the open (the application's process has one window)
+    gc.collect()
     beat = Heartbeat()
     beat.start()
     w.open_path(path)
