@@ -187,22 +187,23 @@ def _pair_stats(pair: Any, fit: PairFit, session: Session) -> tuple[list[TouchSt
     T = fit.transform
     if fit.slave_track is not None:
         used, r, J = track_pair_rows(pair, fit, session)
-        chi2, dof = float(r @ r), fit.dof
     else:
         used = pair_used(pair)
+    m = np.array([pair.touches[i].master for i in used], float).reshape(-1, 3)
+    s = slave_at_track_zero(fit, np.array([pair.touches[i].slave for i in used], float).reshape(-1, 3),
+                            [pair.touches[i].track for i in used])
+    x = s @ T[:3, :3].T + T[:3, 3]  # each slave reading in the master's base, as the fit predicts it
+    if fit.slave_track is not None:
+        chi2, dof = float(r @ r), fit.dof
+    else:
         sig = np.array([session.sigma(pair.touches[i].alignment) for i in used])
         w = 1.0 / np.sqrt(2 * sig**2)
-        x = np.array([pair.touches[i].slave for i in used], float) @ T[:3, :3].T + T[:3, 3]
         J = np.zeros((len(used), 3, 6))
         J[:, :, :3] = -np.array([skew(p) for p in x])
         J[:, :, 3:] = np.eye(3)
         J = (J * w[:, None, None]).reshape(-1, 6)
-        r = ((x - np.array([pair.touches[i].master for i in used], float)) * w[:, None]).ravel()
+        r = ((x - m) * w[:, None]).ravel()
         chi2, dof = float(np.sum(r * r)), 3 * len(used) - 6
-    m = np.array([pair.touches[i].master for i in used], float)
-    s = slave_at_track_zero(fit, np.array([pair.touches[i].slave for i in used], float).reshape(-1, 3),
-                            np.array([pair.touches[i].track if pair.touches[i].track is not None else 0.0 for i in used], float))
-    x = s @ T[:3, :3].T + T[:3, 3]
     cov = np.linalg.pinv(J.T @ J)
     out = []
     for n, (i, (stat, rank, p, Sr, Ji)) in enumerate(zip(used, touch_statistics(J, r, cov))):

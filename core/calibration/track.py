@@ -22,6 +22,7 @@ every parallel line): only its direction and scale are reported.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -274,12 +275,13 @@ def track_pair_gain(fit: PairFit, session: Session) -> TrackGain:
     return TrackGain(pair.slave, -np.linalg.pinv(J)[6:9], 3 * len(used))
 
 
-def slave_at_track_zero(fit: PairFit, slave: NDArray[np.float64], track: NDArray[np.float64] | float | None) -> NDArray[np.float64]:
-    """Slave readings (..., 3) taken at track values ``track`` moved to the slave's base at track zero (as is
+def slave_at_track_zero(fit: PairFit, slave: NDArray[np.float64], track: Any) -> NDArray[np.float64]:
+    """Slave readings (..., 3) taken at track values ``track`` (one per reading, or one for all; None where a
+    touch records none, which counts as 0, as in the fit) moved to the slave's base at track zero (as is
     without a track: ``fit.slave_track`` None)."""
     if fit.slave_track is None:
         return slave
-    t = np.nan_to_num(np.asarray(track if track is not None else 0.0, dtype=float))
+    t = np.nan_to_num(np.asarray(track if track is not None else 0.0, dtype=float))  # None entries: nan, then 0
     return slave + t[..., None] * np.asarray(fit.slave_track, float)
 
 
