@@ -43,6 +43,7 @@ BAR, BAR_EDGE, GREY, NOTE = "#e67e22", "#a04000", "#999999", "#555555"
 _RC = {
     "svg.hashsalt": "basecal-report",
     "svg.fonttype": "none",
+    "text.parse_math": False,  # names typed by users go into titles: a '$' is a dollar sign, not mathtext
     "font.family": "DejaVu Sans",
     "font.size": 9,
     "axes.linewidth": 0.6,

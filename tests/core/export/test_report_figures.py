@@ -80,3 +80,17 @@ def test_solving_and_building_the_report_module_do_not_import_matplotlib():
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "[]"
+
+
+def test_a_dollar_sign_in_a_name_is_drawn_as_typed_not_parsed_as_mathtext():
+    """Hypothesis found it: a robot named ``0$x`` (one '$') made matplotlib's mathtext refuse the pair figure's
+    title and the export fail; names typed by users are plain text in every figure."""
+    s = load_session(SAMPLES / "dual_rb08.yaml")
+    for old, new in (("A", "A$1"), ("B", "B $2")):
+        s.robots[s.robots.index(old)] = new
+        for p in s.pairs:
+            p.master = new if p.master == old else p.master
+            p.slave = new if p.slave == old else p.slave
+    r = solve(s)
+    words = texts(pair_figure(r, r.pairs[0], "p.svg"))
+    assert any("A$1" in w and "B $2" in w for w in words), words
