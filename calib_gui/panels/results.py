@@ -43,21 +43,15 @@ from core.model.session import Session
 from ..controller import SessionController
 from .common import (
     ResultsPanel,
-    fit_height,
-    grid,
     problems_under,
-    set_cell,
 )
+from .nominal import NominalGrid
 from .verdict import VerdictBanner
 
 PM = "\u00b1"
 PASS_BG, FAIL_BG = QColor("#c8e6c9"), QColor("#ffcdd2")
 NOMINAL_KEYS = (("link_length", QT_TR_NOOP("Link length"), "length"), ("axis_angle", QT_TR_NOOP("Axis angle"), "angle"),
                 ("common_normal", QT_TR_NOOP("Common normal"), "length"))
-
-
-#: The actual values are in "Link geometry" just above (and in each row's tooltip).
-NOMINAL_COLUMNS = (QT_TR_NOOP("Nominal"), QT_TR_NOOP("Tolerance"), QT_TR_NOOP("Deviation"), QT_TR_NOOP("Result"))
 
 
 #: How a positioner fit is shown (session key -> text marked for translation, shown with tr()).
@@ -154,31 +148,26 @@ class PositionerResultsPanel(ResultsPanel):
         self.nominal_note.setWordWrap(True)
         self.nominal_note.setStyleSheet("color: #555555;")
         nv.addWidget(self.nominal_note)
-        self.nominal_table = grid(len(NOMINAL_KEYS), len(NOMINAL_COLUMNS), nominal)
-        self.nominal_table.setObjectName("nominalTable")
-        self.nominal_table.setHorizontalHeaderLabels([tr(c) for c in NOMINAL_COLUMNS])
-        self.nominal_table.setVerticalHeaderLabels([tr(lab) for _, lab, _ in NOMINAL_KEYS])
-        self.nominal_edits: dict[str, QLineEdit] = {}
-        self.tolerance_edits: dict[str, QLineEdit] = {}
+        self.nominal = NominalGrid([(key, label) for key, label, _ in NOMINAL_KEYS], nominal)
+        self.nominal.setObjectName("nominalGrid")
+        self.nominal_edits = self.nominal.nominal_edits
+        self.tolerance_edits = self.nominal.tolerance_edits
         #: PASS / FAIL / "" per quantity, as shown (for tests and reports).
         self.verdicts: dict[str, str] = {}
-        for r, (key, label, _) in enumerate(NOMINAL_KEYS):
-            edit = QLineEdit(self.nominal_table)
+        for key, label, _ in NOMINAL_KEYS:
+            edit = self.nominal_edits[key]
             edit.setObjectName(f"nominal_{key}")
             edit.setPlaceholderText(tr("none"))
             edit.setToolTip(tr("Nominal {0} from the drawing; empty for none").format(tr(label).lower()))
             edit.editingFinished.connect(lambda k=key, e=edit: self._nominal_edited(k, e))
-            self.nominal_table.setCellWidget(r, 0, edit)
-            self.nominal_edits[key] = edit
-            tol = QLineEdit(self.nominal_table)
+            tol = self.tolerance_edits[key]
             tol.setObjectName(f"tolerance_{key}")
             tol.setPlaceholderText(tr("3 sigma"))
             tol.setToolTip(tr("Allowed |deviation| of the {0} (saved in the session);\n"
                               "empty: the rule is |deviation| <= 3 sigma").format(tr(label).lower()))
             tol.editingFinished.connect(lambda k=key, e=tol: self._tolerance_edited(k, e))
-            self.nominal_table.setCellWidget(r, 1, tol)
-            self.tolerance_edits[key] = tol
-        nv.addWidget(self.nominal_table)
+        self.nominal.set_edit_width(self.fontMetrics().horizontalAdvance("3 sigma__"))
+        nv.addWidget(self.nominal)
         self.body.addWidget(nominal)
         self.copy_button(tr("Copy axes"), tr("Axis origins, directions and frames (in the chosen convention)"), self.copy_text)
         self.copy_button(tr("Copy link geometry"), tr("Link length, axis angle and common normal with sigma"), self.link_text)
@@ -311,11 +300,11 @@ class PositionerResultsPanel(ResultsPanel):
 
     def _show_nominal(self, pos: Any, fit: Any, ang: float) -> None:
         s = self.ctl.session
-        t = self.nominal_table
+        g = self.nominal
         res = self.ctl.results
         # the export's own verdict, on the session the results were solved from
         checks = {c.key: c for c in nominal_checks(res)[0] if c.positioner == fit.name} if res is not None and fit is not None else {}
-        for r, (key, _label, kind) in enumerate(NOMINAL_KEYS):
+        for key, _label, kind in NOMINAL_KEYS:
             unit = s.units.length if kind == "length" else s.units.angle
             nominal = pos.nominal.get(key)
             edit = self.nominal_edits[key]
@@ -327,26 +316,22 @@ class PositionerResultsPanel(ResultsPanel):
             actual = self.actual(fit, key, ang)
             c = checks.get(key)
             if nominal is None or actual is None or c is None:
-                set_cell(t, r, 2, "")
-                set_cell(t, r, 3, "")
+                g.set_deviation(key, "")
+                g.set_result(key, "")
                 self.verdicts[key] = ""
                 continue
             dev = actual - nominal
             tip = tr("actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}").format(
                 pm(actual, c.sigma, unit=unit), nominal, unit, abs(dev), shown(c.criterion))
-            set_cell(t, r, 2, f"{dev:+.3f} {unit}", tip)
+            g.set_deviation(key, f"{dev:+.3f} {unit}", tip)
             if c.passed is None:
-                set_cell(t, r, 3, tr("\u2014 no rule"), tip + "\n" + tr("No sigma for this quantity: give a tolerance"))
+                g.set_result(key, tr("\u2014 no rule"), tip + "\n" + tr("No sigma for this quantity: give a tolerance"))
                 self.verdicts[key] = ""
                 continue
             limit = f"{c.tolerance:g}" if c.tolerance is not None else "3\u03c3"
             text = tr("\u2714 PASS (\u2264 {0})").format(limit) if c.passed else tr("\u2716 FAIL (> {0})").format(limit)
-            set_cell(t, r, 3, text, tip, PASS_BG if c.passed else FAIL_BG)
+            g.set_result(key, text, tip, PASS_BG if c.passed else FAIL_BG)
             self.verdicts[key] = "PASS" if c.passed else "FAIL"
-        em = t.fontMetrics().horizontalAdvance("3 sigma__")
-        fit_height(t, widths={0: em, 1: em})
-        t.setMinimumWidth(0)  # a narrow pane scrolls this table alone; the numbers above wrap instead of being cut
-        t.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAsNeeded)
 
     def verdict(self, key: str) -> str:
         """PASS / FAIL / '' of a nominal row, as shown (for tests and reports)."""
@@ -371,4 +356,4 @@ class PositionerResultsPanel(ResultsPanel):
         return "\n".join(f"{label}\t{self.fields[key].text()}" for key, label, _ in NOMINAL_KEYS)
 
 
-__all__ = ["FAIL_BG", "FIT_NAMES", "NOMINAL_COLUMNS", "NOMINAL_KEYS", "PASS_BG", "PM", "PositionerResultsPanel", "fit_name", "length_scale", "matrix_text", "pm", "pose_cells", "pose_text", "tolerance_of", "vec"]
+__all__ = ["FAIL_BG", "FIT_NAMES", "NOMINAL_KEYS", "PASS_BG", "PM", "PositionerResultsPanel", "fit_name", "length_scale", "matrix_text", "pm", "pose_cells", "pose_text", "tolerance_of", "vec"]

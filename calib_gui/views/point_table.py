@@ -96,7 +96,7 @@ class PointDelegate(QStyledItemDelegate):
     def _unmark(editor: QLineEdit) -> None:
         if editor.styleSheet():
             editor.setStyleSheet("")
-            editor.setToolTip(tr(""))
+            editor.setToolTip("")
             QToolTip.hideText()
 
 

@@ -634,7 +634,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
     </message>
     <message>
         <location filename="../../calib_gui/panels/cell_results.py" line="96" />
-        <location filename="../../calib_gui/panels/results.py" line="127" />
+        <location filename="../../calib_gui/panels/results.py" line="121" />
         <source>Frame</source>
         <translation>Frame</translation>
     </message>
@@ -691,7 +691,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
         <translation>SUSPECT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="259" />
+        <location filename="../../calib_gui/panels/results.py" line="248" />
         <location filename="../../calib_gui/views/cell_graph.py" line="33" />
         <source>not solved</source>
         <translation>not solved</translation>
@@ -974,8 +974,8 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="55" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="53" />
+        <location filename="../../calib_gui/panels/results.py" line="137" />
         <source>Link length</source>
         <translation>Link length</translation>
     </message>
@@ -1756,7 +1756,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="93" />
-        <location filename="../../calib_gui/panels/results.py" line="245" />
+        <location filename="../../calib_gui/panels/results.py" line="234" />
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1786,212 +1786,212 @@ and guide the touches one by one</translation>
         <translation>{0} (at the touch centroid)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="55" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="53" />
+        <location filename="../../calib_gui/panels/results.py" line="137" />
         <source>Axis angle</source>
         <translation>Axis angle</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="144" />
+        <location filename="../../calib_gui/panels/results.py" line="54" />
+        <location filename="../../calib_gui/panels/results.py" line="138" />
         <source>Common normal</source>
         <translation>Common normal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
-        <location filename="../../calib_gui/panels/results.py" line="219" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
+        <location filename="../../calib_gui/panels/results.py" line="208" />
         <source>Nominal</source>
-        <extracomment>The actual values are in "Link geometry" just above (and in each row's tooltip).</extracomment>
+        <extracomment>The actual values are in "Link geometry" just above (and in each deviation's tooltip).</extracomment>
         <translation>Nominal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
-        <location filename="../../calib_gui/panels/results.py" line="207" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
+        <location filename="../../calib_gui/panels/results.py" line="196" />
         <source>Tolerance</source>
         <translation>Tolerance</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
         <source>Deviation</source>
         <translation>Deviation</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
         <source>Result</source>
         <translation>Result</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="119" />
         <source>Origin</source>
         <translation>Origin</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="119" />
         <source>Origin sigma</source>
         <translation>Origin sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="119" />
         <source>Direction</source>
         <translation>Direction</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="120" />
         <source>Radius</source>
         <translation>Radius</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="120" />
         <source>Residual RMS / max</source>
         <translation>Residual RMS / max</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="120" />
         <source>Touches used</source>
         <translation>Touches used</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="140" />
+        <location filename="../../calib_gui/panels/results.py" line="134" />
         <source>Link geometry</source>
         <extracomment>per axis: {row key: value label}</extracomment>
         <translation>Link geometry</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="144" />
+        <location filename="../../calib_gui/panels/results.py" line="138" />
         <source>chi² / dof</source>
         <translation>chi² / dof</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="150" />
+        <location filename="../../calib_gui/panels/results.py" line="144" />
         <source>Deviation from nominal</source>
         <translation>Deviation from nominal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="152" />
+        <location filename="../../calib_gui/panels/results.py" line="146" />
         <source>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</source>
         <translation>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="140" />
         <location filename="../../calib_gui/core_notes.py" line="407" />
-        <location filename="../../calib_gui/panels/results.py" line="168" />
+        <location filename="../../calib_gui/panels/results.py" line="160" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
         <translation>none</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="169" />
+        <location filename="../../calib_gui/panels/results.py" line="161" />
         <source>Nominal {0} from the drawing; empty for none</source>
         <translation>Nominal {0} from the drawing; empty for none</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="175" />
+        <location filename="../../calib_gui/panels/results.py" line="165" />
         <source>3 sigma</source>
         <translation>3 sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="176" />
+        <location filename="../../calib_gui/panels/results.py" line="166" />
         <source>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="183" />
+        <location filename="../../calib_gui/panels/results.py" line="172" />
         <source>Copy axes</source>
         <translation>Copy axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="183" />
+        <location filename="../../calib_gui/panels/results.py" line="172" />
         <source>Axis origins, directions and frames (in the chosen convention)</source>
         <translation>Axis origins, directions and frames (in the chosen convention)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="184" />
+        <location filename="../../calib_gui/panels/results.py" line="173" />
         <source>Copy link geometry</source>
         <translation>Copy link geometry</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="184" />
+        <location filename="../../calib_gui/panels/results.py" line="173" />
         <source>Link length, axis angle and common normal with sigma</source>
         <translation>Link length, axis angle and common normal with sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="211" />
+        <location filename="../../calib_gui/panels/results.py" line="200" />
         <source>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</source>
         <translation>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="242" />
+        <location filename="../../calib_gui/panels/results.py" line="231" />
         <source>No positioner: add one with 'Add positioner'</source>
         <translation>No positioner: add one with 'Add positioner'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="251" />
+        <location filename="../../calib_gui/panels/results.py" line="240" />
         <source>{0}: axes in {1}'s base ({2} fit)</source>
         <translation>{0}: axes in {1}'s base ({2} fit)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="254" />
+        <location filename="../../calib_gui/panels/results.py" line="243" />
         <source>Axis {0}: {1}</source>
         <translation>Axis {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="263" />
+        <location filename="../../calib_gui/panels/results.py" line="252" />
         <source>{0} {1} across / {2} along {3}</source>
         <translation>{0} {1} across / {2} along {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="268" />
+        <location filename="../../calib_gui/panels/results.py" line="257" />
         <source>{0} of {1}</source>
         <translation>{0} of {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="277" />
+        <location filename="../../calib_gui/panels/results.py" line="266" />
         <source>— (needs two solved axes)</source>
         <translation>— (needs two solved axes)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="288" />
+        <location filename="../../calib_gui/panels/results.py" line="277" />
         <source>Centre of the first feature's circle, on the axis line</source>
         <translation>Centre of the first feature's circle, on the axis line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="289" />
+        <location filename="../../calib_gui/panels/results.py" line="278" />
         <source>1-sigma of the origin across the axis (what matters) / along it</source>
         <translation>1-sigma of the origin across the axis (what matters) / along it</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="290" />
+        <location filename="../../calib_gui/panels/results.py" line="279" />
         <source>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</source>
         <translation>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="335" />
+        <location filename="../../calib_gui/panels/results.py" line="324" />
         <source>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</source>
         <translation>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="339" />
+        <location filename="../../calib_gui/panels/results.py" line="328" />
         <source>— no rule</source>
         <translation>— no rule</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="339" />
+        <location filename="../../calib_gui/panels/results.py" line="328" />
         <source>No sigma for this quantity: give a tolerance</source>
         <translation>No sigma for this quantity: give a tolerance</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="343" />
+        <location filename="../../calib_gui/panels/results.py" line="332" />
         <source>✔ PASS (≤ {0})</source>
         <translation>✔ PASS (≤ {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="343" />
+        <location filename="../../calib_gui/panels/results.py" line="332" />
         <source>✖ FAIL (&gt; {0})</source>
         <translation>✖ FAIL (&gt; {0})</translation>
     </message>
@@ -2250,13 +2250,13 @@ its pendant shows, and the fit finds the track's direction with the base</transl
         <translation>Predict and compare the uncertainty of touch plans for this positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="64" />
+        <location filename="../../calib_gui/panels/results.py" line="58" />
         <source>known angles</source>
         <extracomment>How a positioner fit is shown (session key -&gt; text marked for translation, shown with tr()).</extracomment>
         <translation>known angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="64" />
+        <location filename="../../calib_gui/panels/results.py" line="58" />
         <source>circle</source>
         <translation>circle</translation>
     </message>

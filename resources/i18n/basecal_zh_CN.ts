@@ -634,7 +634,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
     </message>
     <message>
         <location filename="../../calib_gui/panels/cell_results.py" line="96" />
-        <location filename="../../calib_gui/panels/results.py" line="127" />
+        <location filename="../../calib_gui/panels/results.py" line="121" />
         <source>Frame</source>
         <translation>坐标系</translation>
     </message>
@@ -691,7 +691,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
         <translation>可疑</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="259" />
+        <location filename="../../calib_gui/panels/results.py" line="248" />
         <location filename="../../calib_gui/views/cell_graph.py" line="33" />
         <source>not solved</source>
         <translation>未求解</translation>
@@ -974,8 +974,8 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="55" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="53" />
+        <location filename="../../calib_gui/panels/results.py" line="137" />
         <source>Link length</source>
         <translation>连杆长度</translation>
     </message>
@@ -1756,7 +1756,7 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="93" />
-        <location filename="../../calib_gui/panels/results.py" line="245" />
+        <location filename="../../calib_gui/panels/results.py" line="234" />
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1786,212 +1786,212 @@ and guide the touches one by one</source>
         <translation>{0}（在触碰点质心处）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="55" />
-        <location filename="../../calib_gui/panels/results.py" line="143" />
+        <location filename="../../calib_gui/panels/results.py" line="53" />
+        <location filename="../../calib_gui/panels/results.py" line="137" />
         <source>Axis angle</source>
         <translation>轴夹角</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="144" />
+        <location filename="../../calib_gui/panels/results.py" line="54" />
+        <location filename="../../calib_gui/panels/results.py" line="138" />
         <source>Common normal</source>
         <translation>公垂线</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
-        <location filename="../../calib_gui/panels/results.py" line="219" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
+        <location filename="../../calib_gui/panels/results.py" line="208" />
         <source>Nominal</source>
-        <extracomment>The actual values are in "Link geometry" just above (and in each row's tooltip).</extracomment>
+        <extracomment>The actual values are in "Link geometry" just above (and in each deviation's tooltip).</extracomment>
         <translation>名义值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
-        <location filename="../../calib_gui/panels/results.py" line="207" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
+        <location filename="../../calib_gui/panels/results.py" line="196" />
         <source>Tolerance</source>
         <translation>公差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
         <source>Deviation</source>
         <translation>偏差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="60" />
+        <location filename="../../calib_gui/panels/nominal.py" line="23" />
         <source>Result</source>
         <translation>结论</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="119" />
         <source>Origin</source>
         <translation>原点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="119" />
         <source>Origin sigma</source>
         <translation>原点 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="125" />
+        <location filename="../../calib_gui/panels/results.py" line="119" />
         <source>Direction</source>
         <translation>方向</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/diagnostics.py" line="50" />
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="120" />
         <source>Radius</source>
         <translation>半径</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="120" />
         <source>Residual RMS / max</source>
         <translation>残差 RMS / 最大值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="126" />
+        <location filename="../../calib_gui/panels/results.py" line="120" />
         <source>Touches used</source>
         <translation>使用的触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="140" />
+        <location filename="../../calib_gui/panels/results.py" line="134" />
         <source>Link geometry</source>
         <extracomment>per axis: {row key: value label}</extracomment>
         <translation>连杆几何</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="56" />
-        <location filename="../../calib_gui/panels/results.py" line="144" />
+        <location filename="../../calib_gui/panels/results.py" line="138" />
         <source>chi² / dof</source>
         <translation>χ² / 自由度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="150" />
+        <location filename="../../calib_gui/panels/results.py" line="144" />
         <source>Deviation from nominal</source>
         <translation>与名义值的偏差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="152" />
+        <location filename="../../calib_gui/panels/results.py" line="146" />
         <source>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</source>
         <translation>名义值与公差保存在会话中；导出给出相同的判定。无公差时：|偏差| ≤ 3σ。</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="140" />
         <location filename="../../calib_gui/core_notes.py" line="407" />
-        <location filename="../../calib_gui/panels/results.py" line="168" />
+        <location filename="../../calib_gui/panels/results.py" line="160" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
         <translation>无</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="169" />
+        <location filename="../../calib_gui/panels/results.py" line="161" />
         <source>Nominal {0} from the drawing; empty for none</source>
         <translation>图纸上的名义{0}；留空表示无</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="175" />
+        <location filename="../../calib_gui/panels/results.py" line="165" />
         <source>3 sigma</source>
         <translation>3σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="176" />
+        <location filename="../../calib_gui/panels/results.py" line="166" />
         <source>Allowed |deviation| of the {0} (saved in the session);
 empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>{0}允许的 |偏差|（保存在会话中）；
 留空：规则为 |偏差| &lt;= 3σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="183" />
+        <location filename="../../calib_gui/panels/results.py" line="172" />
         <source>Copy axes</source>
         <translation>复制轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="183" />
+        <location filename="../../calib_gui/panels/results.py" line="172" />
         <source>Axis origins, directions and frames (in the chosen convention)</source>
         <translation>轴的原点、方向和坐标系（所选约定）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="184" />
+        <location filename="../../calib_gui/panels/results.py" line="173" />
         <source>Copy link geometry</source>
         <translation>复制连杆几何</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="184" />
+        <location filename="../../calib_gui/panels/results.py" line="173" />
         <source>Link length, axis angle and common normal with sigma</source>
         <translation>连杆长度、轴夹角和公垂线，含 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="211" />
+        <location filename="../../calib_gui/panels/results.py" line="200" />
         <source>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</source>
         <translation>公差 {0}：必须为正数（留空则按 3σ 规则），输入为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="242" />
+        <location filename="../../calib_gui/panels/results.py" line="231" />
         <source>No positioner: add one with 'Add positioner'</source>
         <translation>没有变位机：请用“添加变位机”添加</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="251" />
+        <location filename="../../calib_gui/panels/results.py" line="240" />
         <source>{0}: axes in {1}'s base ({2} fit)</source>
         <translation>{0}：{1} 基座中的轴（{2} 拟合）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="254" />
+        <location filename="../../calib_gui/panels/results.py" line="243" />
         <source>Axis {0}: {1}</source>
         <translation>轴 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="263" />
+        <location filename="../../calib_gui/panels/results.py" line="252" />
         <source>{0} {1} across / {2} along {3}</source>
         <translation>{0} 横向 {1} / 沿轴 {2} {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="268" />
+        <location filename="../../calib_gui/panels/results.py" line="257" />
         <source>{0} of {1}</source>
         <translation>{0} / {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="277" />
+        <location filename="../../calib_gui/panels/results.py" line="266" />
         <source>— (needs two solved axes)</source>
         <translation>—（需要两个已求解的轴）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="288" />
+        <location filename="../../calib_gui/panels/results.py" line="277" />
         <source>Centre of the first feature's circle, on the axis line</source>
         <translation>第一个特征圆的圆心，位于轴线上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="289" />
+        <location filename="../../calib_gui/panels/results.py" line="278" />
         <source>1-sigma of the origin across the axis (what matters) / along it</source>
         <translation>原点的 1σ：垂直于轴（关键）/ 沿轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="290" />
+        <location filename="../../calib_gui/panels/results.py" line="279" />
         <source>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</source>
         <translation>按所选姿态约定的轴坐标系：Z 沿轴线，X 指向零位时的特征</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="335" />
+        <location filename="../../calib_gui/panels/results.py" line="324" />
         <source>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</source>
         <translation>实际 {0}，名义 {1:g} {2}：|偏差| {3:.3f} {2}；判定规则：{4}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="339" />
+        <location filename="../../calib_gui/panels/results.py" line="328" />
         <source>— no rule</source>
         <translation>— 无判定规则</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="339" />
+        <location filename="../../calib_gui/panels/results.py" line="328" />
         <source>No sigma for this quantity: give a tolerance</source>
         <translation>该量没有 σ：请给出公差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="343" />
+        <location filename="../../calib_gui/panels/results.py" line="332" />
         <source>✔ PASS (≤ {0})</source>
         <translation>✔ 合格（≤ {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="343" />
+        <location filename="../../calib_gui/panels/results.py" line="332" />
         <source>✖ FAIL (&gt; {0})</source>
         <translation>✖ 不合格（&gt; {0}）</translation>
     </message>
@@ -2250,13 +2250,13 @@ its pendant shows, and the fit finds the track's direction with the base</source
         <translation>预测并比较此变位机各触碰计划的不确定度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="64" />
+        <location filename="../../calib_gui/panels/results.py" line="58" />
         <source>known angles</source>
         <extracomment>How a positioner fit is shown (session key -&gt; text marked for translation, shown with tr()).</extracomment>
         <translation>已知角度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="64" />
+        <location filename="../../calib_gui/panels/results.py" line="58" />
         <source>circle</source>
         <translation>圆</translation>
     </message>

@@ -143,14 +143,14 @@ def test_nominal_deviation_pass_fail(main_window):
     w = main_window(sample("hbs150_paper.yaml"))
     fit = solved("hbs150_paper.yaml").positioners[0][1]
     panel = w.positioner_tab.results
-    t = panel.nominal_table
+    g = panel.nominal
     dev = fit.link_length - 125.0  # -0.571 mm, sigma 0.358 mm
-    assert t.item(0, 2).text() == f"{dev:+.3f} mm"
+    assert g.deviations["link_length"].text() == f"{dev:+.3f} mm"
     # no tolerance in the session: |deviation| <= 3 sigma, as the export decides
     assert panel.tolerance_edits["link_length"].text() == "" and panel.tolerance_edits["link_length"].placeholderText() == "3 sigma"
     assert abs(dev) <= 3 * fit.sigma["link_length"]
-    assert panel.verdict("link_length") == "PASS" and "3\u03c3" in t.item(0, 3).text()
-    assert "3 sigma" in t.item(0, 3).toolTip()
+    assert panel.verdict("link_length") == "PASS" and "3\u03c3" in g.results["link_length"].text()
+    assert "3 sigma" in g.results["link_length"].toolTip()
 
     def set_tolerance(key: str, text: str) -> None:
         edit = panel.tolerance_edits[key]
@@ -160,10 +160,10 @@ def test_nominal_deviation_pass_fail(main_window):
 
     set_tolerance("link_length", f"{abs(dev) + 0.01:.4f}")
     assert panel.verdict("link_length") == "PASS"
-    assert t.item(0, 3).background().color() == PASS_BG
+    assert g.background("link_length") == PASS_BG
     set_tolerance("link_length", f"{abs(dev) - 0.01:.4f}")
-    assert panel.verdict("link_length") == "FAIL" and "\u2716" in t.item(0, 3).text()  # a symbol, not colour alone
-    assert t.item(0, 3).background().color() == FAIL_BG
+    assert panel.verdict("link_length") == "FAIL" and "\u2716" in g.results["link_length"].text()  # a symbol, not colour alone
+    assert g.background("link_length") == FAIL_BG
     assert w.ctl.session.positioners[0].extra["tolerance"] == {"link_length": pytest.approx(abs(dev) - 0.01, abs=1e-4)}
     assert panel.verdict("axis_angle") == ""  # no nominal given
     edit = panel.nominal_edits["axis_angle"]

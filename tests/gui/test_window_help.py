@@ -136,3 +136,48 @@ def test_results_and_frames_fit_without_cutting_a_number(main_window, size):
     assert t.horizontalHeader().length() <= t.viewport().width()  # every column (the sigmas too) in view
     frames_scroll = w.cell_panel.findChild(QScrollArea)
     assert not frames_scroll.horizontalScrollBar().isVisible()
+
+
+@pytest.mark.parametrize(("size", "wide"), [((1280, 800), False), ((1920, 1080), True)])
+def test_nominal_checks_fit_the_results_pane(main_window, qtbot, size, wide):
+    """At 1280x800 the results pane is ~260 px: the nominal grid turns into blocks, nothing scrolls sideways."""
+    from PySide6.QtWidgets import QScrollArea
+
+    w = main_window(sample("hbs150_paper.yaml"))
+    w.resize(*size)
+    QApplication.processEvents()
+    results = w.positioner_tab.results
+    scroll = results.findChild(QScrollArea)
+    g = results.nominal
+    QApplication.processEvents()
+    assert g.wide is wide
+    assert not scroll.horizontalScrollBar().isVisible()
+    body = scroll.widget()
+    shown = [*g.nominal_edits.values(), *g.tolerance_edits.values(), *g.deviations.values(), *g.results.values(),
+             *g.names.values()]
+    assert g.deviations["link_length"].text() and g.results["link_length"].text()  # the sample has a nominal
+    boxes = []
+    for widget in shown:
+        assert widget.isVisible()
+        top_left = widget.mapTo(body, widget.rect().topLeft())
+        box = widget.rect().translated(top_left)
+        assert box.left() >= 0 and box.right() <= scroll.viewport().width(), widget.objectName() or widget.text()
+        if hasattr(widget, "minimumSizeHint") and not hasattr(widget, "setPlaceholderText"):
+            assert widget.width() >= widget.minimumSizeHint().width(), widget.text()  # a value is never cut
+        boxes.append(box)
+    for i, a in enumerate(boxes):  # no two cells on top of each other
+        assert not any(a.intersects(b) for b in boxes[i + 1:])
+    # a grid alone switches by its width: the table from wide_width() on, blocks below it
+    from calib_gui.panels.nominal import NominalGrid
+
+    alone = NominalGrid([("link_length", "Link length"), ("axis_angle", "Axis angle")])
+    qtbot.addWidget(alone)
+    alone.show()
+    alone.set_deviation("link_length", "-0.571 mm")
+    QApplication.processEvents()  # polished: the size hints are final
+    for extra, expect in ((5, True), (-1, False), (0, True)):
+        alone.resize(alone.wide_width() + extra, alone.height())
+        QApplication.processEvents()
+        assert alone.wide is expect, extra
+    alone.set_result("link_length", "\u2714 PASS (\u2264 3\u03c3) and a longer text")  # a longer value: blocks again
+    assert alone.wide is False
