@@ -98,10 +98,11 @@ def make_excepthook(log_file: Path | None = None, parent: Callable[[], QWidget |
         _log.error("unexpected error\n%s", text)
         if QApplication.instance() is None or len(open_dialogs) >= max_dialogs:
             return
+        #: Title of the dialog that shows a bug's traceback (BaseCal keeps running).
         box = QMessageBox(QMessageBox.Icon.Critical, tr("Unexpected error"), f"{etype.__name__}: {value}",
                           QMessageBox.StandardButton.Close, parent() if parent else None)
-        box.setInformativeText("BaseCal keeps running; your session is unchanged."
-                               + (f"\nDetails are in {log_file}." if log_file else ""))
+        box.setInformativeText(tr("BaseCal keeps running; your session is unchanged.")
+                               + ("\n" + tr("Details are in {0}.").format(log_file) if log_file else ""))
         box.setDetailedText(text)
         box.setWindowModality(Qt.WindowModality.NonModal)
         box.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)

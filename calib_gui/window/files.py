@@ -156,7 +156,7 @@ class SessionFiles:
         self.recent_menu.clear()
         recent = self.recent_files()
         for i, p in enumerate(recent):
-            a = self.recent_menu.addAction(f"&{i + 1} {Path(p).name}")
+            a = self.recent_menu.addAction(f"&{i + 1} {Path(p).name.replace('&', '&&')}")  # '&' would be a mnemonic
             a.setToolTip(p)
             a.triggered.connect(lambda _c=False, p=p: self.open_path(p))
         self.recent_menu.setEnabled(bool(recent))

@@ -123,6 +123,7 @@ def build_menus(window: QMainWindow) -> None:
     _fill(f, (w.new_action, w.open_action))
     w.recent_menu = f.addMenu(tr("Open &Recent"))
     w.recent_menu.aboutToShow.connect(w._fill_recent)
+    w.recent_menu.setToolTipsVisible(True)  # each entry's tooltip is the file's full path
     w._fill_recent()
     _fill(f, (w.save_action, w.save_as_action, None, w.import_action, w.export_action, w.export_to_action,
               w.compare_backup_action, None, w.quit_action))

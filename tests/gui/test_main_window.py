@@ -330,6 +330,19 @@ def test_open_recent_and_geometry_persist(main_window, settings):
     assert w2.ctl.path == sample("dual_rb08.yaml").resolve()
 
 
+def test_recent_entries_show_names_with_ampersands(main_window, tmp_path):
+    """A file name with '&' is listed as typed (Qt would take '&B' for a mnemonic and show 'AB')."""
+    target = tmp_path / "A&B cell.yaml"
+    target.write_bytes(sample("dual_rb08.yaml").read_bytes())
+    w = main_window(None)
+    assert w.open_path(target)
+    w._fill_recent()
+    first = w.recent_menu.actions()[0]
+    assert first.text() == "&1 A&&B cell.yaml"
+    assert first.iconText() == "1 A&B cell.yaml"  # the text Qt shows, mnemonics resolved
+    assert w.recent_menu.toolTipsVisible() and first.toolTip() == str(target.resolve())
+
+
 def test_open_refuses_a_bad_file_with_one_line(main_window, dialogs, tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("format: basecal-session\nversion: 1\nrobots: [A, A]\n")
