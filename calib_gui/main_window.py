@@ -41,7 +41,7 @@ from calib_gui.core_text import shown
 from calib_gui.tr import tr
 
 from . import i18n
-from .controller import SessionController
+from .controller import SessionController, describe_where
 from .dialogs.export import ExportDoneDialog
 from .dialogs.recovery import offer_recovery
 from .panels.common import ConventionChooser
@@ -227,7 +227,9 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
 
     def _show_error(self, text: str) -> None:
         self.error_label.setText(text)
-        self.error_label.setToolTip("\n".join(f"{w}: {shown(m)}" if w else shown(m) for w, m in self.ctl.problems))
+        session = self.ctl.session
+        self.error_label.setToolTip("\n".join(f"{describe_where(session, w)}: {shown(m)}" if w else shown(m)
+                                              for w, m in self.ctl.problems))
 
     def _convention_changed(self, key: str, save: bool = True) -> None:
         for p in self.panels:

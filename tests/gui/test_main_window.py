@@ -193,6 +193,7 @@ def test_errors_are_listed_where_they_belong(main_window, qtbot):
     expect = core.solve(copy.deepcopy(w.ctl.session)).errors
     assert expect and expect[0].where == "positioners[0].axes[1]"
     assert w.error_label.text() == f"HBS150 / turn: {expect[0].message}"
+    assert w.error_label.toolTip().splitlines() == [f"HBS150 / turn: {e.message}" for e in expect]  # not the session path
     assert any(expect[0].message in ln for ln in w.positioner_tab.results.problems.lines)
     assert w.positioner_tab.results.axis_fields[1]["origin"].text() == "not solved"
     assert w.cell_panel.problems.lines == []
