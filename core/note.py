@@ -23,7 +23,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import Any
 
-__all__ = ["JOIN_TEXTS", "Note", "join_notes"]
+__all__ = ["JOIN_TEXTS", "Note", "join_notes", "note_of"]
 
 #: Separator -> the template that joins two parts with it (a list of parts is joined pairwise, left to right).
 JOIN_TEXTS = {"; ": "{0}; {1}", ", ": "{0}, {1}", " or ": "{0} or {1}"}
@@ -58,3 +58,14 @@ def join_notes(parts: Iterable[str], sep: str = "; ") -> str:
     for p in parts:
         out = p if out is None else Note(JOIN_TEXTS[sep], out, p)
     return "" if out is None else out
+
+
+def note_of(exc: BaseException) -> str:
+    """The message of ``exc`` to put into another Note: its Note when it was raised with one alone
+    (``ValueError(Note(...))``), so the message stays translatable; else ``str(exc)``.
+
+    The English is ``str(exc)`` either way, except for a ``KeyError(Note)``, whose ``str()`` would quote it.
+    """
+    if len(exc.args) == 1 and isinstance(exc.args[0], Note):
+        return exc.args[0]
+    return str(exc)

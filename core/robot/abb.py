@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
-from core.note import Note
+from core.note import Note, note_of
 
 from .base import (
     BadRobotURLError,
@@ -61,12 +61,12 @@ def abb_robtarget_to_transform(xyz: Any, quaternion: Any) -> NDArray[np.float64]
     t = np.asarray(xyz, dtype=np.float64).reshape(-1)
     q = np.asarray(quaternion, dtype=np.float64).reshape(-1)
     if t.size != 3 or not np.all(np.isfinite(t)):
-        raise ValueError(f"position: expected 3 finite numbers, got {list(t)}")
+        raise ValueError(Note("position: expected 3 finite numbers, got {0}", list(t)))
     if q.size != 4 or not np.all(np.isfinite(q)):
-        raise ValueError(f"orientation: expected 4 finite numbers q1..q4, got {list(q)}")
+        raise ValueError(Note("orientation: expected 4 finite numbers q1..q4, got {0}", list(q)))
     n = float(np.linalg.norm(q))
     if abs(n - 1.0) > 1e-3:
-        raise ValueError(f"orientation: quaternion norm is {n:.6f}, not 1")
+        raise ValueError(Note("orientation: quaternion norm is {0:.6f}, not 1", n))
     T = np.eye(4)
     T[:3, :3] = matrix_from_convention("abb_quat", q)
     T[:3, 3] = t
@@ -77,7 +77,7 @@ def abb_external_axes(values: Any) -> dict[str, float | None]:
     """``{'eax_a': .., ..}`` from six values; 9E9 (unused) becomes None."""
     v = np.asarray(values, dtype=np.float64).reshape(-1)
     if v.size != 6 or not np.all(np.isfinite(v)):
-        raise ValueError(f"external axes: expected 6 finite numbers, got {list(v)}")
+        raise ValueError(Note("external axes: expected 6 finite numbers, got {0}", list(v)))
     return {name: (None if abs(x) >= UNUSED_AXIS else float(x)) for name, x in zip(EAX_NAMES, v)}
 
 
@@ -85,12 +85,12 @@ def _state_values(state: Mapping[str, Any]) -> tuple[list[Any], list[Any], list[
     """trans, rot, eax from an ``ms-robtargets`` state (documented or library key names)."""
     missing = [k for k in ("x", "y", "z", "q1", "q2", "q3", "q4") if k not in state]
     if missing:
-        raise ValueError(f"robtarget answer lacks '{missing[0]}'")
+        raise ValueError(Note("robtarget answer lacks '{0}'", missing[0]))
     eax = []
     for name in EAX_NAMES:
         key = name if name in state else name.replace("_", "")
         if key not in state:
-            raise ValueError(f"robtarget answer lacks '{name}'")
+            raise ValueError(Note("robtarget answer lacks '{0}'", name))
         eax.append(state[key])
     return [state[k] for k in "xyz"], [state[k] for k in ("q1", "q2", "q3", "q4")], eax
 
@@ -158,7 +158,7 @@ class ABBRobot(ThreadedRobot):
                 doc = client._do_get(self._resource())
                 state = doc["_embedded"]["_state"][0]
                 if state.get("_type") != "ms-robtargets":
-                    raise ValueError(f"expected an ms-robtargets answer, got {state.get('_type')!r}") from None
+                    raise ValueError(Note("expected an ms-robtargets answer, got {0!r}", state.get('_type'))) from None
                 trans, rot, eax = _state_values(state)
         except req.exceptions.Timeout:
             return None
@@ -167,7 +167,7 @@ class ABBRobot(ThreadedRobot):
         except self._rws.ABBException as exc:
             raise self.error(RobotError, Note("RWS error {0}: {1}", exc.code, exc)) from None
         except (ValueError, KeyError, IndexError, TypeError) as exc:
-            raise self.error(MalformedAnswerError, Note("malformed robtarget answer: {0}", exc)) from None
+            raise self.error(MalformedAnswerError, Note("malformed robtarget answer: {0}", note_of(exc))) from None
         except Exception as exc:  # noqa: BLE001 - abb-robot-client raises bare Exception for HTTP errors
             text = str(exc)
             if "401" in text:
@@ -177,7 +177,7 @@ class ABBRobot(ThreadedRobot):
             T = abb_robtarget_to_transform(np.asarray(trans, dtype=float), np.asarray(rot, dtype=float))
             axes = abb_external_axes(np.asarray(eax, dtype=float))
         except ValueError as exc:
-            raise self.error(MalformedAnswerError, Note("malformed robtarget: {0}", exc)) from None
+            raise self.error(MalformedAnswerError, Note("malformed robtarget: {0}", note_of(exc))) from None
         return self.reading(T, axes)
 
     def _close(self) -> None:

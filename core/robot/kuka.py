@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
-from core.note import Note
+from core.note import Note, note_of
 
 from .base import (
     BadRobotURLError,
@@ -57,7 +57,7 @@ def parse_kuka_struct(text: str | bytes) -> tuple[str, dict[str, float]]:
         text = text.decode("latin-1")
     s = text.strip().rstrip("\x00").strip()
     if not (s.startswith("{") and s.endswith("}")):
-        raise ValueError(f"expected a KRL structure in braces, got {s[:60]!r}")
+        raise ValueError(Note("expected a KRL structure in braces, got {0!r}", s[:60]))
     body = s[1:-1].strip()
     type_name = ""
     m = re.match(r"^([A-Za-z_][A-Za-z0-9_]*)\s*:", body)
@@ -70,13 +70,13 @@ def parse_kuka_struct(text: str | bytes) -> tuple[str, dict[str, float]]:
             continue
         fm = _FIELD.match(part)
         if fm is None:
-            raise ValueError(f"cannot read field {part.strip()[:40]!r} (expected NAME number)")
+            raise ValueError(Note("cannot read field {0!r} (expected NAME number)", part.strip()[:40]))
         name = fm.group(1).upper()
         if name in fields:
-            raise ValueError(f"field {name} appears twice")
+            raise ValueError(Note("field {0} appears twice", name))
         fields[name] = float(fm.group(2))
     if not fields:
-        raise ValueError("the structure has no fields")
+        raise ValueError(Note("the structure has no fields"))
     return type_name, fields
 
 
@@ -90,10 +90,10 @@ def kuka_pose_to_transform(fields: dict[str, float]) -> NDArray[np.float64]:
     """
     missing = [k for k in ("X", "Y", "Z", "A", "B", "C") if k not in fields]
     if missing:
-        raise ValueError(f"no {missing[0]} in the pose (fields: {', '.join(fields) or 'none'})")
+        raise ValueError(Note("no {0} in the pose (fields: {1})", missing[0], ', '.join(fields) or Note("none")))
     values = np.array([fields[k] for k in ("X", "Y", "Z", "A", "B", "C")], dtype=np.float64)
     if not np.all(np.isfinite(values)):
-        raise ValueError("pose values must be finite")
+        raise ValueError(Note("pose values must be finite"))
     T = np.eye(4)
     T[:3, :3] = matrix_from_convention("kuka_abc", values[3:])
     T[:3, 3] = values[:3]
@@ -159,11 +159,11 @@ class KukaRobot(ThreadedRobot):
         try:
             type_name, fields = parse_kuka_struct(value)
             if type_name in ("E6AXIS", "AXIS") or (not {"X", "Y", "Z"} & set(fields) and "A1" in fields):
-                raise ValueError(f"{self.variable} is a joint value ({type_name or 'axis'}), not a pose; "
-                                 "read $POS_ACT")
+                raise ValueError(Note("{0} is a joint value ({1}), not a pose; read $POS_ACT",
+                                      self.variable, type_name or Note("axis")))
             T = kuka_pose_to_transform(fields)
         except ValueError as exc:
-            raise self.error(MalformedAnswerError, Note("{0}: {1}", self.variable, exc)) from None
+            raise self.error(MalformedAnswerError, Note("{0}: {1}", self.variable, note_of(exc))) from None
         return self.reading(T, kuka_external_axes(fields))
 
     def _close(self) -> None:

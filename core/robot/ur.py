@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
-from core.note import Note
+from core.note import Note, note_of
 
 from .base import (
     BadRobotURLError,
@@ -53,7 +53,7 @@ def ur_pose_to_transform(pose: Sequence[float]) -> NDArray[np.float64]:
     """
     p = np.asarray(pose, dtype=np.float64).reshape(-1)
     if p.size != 6 or not np.all(np.isfinite(p)):
-        raise ValueError(f"expected 6 finite numbers [x,y,z,rx,ry,rz], got {list(p)}")
+        raise ValueError(Note("expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}", list(p)))
     T = np.eye(4)
     T[:3, :3] = matrix_from_convention("ur_rotvec", p[3:])
     T[:3, 3] = p[:3] * 1000.0
@@ -118,7 +118,7 @@ class URRobot(ThreadedRobot):
         try:
             T = ur_pose_to_transform(pose)
         except ValueError as exc:
-            raise self.error(MalformedAnswerError, Note("actual_TCP_pose: {0}", exc)) from None
+            raise self.error(MalformedAnswerError, Note("actual_TCP_pose: {0}", note_of(exc))) from None
         joints = tuple(float(np.degrees(v)) for v in q) if len(q) == 6 else ()
         return self.reading(T, {}, joints=joints, controller_time=stamp)
 

@@ -41,7 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
-from core.note import Note
+from core.note import Note, note_of
 
 from .base import (
     BadRobotURLError,
@@ -87,21 +87,21 @@ def parse_answer(packet: bytes, request_id: int, service: int) -> bytes:
         answer, or a status other than normal (with the added status code).
     """
     if len(packet) < 32:
-        raise ValueError(f"answer of {len(packet)} bytes is shorter than the 32-byte header")
+        raise ValueError(Note("answer of {0} bytes is shorter than the 32-byte header", len(packet)))
     magic, hsize, dsize, _, division, ack, rid, _block, _ = _HEADER.unpack_from(packet)
     if magic != MAGIC or hsize != 32:
-        raise ValueError(f"not an HSES answer (starts with {packet[:4]!r})")
+        raise ValueError(Note("not an HSES answer (starts with {0!r})", packet[:4]))
     if ack != 1 or division != 1:
-        raise ValueError(f"not a robot-control answer (ACK {ack}, division {division})")
+        raise ValueError(Note("not a robot-control answer (ACK {0}, division {1})", ack, division))
     if rid != request_id & 0xFF:
-        raise ValueError(f"answer to request {rid}, expected {request_id & 0xFF}")
+        raise ValueError(Note("answer to request {0}, expected {1}", rid, request_id & 0xFF))
     if len(packet) != 32 + dsize:
-        raise ValueError(f"answer has {len(packet) - 32} data bytes, its header says {dsize}")
+        raise ValueError(Note("answer has {0} data bytes, its header says {1}", len(packet) - 32, dsize))
     svc, status, _, _, added, _ = _ANS_SUB.unpack_from(packet, 24)
     if svc != (service | 0x80):
-        raise ValueError(f"answer to service 0x{svc & 0x7F:02x}, expected 0x{service:02x}")
+        raise ValueError(Note("answer to service 0x{0:02x}, expected 0x{1:02x}", svc & 0x7F, service))
     if status != 0:
-        raise ValueError(f"controller error: status 0x{status:02x}, added status 0x{added:04x}")
+        raise ValueError(Note("controller error: status 0x{0:02x}, added status 0x{1:04x}", status, added))
     return packet[32:]
 
 
@@ -109,7 +109,7 @@ def yaskawa_position_to_transform(values: Any) -> NDArray[np.float64]:
     """4x4 transform (mm) from the 8 axis values of a base-coordinate answer (0.001 mm, 0.0001 deg)."""
     v = np.asarray(values, dtype=np.float64).reshape(-1)
     if v.size < 6:
-        raise ValueError(f"expected at least 6 axis values, got {v.size}")
+        raise ValueError(Note("expected at least 6 axis values, got {0}", v.size))
     T = np.eye(4)
     T[:3, :3] = matrix_from_convention("yaskawa_rxyz", v[3:6] * 1e-4)
     T[:3, 3] = v[:3] * 1e-3
@@ -178,7 +178,7 @@ class YaskawaRobot(ThreadedRobot):
                 except ValueError as exc:
                     if "answer to request" in str(exc):
                         continue  # a late answer to an earlier request
-                    raise self.error(MalformedAnswerError, Note("HSES 0x75 instance {0}: {1}", instance, exc)) from None
+                    raise self.error(MalformedAnswerError, Note("HSES 0x75 instance {0}: {1}", instance, note_of(exc))) from None
                 break
             else:
                 return None
