@@ -36,7 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.transforms import invert, perpendicular_basis, rotation_about_line, unit
-from core.note import Note
+from core.note import Note, note_of
 from core.sensor.simulator import board_for_url
 
 from .base import (
@@ -173,7 +173,7 @@ class SimCell:
 
     def _robot(self, robot: str) -> _RobotState:
         if robot not in self._robots:
-            raise KeyError(f"cell '{self.name}' has no robot '{robot}' (robots: {', '.join(self._robots)})")
+            raise KeyError(Note("cell '{0}' has no robot '{1}' (robots: {2})", self.name, robot, ', '.join(self._robots)))
         return self._robots[robot]
 
     # -------------------------------------------------------- operator API
@@ -182,7 +182,7 @@ class SimCell:
         values = list(joints[0]) if len(joints) == 1 and isinstance(joints[0], (list, tuple, np.ndarray)) \
             else list(joints)
         if len(values) != 2 or not all(np.isfinite(values)):
-            raise ValueError(f"expected 2 finite joint values (tilt, turn), got {values}")
+            raise ValueError(Note("expected 2 finite joint values (tilt, turn), got {0}", values))
         with self._lock:
             self._joints = [float(v) for v in values]
             self._update_laser()
@@ -229,7 +229,8 @@ class SimCell:
         """
         with self._lock:
             if feature not in self.truth.features:
-                raise KeyError(f"cell '{self.name}' has no feature '{feature}' (features: {', '.join(self.features)})")
+                raise KeyError(Note("cell '{0}' has no feature '{1}' (features: {2})", self.name, feature,
+                                    ', '.join(self.features)))
             p, u = self.truth.feature_pose(feature, self._joints)
             Bi = invert(self.truth.bases[robot])
             return Bi[:3, :3] @ p + Bi[:3, 3], Bi[:3, :3] @ u
@@ -264,7 +265,7 @@ class SimCell:
         ``"refuse"``: connecting fails; None: back to normal.
         """
         if fault not in SIM_FAULTS:
-            raise ValueError(f"unknown fault {fault!r} (use {', '.join(str(f) for f in SIM_FAULTS)})")
+            raise ValueError(Note("unknown fault {0!r} (use {1})", fault, ', '.join(str(f) for f in SIM_FAULTS)))
         with self._lock:
             self._robot(robot)
             self._faults[robot] = fault
@@ -355,5 +356,5 @@ class SimRobot(ThreadedRobot):
         try:
             T, axes = self.cell.read(self.robot)
         except KeyError as exc:
-            raise self.error(RobotError, str(exc)) from None
+            raise self.error(RobotError, note_of(exc)) from None  # str() of a KeyError would quote it
         return self.reading(T, axes)

@@ -21,7 +21,7 @@ from typing import Any
 
 import serial
 
-from core.note import Note
+from core.note import Note, note_of
 
 from .errors import (
     DeviceLostError,
@@ -68,9 +68,9 @@ def check_timers(timings: Any) -> None:
     for f in fields(timings):
         value = getattr(timings, f.name)
         if not value > 0:
-            raise ValueError(f"{f.name} must be > 0, got {value!r}")
+            raise ValueError(Note("{0} must be > 0, got {1!r}", f.name, value))
     if timings.dead_after < timings.stale_after:
-        raise ValueError(f"dead_after ({timings.dead_after}) must be >= stale_after ({timings.stale_after})")
+        raise ValueError(Note("dead_after ({0}) must be >= stale_after ({1})", timings.dead_after, timings.stale_after))
 
 
 @dataclass(frozen=True)
@@ -160,7 +160,7 @@ class BoardLink:
                 except Exception as exc:  # noqa: BLE001 - never die silently
                     _log.exception("alignment sensor %s: unexpected error", self.port_name)
                     self._status.set_state(
-                        SensorState.FAULT, SensorError(self.port_name, Note("internal error: {0}", exc))
+                        SensorState.FAULT, SensorError(self.port_name, Note("internal error: {0}", note_of(exc)))
                     )
                 if stop.wait(self.timings.reconnect_interval):
                     break

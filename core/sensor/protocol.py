@@ -26,6 +26,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from core.note import Note
+
 __all__ = [
     "BAUDRATE",
     "MAX_LINE_BYTES",
@@ -128,7 +130,7 @@ def _parse_flag(text: str, line: str) -> bool:
         return True
     if text == "0":
         return False
-    raise ProtocolError(f"expected 0 or 1, got {text!r} in {line!r}")
+    raise ProtocolError(Note("expected 0 or 1, got {0!r} in {1!r}", text, line))
 
 
 def parse_board_line(line: str) -> BoardMessage:
@@ -152,15 +154,15 @@ def parse_board_line(line: str) -> BoardMessage:
     """
     words = line.split()
     if not words:
-        raise ProtocolError("empty line")
+        raise ProtocolError(Note("empty line"))
     head = words[0]
     if head == "HELLO":
         if len(words) < 3 or words[1] != PROTOCOL_NAME:
-            raise ProtocolError(f"not a LaserBuzz greeting: {line!r}")
+            raise ProtocolError(Note("not a LaserBuzz greeting: {0!r}", line))
         try:
             version = int(words[2])
         except ValueError:
-            raise ProtocolError(f"bad protocol version {words[2]!r} in {line!r}") from None
+            raise ProtocolError(Note("bad protocol version {0!r} in {1!r}", words[2], line)) from None
         firmware = ""
         rest = line.split(None, 3)[3] if len(words) > 3 else ""
         if rest.startswith("fw="):
@@ -174,9 +176,9 @@ def parse_board_line(line: str) -> BoardMessage:
         try:
             percent = int(words[1])
         except ValueError:
-            raise ProtocolError(f"LEVEL needs an integer, got {words[1]!r}") from None
+            raise ProtocolError(Note("LEVEL needs an integer, got {0!r}", words[1])) from None
         if not 0 <= percent <= 100:
-            raise ProtocolError(f"LEVEL must be 0-100, got {percent}")
+            raise ProtocolError(Note("LEVEL must be 0-100, got {0}", percent))
         return Level(percent)
     if line.strip() == "PONG":
         return Pong()
@@ -187,9 +189,9 @@ def parse_board_line(line: str) -> BoardMessage:
         try:
             code = int(parts[1]) if len(parts) > 1 else 0
         except ValueError:
-            raise ProtocolError(f"ERR needs a numeric code, got {parts[1]!r}") from None
+            raise ProtocolError(Note("ERR needs a numeric code, got {0!r}", parts[1])) from None
         return Err(code, parts[2].strip() if len(parts) > 2 else "")
-    raise ProtocolError(f"unknown message {line!r}")
+    raise ProtocolError(Note("unknown message {0!r}", line))
 
 
 def parse_host_line(line: str) -> HostCommand:
@@ -202,14 +204,14 @@ def parse_host_line(line: str) -> HostCommand:
     """
     words = line.split()
     if not words or words[0] not in HOST_COMMANDS:
-        raise ProtocolError(f"unknown command {line!r}")
+        raise ProtocolError(Note("unknown command {0!r}", line))
     name = words[0]
     if HOST_COMMANDS[name]:
         if len(words) != 2:
-            raise ProtocolError(f"{name} needs one argument 0 or 1, got {line!r}")
+            raise ProtocolError(Note("{0} needs one argument 0 or 1, got {1!r}", name, line))
         return HostCommand(name, _parse_flag(words[1], line))
     if len(words) != 1:
-        raise ProtocolError(f"{name} takes no argument, got {line!r}")
+        raise ProtocolError(Note("{0} takes no argument, got {1!r}", name, line))
     return HostCommand(name)
 
 
@@ -233,10 +235,10 @@ def format_board_message(msg: BoardMessage) -> str:
 def format_host_command(cmd: HostCommand) -> str:
     """Format a host command as a line without terminator."""
     if cmd.name not in HOST_COMMANDS:
-        raise ValueError(f"unknown command {cmd.name!r}")
+        raise ValueError(Note("unknown command {0!r}", cmd.name))
     if HOST_COMMANDS[cmd.name]:
         if cmd.arg is None:
-            raise ValueError(f"{cmd.name} needs an argument 0 or 1")
+            raise ValueError(Note("{0} needs an argument 0 or 1", cmd.name))
         return f"{cmd.name} {int(cmd.arg)}"
     return cmd.name
 
@@ -250,10 +252,10 @@ def encode_line(line: str) -> bytes:
         If the line is not ASCII, contains a line break, or is too long.
     """
     if "\n" in line or "\r" in line:
-        raise ValueError(f"line must not contain a line break: {line!r}")
+        raise ValueError(Note("line must not contain a line break: {0!r}", line))
     data = line.encode("ascii") + b"\n"
     if len(data) > MAX_LINE_BYTES:
-        raise ValueError(f"line is {len(data)} bytes, at most {MAX_LINE_BYTES} allowed")
+        raise ValueError(Note("line is {0} bytes, at most {1} allowed", len(data), MAX_LINE_BYTES))
     return data
 
 

@@ -27,6 +27,8 @@ from __future__ import annotations
 
 import math
 
+from core.note import Note
+
 __all__ = ["DEFAULT_CAPTURE", "HALO_SHARE", "halo_fraction", "offset_from_axis", "point_off_axis", "received_light",
            "unit_vector", "Vec3"]
 
@@ -48,7 +50,7 @@ def unit_vector(v: Vec3) -> Vec3:
     """
     norm = math.sqrt(sum(a * a for a in v))
     if norm == 0.0:
-        raise ValueError("hole axis direction must not be zero")
+        raise ValueError(Note("hole axis direction must not be zero"))
     return (v[0] / norm, v[1] / norm, v[2] / norm)
 
 
