@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, ClassVar
 import numpy as np
 from numpy.typing import NDArray
 
-from core.note import Note
+from core.note import Note, note_of
 
 from .errors import (
     BadRobotURLError,
@@ -112,7 +112,7 @@ class ThreadedRobot:
         try:
             timings = LinkTimings(poll_interval, stale_after, dead_after, reconnect_interval, io_timeout)
         except ValueError as exc:
-            raise BadRobotURLError(self._url, str(exc), self.CONTROLLER) from None
+            raise BadRobotURLError(self._url, note_of(exc), self.CONTROLLER) from None
         self.poll_interval = timings.poll_interval
         self.stale_after = timings.stale_after
         self.dead_after = timings.dead_after
@@ -315,7 +315,7 @@ class ThreadedRobot:
                         self._set_state(RobotState.FAULT, exc)
                 except Exception as exc:  # noqa: BLE001 - never die silently
                     _log.exception("robot %s: unexpected error", self._url)
-                    self._set_state(RobotState.FAULT, self.error(RobotError, Note("internal error: {0}", exc)))
+                    self._set_state(RobotState.FAULT, self.error(RobotError, Note("internal error: {0}", note_of(exc))))
                 finally:
                     self._safe_close()
                 if self._stop_event.wait(self.reconnect_interval):

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pytest
 
 from core.note import Note, note_of
-from core.robot import RobotState
+from core.robot import BadRobotURLError, RobotState, open_robot
 from core.robot.abb import abb_robtarget_to_transform
 from core.robot.kuka import kuka_pose_to_transform
 from core.robot.sim import SimCell
@@ -70,3 +70,11 @@ def test_the_sim_cells_refusals_are_notes():
         f"cell 'texts' has no feature 'nowhere' (features: {features})"
     assert raised(cell.set_joints, 1.0) == "expected 2 finite joint values (tilt, turn), got [1.0]"
     assert raised(cell.set_fault, "A", "boom") == "unknown fault 'boom' (use None, silent, drop, refuse)"
+
+
+def test_a_bad_timer_names_it_in_a_note():
+    with pytest.raises(BadRobotURLError) as info:
+        open_robot("sim://texts-timers", stale_after=2.0, dead_after=1.0)
+    reason = info.value.reason
+    assert isinstance(reason, Note) and reason == "dead_after (1.0) must be >= stale_after (2.0)"
+    assert reason.translated(marked) == "<dead_after (1.0) must be >= stale_after (2.0)>"
