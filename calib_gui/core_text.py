@@ -73,7 +73,7 @@ def error_text(exc: BaseException) -> str:
         return f"{exc.where}: {message}" if exc.where else message
     if isinstance(exc, ControllerFileError):
         where = exc.file if exc.line is None else f"{exc.file}:{exc.line}"
-        return f"{where}: {shown(exc.problem)}" + (tr(" (expected {0})").format(exc.expected) if exc.expected else "")
+        return f"{where}: {shown(exc.problem)}" + (tr(" (expected {0})").format(shown(exc.expected)) if exc.expected else "")
     if isinstance(exc, RobotError):
         where = f"{exc.controller} {exc.url}" if exc.controller else exc.url
         return f"{where}: {shown(exc.reason)}"

@@ -95,7 +95,7 @@ def write_moc(robot: str, robots: Sequence[Frame] = (), positioners: Sequence[Po
     W = np.eye(4) if base_in_world is None else check_transform(base_in_world, "base_in_world")
     names = namer()
     unique_names(f.name for f in robots)
-    unique_names((p.name for p in positioners), "positioner")
+    unique_names((p.name for p in positioners), Note("positioner"))
     out = [f"MOC:CFG_1.0:{version[0]}:{version[1]}::"]
     rows = [(names.get(f.name), f.name, W @ check_transform(f.transform, f.name)) for f in robots]
     singles = []
@@ -145,7 +145,7 @@ def write_module(frames: Sequence[Frame], robot: str, module: str = "BaseCalFram
     W = np.eye(4) if base_in_world is None else check_transform(base_in_world, "base_in_world")
     names = namer()
     unique_names(f.name for f in frames)
-    unique_names((p.name for p in positioners), "positioner")
+    unique_names((p.name for p in positioners), Note("positioner"))
     units = {p.name: p.unit or p.name for p in positioners}
     out = [f"MODULE {names.get(module)}"]
     out += header_lines(robot, [*header, "mm, quaternion q1..q4 (q1 scalar)"], "    ! ", 200, "")
@@ -214,7 +214,7 @@ def _instances(text: str, file: str) -> list[tuple[str, str, int, int, str, int]
     """(section, name, start, end, joined attribute text, line) of every instance of a cfg file."""
     lines = text.splitlines(keepends=True)
     if not lines or not re.match(r"^[A-Z]+:CFG_\d+\.\d+:", lines[0]):
-        raise ControllerFileError(Note("not a cfg file"), file, 1, "a first line like MOC:CFG_1.0:6:0::")
+        raise ControllerFileError(Note("not a cfg file"), file, 1, Note("a first line like MOC:CFG_1.0:6:0::"))
     section, pos, cur = "", len(lines[0]), None
     found = []
 
@@ -239,7 +239,7 @@ def _instances(text: str, file: str) -> list[tuple[str, str, int, int, str, int]
             continue
         m = re.match(r'\s*-name\s+"([^"]*)"', line)
         if not m:
-            raise ControllerFileError(Note("cannot read {0!r}", stripped[:40]), file, lineno, '-name "..." or a SECTION: line')
+            raise ControllerFileError(Note("cannot read {0!r}", stripped[:40]), file, lineno, Note('-name "..." or a SECTION: line'))
         cont = line.rstrip().endswith("\\")
         cur = (section, m.group(1), start + len(line) - len(line.lstrip()), start + len(line),
                line.strip().rstrip("\\"), lineno, cont)
@@ -258,14 +258,14 @@ def read_moc_entries(text: str, file: str = "<text>") -> list[Entry]:
         for k, v in re.findall(r"-(base_frame_\w+)\s+(\S+)", joined):
             if k in vals:
                 if not re.fullmatch(NUM, v):
-                    raise ControllerFileError(Note("-{0} of {1!r} is {2!r}", k, name, v), file, lineno, "a number")
+                    raise ControllerFileError(Note("-{0} of {1!r} is {2!r}", k, name, v), file, lineno, Note("a number"))
                 vals[k] = float(v)
         q = [vals[k] for k in _ATTRS[3:]]
         if np.linalg.norm(q) < 1e-9:
-            raise ControllerFileError(Note("base frame of {0!r} has a zero quaternion", name), file, lineno, "u0..u3 not all 0")
+            raise ControllerFileError(Note("base frame of {0!r} has a zero quaternion", name), file, lineno, Note("u0..u3 not all 0"))
         T = _pose_T([vals[k] for k in _ATTRS], 1000.0)
         out.append(Entry(f"{section}/{name}", T, lineno, a, b, name, file))
-    return found(out, file, "ROBOT: or SINGLE: instances")
+    return found(out, file, Note("ROBOT: or SINGLE: instances"))
 
 
 def patch_moc_instance(old: str, T: ArrayLike, newline: str) -> str:

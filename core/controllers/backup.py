@@ -79,7 +79,7 @@ def read_text(path: str | os.PathLike, text: str | None = None, form: str | None
     form = form or detect(path, text)
     if form is None:
         raise ControllerFileError(Note("not a controller file BaseCal reads"), path, None,
-                                  "$config.dat/$machine.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script")
+                                  Note("$config.dat/$machine.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script"))
     if form not in READERS:
         raise ValueError(f"unknown form {form!r} (use one of {', '.join(READERS)})")
     return BackupFile(path, form, text, READERS[form](text, path))
@@ -174,11 +174,11 @@ def _replacements(file: BackupFile, e: Entry, T: ArrayLike) -> list[tuple[int, i
         return [(e.start, e.end, abb.patch_wobj_value(T))]
     if file.form == "fanuc_va":
         raise ControllerFileError(Note("SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)"),
-                                  file.path, e.line, "a TP program from fanuc.write_program to set the frames")
+                                  file.path, e.line, Note("a TP program from fanuc.write_program to set the frames"))
     if file.form == "fanuc":
         if not e.parts:
             raise ControllerFileError(Note("{0} is not set element by element; cannot patch it in place", e.key), file.path,
-                                      e.line, "PR[m,1..6]=value lines")
+                                      e.line, Note("PR[m,1..6]=value lines"))
         return [(a, b, v) for (a, b), v in zip(e.parts, fanuc.patch_parts(T))]
     if file.form == "yaskawa":
         return [(e.start, e.end, yaskawa.buser(T))]
@@ -204,7 +204,7 @@ def patch(file: BackupFile, new: Mapping[str | int, ArrayLike]) -> str:
         e = _find(file, key)
         if e is None:
             raise ControllerFileError(Note("no frame {0!r} to patch", key), file.path, None,
-                                      ", ".join(x.key for x in file.entries) or "a frame in the file")
+                                      ", ".join(x.key for x in file.entries) or Note("a frame in the file"))
         edits += _replacements(file, e, T)
     text = file.text
     for a, b, v in sorted(edits, reverse=True):

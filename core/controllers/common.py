@@ -38,7 +38,9 @@ NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 class ControllerFileError(BaseCalError):
     """A controller file (or text) cannot be read or written.
 
-    ``str(err)`` is ``FILE:LINE: problem (expected ...)`` on one line; the parts are attributes.
+    ``str(err)`` is ``FILE:LINE: problem (expected ...)`` on one line; the parts are attributes
+    (``problem`` and ``expected`` are Notes where they have words to translate, plain syntax such as
+    ``"PR[m,1..6]"`` as it is).
     """
 
     def __init__(self, problem: str, file: str = "<text>", line: int | None = None, expected: str = "") -> None:
@@ -182,7 +184,7 @@ class Namer:
         other = self._by_ident.get(ident.upper())
         if other is not None:
             raise ControllerNameError(Note("{0} {1!r} would stand for both {2!r} and {3!r}", self.what, ident, other, name),
-                                      expected="names that differ after the controller's rules")
+                                      expected=Note("names that differ after the controller's rules"))
         self._by_name[name] = ident
         self._by_ident[ident.upper()] = name
         return ident
@@ -256,12 +258,12 @@ def header_lines(robot: str, lines: Iterable[str], prefix: str, max_len: int, fo
     return [f"{prefix}{comment_text(t, max_len, forbidden)}".rstrip() for t in (first, *lines)]
 
 
-def unique_names(names: Iterable[str], what: str = "frame") -> None:
-    """Raise :class:`ControllerNameError` when a name is given twice."""
+def unique_names(names: Iterable[str], what: str = Note("frame")) -> None:
+    """Raise :class:`ControllerNameError` when a name is given twice (``what`` names the kind, a Note to translate)."""
     seen: set[str] = set()
     for n in names:
         if n in seen:
-            raise ControllerNameError(Note("{0} name {1!r} is given twice", what, comment_text(n, 60)), expected=f"one {what} per name")
+            raise ControllerNameError(Note("{0} name {1!r} is given twice", what, comment_text(n, 60)), expected=Note("one {0} per name", what))
         seen.add(n)
 
 
@@ -276,9 +278,9 @@ def number_frames(frames: Iterable[Frame], low: int, high: int, what: str, reser
         if f.number is not None:
             if not low <= f.number <= high:
                 raise ControllerNameError(Note("{0} {1} for {2!r} is out of range", what, f.number, f.name),
-                                          expected=f"{what} {low}..{high}")
+                                          expected=Note("{0} {1}..{2}", what, low, high))
             if f.number in used:
-                raise ControllerNameError(Note("{0} {1} is given twice", what, f.number), expected=f"one frame per {what}")
+                raise ControllerNameError(Note("{0} {1} is given twice", what, f.number), expected=Note("one frame per {0}", what))
             used.add(f.number)
     nxt = low
     for f in frames:
@@ -288,7 +290,7 @@ def number_frames(frames: Iterable[Frame], low: int, high: int, what: str, reser
         while nxt in used:
             nxt += 1
         if nxt > high:
-            raise ControllerNameError(Note("no free {0} left for {1!r}", what, f.name), expected=f"{what} {low}..{high}")
+            raise ControllerNameError(Note("no free {0} left for {1!r}", what, f.name), expected=Note("{0} {1}..{2}", what, low, high))
         used.add(nxt)
         out.append(nxt)
     return out

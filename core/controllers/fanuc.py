@@ -135,7 +135,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
     ``PR[m]=P[k]`` takes the position from ``/POS``; a UFRAME from a register that was not fully set
     in the program (e.g. read from the robot) is an error naming the line."""
     if not re.search(r"^/PROG\b", text, re.MULTILINE) or not re.search(r"^/MN\b", text, re.MULTILINE):
-        raise ControllerFileError(Note("not a TP program"), file, 1, "/PROG and /MN sections")
+        raise ControllerFileError(Note("not a TP program"), file, 1, Note("/PROG and /MN sections"))
     pos = _positions(text)
     regs: dict[int, list[float | None]] = {}
     spans: dict[int, list[tuple[int, int] | None]] = {}
@@ -171,7 +171,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
                 regs[r], spans[r] = [0.0] * 6, [None] * 6
             elif p := re.fullmatch(r"P\[(\d+)(?::[^\]]*)?\]", src):
                 if int(p.group(1)) not in pos:
-                    raise ControllerFileError(Note("P[{0}] is not in /POS", p.group(1)), file, lineno, "a Cartesian P[n] in /POS")
+                    raise ControllerFileError(Note("P[{0}] is not in /POS", p.group(1)), file, lineno, Note("a Cartesian P[n] in /POS"))
                 regs[r], spans[r] = list(pos[int(p.group(1))]), [None] * 6
             else:  # LPOS, JPOS, an expression: unknown until set element by element
                 regs[r], spans[r] = [None] * 6, [None] * 6
@@ -180,11 +180,11 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
             vals = regs.get(r)
             if vals is None or any(v is None for v in vals):
                 raise ControllerFileError(Note("UFRAME[{0}] is set from PR[{1}], which the program does not set", u.group('n'), r),
-                                          file, lineno, f"PR[{r},1..6] or PR[{r}]=P[n] before it")
+                                          file, lineno, Note("PR[{0},1..6] or PR[{0}]=P[n] before it", r))
             T = make_transform(matrix_from_convention("fanuc_wpr", vals[3:]), vals[:3])
             parts = tuple(spans[r]) if all(spans[r]) else ()
             out.append(Entry(f"UFRAME[{u.group('n')}]", T, lineno, start, offset, "", file, parts))
-    return found(out, file, "UFRAME[n]=PR[m] in /MN")
+    return found(out, file, Note("UFRAME[n]=PR[m] in /MN"))
 
 
 def parse(text: str, file: str = "<text>") -> dict[str, Transform]:
@@ -202,7 +202,7 @@ def patch_parts(T: ArrayLike) -> list[str]:
 def check_uframe(number: int, max_uframes: int = MAX_UFRAMES) -> None:
     """Raise :class:`ControllerNameError` when ``number`` is not a user frame of the controller."""
     if not 1 <= number <= max_uframes:
-        raise ControllerNameError(Note("UFRAME[{0}] does not exist on this controller", number), expected=f"1..{max_uframes}")
+        raise ControllerNameError(Note("UFRAME[{0}] does not exist on this controller", number), expected=Note("{0}..{1}", 1, max_uframes))
 
 
 
@@ -247,7 +247,7 @@ def read_sysframe_entries(text: str, file: str = "<text>") -> list[Entry]:
             if (m := pat.match(line)) and elem:
                 if (pat is _VA_WPR) != (len(vals) == 3):
                     raise ControllerFileError(Note("$MNUFRAME[{0},{1}]: lines out of order", elem[0], elem[1]), file, k,
-                                              "X: Y: Z: then W: P: R:")
+                                              Note("X: Y: Z: then W: P: R:"))
                 vals += [float(m.group(g)) for g in "abc"]
                 spans += [(start + m.start(g), start + m.end(g)) for g in "abc"]
                 break
@@ -260,4 +260,4 @@ def read_sysframe_entries(text: str, file: str = "<text>") -> list[Entry]:
             T = make_transform(matrix_from_convention("fanuc_wpr", vals[3:]), vals[:3])
             out.append(Entry(key, T, ln, spans[0][0], spans[-1][1], "", file, tuple(spans)))
             elem = None
-    return found(out, file, "$MNUFRAME elements with X: Y: Z: / W: P: R:")
+    return found(out, file, Note("$MNUFRAME elements with X: Y: Z: / W: P: R:"))

@@ -81,10 +81,10 @@ def write_config_dat(frames: Sequence[Frame], robot: str, positioners: Sequence[
     first_machine : ``MACHINE_DEF`` index of the first positioner (1 is the robot itself)
     """
     root = _root(robroot)
-    unique_names((p.name for p in positioners), "positioner")
+    unique_names((p.name for p in positioners), Note("positioner"))
     carriers = {p.name: k for k, p in enumerate(positioners)}
     if not 2 <= first_machine <= MAX_MACHINES - len(positioners) + 1:
-        raise ControllerNameError(Note("MACHINE_DEF[{0}] is out of range", first_machine), expected=f"2..{MAX_MACHINES}")
+        raise ControllerNameError(Note("MACHINE_DEF[{0}] is out of range", first_machine), expected=Note("{0}..{1}", 2, MAX_MACHINES))
     mnames = string_namer("MACHINE")
     bnames = string_namer("BASE_NAME")
     out = header_lines(robot, [*header, "paste into KRC:\\R1\\System\\$config.dat (values relative to WORLD)"],
@@ -131,7 +131,7 @@ def write_machine_dat(positioners: Sequence[Positioner], robot: str, robroot: Ar
         More than 6 kinematics or external axes, or a positioner name given twice.
     """
     enames = string_namer("ET_NAME")
-    unique_names((p.name for p in positioners), "positioner")
+    unique_names((p.name for p in positioners), Note("positioner"))
     out = header_lines(robot, [*header, "paste into KRC:\\R1\\Mada\\$machine.dat; ROOT is MACHINE_DEF in $config.dat"],
                        "; ", 200, _FORBIDDEN)
     kinds = ",".join(f"ET{k + 1} {MECH_TYPES[k] if k < len(positioners) else '#NONE'}" for k in range(6))
@@ -261,7 +261,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
     for e in entries:
         label = labels.get(e.key) or labels.get(e.key[:4] if e.key.startswith("$ET") else "", "") or e.label
         out.append(Entry(e.key, e.transform, e.line, e.start, e.end, label, e.file))
-    return found(out, file, "BASE_DATA[n]={X ..}, MACHINE_DEF, $ROBROOT or FRAME $ETk_.. lines")
+    return found(out, file, Note("{0}, MACHINE_DEF, $ROBROOT or FRAME $ETk_.. lines", "BASE_DATA[n]={X ..}"))
 
 
 def parse(text: str, file: str = "<text>") -> dict[str, Transform]:
@@ -275,7 +275,7 @@ def chain(frames: dict[str, Transform], machine_index: int, et: int, robroot: Ar
     try:
         T = frames[f"MACHINE_DEF[{machine_index}].ROOT"] @ frames[f"$ET{et}_TA1KR"]
     except KeyError as exc:
-        raise ControllerFileError(Note("missing {0}", exc.args[0]), expected="MACHINE_DEF ROOT and $ETk_TA1KR") from None
+        raise ControllerFileError(Note("missing {0}", exc.args[0]), expected=Note("MACHINE_DEF ROOT and $ETk_TA1KR")) from None
     out = [T]
     for key in ("TA2A1", "TA3A2")[: axes - 1]:
         rel = frames.get(f"$ET{et}_{key}")

@@ -109,7 +109,7 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
             b = _BUSER.match(line)
             if number is None or not b:
                 raise ControllerFileError(Note("cannot read {0!r}", line.strip()[:60]), file, lineno,
-                                          "////BUSER x,y,z,rx,ry,rz after //UFRAME n")
+                                          Note("////BUSER x,y,z,rx,ry,rz after //UFRAME n"))
             v = [float(t) for t in b.group("v").split(",")]
             T = make_transform(matrix_from_convention("yaskawa_rxyz", v[3:]), v[:3])
             out.append(Entry(f"UFRAME {number}", T, lineno, start + b.start("v"), start + b.end("v"), name, file))
@@ -117,8 +117,8 @@ def read_entries(text: str, file: str = "<text>") -> list[Entry]:
     if number is not None and not seen:
         raise ControllerFileError(Note("//UFRAME {0} has no ////BUSER line", number), file, None, "////BUSER x,y,z,rx,ry,rz")
     if not out and text.strip():
-        raise NoFramesError(Note("no //UFRAME block"), file, 1, "//UFRAME n blocks")
-    return found(out, file, "//UFRAME n blocks")
+        raise NoFramesError(Note("no //UFRAME block"), file, 1, Note("//UFRAME n blocks"))
+    return found(out, file, Note("//UFRAME n blocks"))
 
 
 def parse(text: str, file: str = "<text>") -> dict[str, Transform]:

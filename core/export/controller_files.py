@@ -292,7 +292,7 @@ def _backup_files(paths: Sequence[str | os.PathLike]) -> list[tuple[BackupFile, 
             files = read_backup(p)
             if not files:
                 raise ControllerFileError(Note("no controller file with frames in this folder"), str(p), None,
-                                          "$config.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script")
+                                          Note("$config.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script"))
             out += [(f, os.path.relpath(f.path, p).replace(os.sep, "/")) for f in files]
         elif not p.exists():
             raise ControllerFileError(Note("no such file or folder"), str(p))
