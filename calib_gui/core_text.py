@@ -16,6 +16,8 @@ value with :func:`word` from :data:`WORDS`.
 """
 from __future__ import annotations
 
+import errno
+import os
 from collections.abc import Iterable
 
 from core.controllers.common import ControllerFileError
@@ -26,7 +28,7 @@ from core.sensor.errors import SensorError
 
 from .tr import QT_TR_NOOP, tr
 
-__all__ = ["WORDS", "error_text", "shown", "shown_lines", "word"]
+__all__ = ["OS_ERROR_TEXTS", "WORDS", "error_text", "os_error_text", "shown", "shown_lines", "word"]
 
 #: Code words of the core shown as they are in English (a touch's flag, a verdict's state, a slip kind), by value.
 WORDS: dict[str, str] = {
@@ -50,6 +52,33 @@ WORDS: dict[str, str] = {
 }
 
 
+#: errno -> what the GUI says when a file cannot be read or written, ``{0}`` the file's name (the system's own words,
+#: ``OSError.strerror``, are in the language the system was installed in).
+OS_ERROR_TEXTS: dict[int, str] = {
+    errno.ENOENT: QT_TR_NOOP("{0}: no such file or folder"),
+    errno.EACCES: QT_TR_NOOP("{0}: permission denied"),
+    errno.EPERM: QT_TR_NOOP("{0}: operation not permitted"),
+    errno.ENOSPC: QT_TR_NOOP("{0}: no space left on the disk"),
+    errno.EROFS: QT_TR_NOOP("{0}: the disk is read-only"),
+    errno.EEXIST: QT_TR_NOOP("{0}: already exists"),
+    errno.EISDIR: QT_TR_NOOP("{0}: is a folder, not a file"),
+    errno.ENOTDIR: QT_TR_NOOP("{0}: a part of the path is a file, not a folder"),
+    errno.ENAMETOOLONG: QT_TR_NOOP("{0}: the name is too long"),
+    errno.EBUSY: QT_TR_NOOP("{0}: in use by another program"),
+}
+if hasattr(errno, "EDQUOT"):  # not on Windows
+    OS_ERROR_TEXTS[errno.EDQUOT] = QT_TR_NOOP("{0}: disk quota exceeded")
+
+
+def os_error_text(exc: OSError) -> str:
+    """An OS error on a file in the installed language: ``"<file>: no such file or folder"`` and the like for the
+    common errnos (:data:`OS_ERROR_TEXTS`); any other error, or one that names no file, as ``str(exc)``."""
+    text = OS_ERROR_TEXTS.get(exc.errno)
+    if text is None or exc.filename is None:
+        return str(exc)
+    return tr(text).format(os.fsdecode(exc.filename) if isinstance(exc.filename, bytes) else exc.filename)
+
+
 def shown(text: object) -> str:
     """``text`` as the GUI shows it: a :class:`~core.note.Note` translated, anything else as ``str(text)``."""
     if isinstance(text, Note):
@@ -64,8 +93,8 @@ def shown_lines(texts: Iterable[object], sep: str = "\n") -> str:
 
 def error_text(exc: BaseException) -> str:
     """``str(exc)`` in the installed language: the core's message of a BaseCal, robot or sensor error (or of a
-    ``ValueError(Note)``) translated; file, line, field, controller, address and port kept as they are
-    (``str()`` of an exception would lose the Note)."""
+    ``ValueError(Note)``) translated, an OS error on a file by :func:`os_error_text`; file, line, field,
+    controller, address and port kept as they are (``str()`` of an exception would lose the Note)."""
     if isinstance(exc, SessionError):
         return str(SessionError(shown(exc.problem), exc.file, exc.line, exc.field))
     if isinstance(exc, CalibrationError):
@@ -81,6 +110,8 @@ def error_text(exc: BaseException) -> str:
         return f"{exc.port}: {shown(exc.reason)}"
     if len(exc.args) == 1 and isinstance(exc.args[0], Note):
         return shown(exc.args[0])
+    if isinstance(exc, OSError):
+        return os_error_text(exc)
     return str(exc)
 
 

@@ -79,6 +79,8 @@ def render_pdf(report: Any, path: str | os.PathLike[str]) -> None:
     from PySide6.QtCore import QMarginsF, QUrl
     from PySide6.QtGui import QFont, QPageLayout, QPageSize, QPdfWriter, QTextDocument
 
+    from calib_gui.tr import tr
+
     target = Path(path)
     doc = QTextDocument()
     doc.setDefaultFont(QFont("DejaVu Sans", 9))
@@ -94,4 +96,4 @@ def render_pdf(report: Any, path: str | os.PathLike[str]) -> None:
     doc.print_(writer)  # 2 cm margins and page numbers (QTextDocument.print_ on an unpaginated document)
     del writer  # closes the file
     if not target.exists() or target.stat().st_size == 0:
-        raise OSError(f"{target}: Qt wrote no PDF (is the folder writable?)")
+        raise OSError(tr("{0}: Qt wrote no PDF (is the folder writable?)").format(target))

@@ -5,6 +5,7 @@ from collections.abc import Callable
 
 from PySide6.QtWidgets import QMessageBox, QWidget
 
+from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.errors import BaseCalError
 
@@ -27,7 +28,7 @@ def offer_recovery(parent: QWidget, autosaver: Autosaver, ctl: SessionController
         try:
             session = store.load(rec)
         except BaseCalError as exc:
-            show_status(tr("Recovery copy unreadable: {0}").format(exc))
+            show_status(tr("Recovery copy unreadable: {0}").format(error_text(exc)))
             store.discard(rec)
             continue
         ctl.set_session(session, rec.original, dirty=True)

@@ -28,6 +28,8 @@ from pathlib import Path
 
 from PySide6.QtCore import QFileDevice, QIODevice, QLockFile, QObject, QRunnable, QSaveFile, QThreadPool, QTimer, Signal, Slot
 
+from calib_gui.core_text import error_text
+from calib_gui.tr import tr
 from core.io.session_file import dumps_session, load_session
 from core.model.session import Session
 
@@ -60,17 +62,19 @@ _OWNER_RW = QFileDevice.Permission.ReadOwner | QFileDevice.Permission.WriteOwner
 
 
 def _write_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file; an :class:`OSError` in the installed language (with Qt's
+    reason) when it fails."""
     f = QSaveFile(str(path))
     if not f.open(QIODevice.OpenModeFlag.WriteOnly):
-        raise OSError(f"{path}: {f.errorString()}")
+        raise OSError(tr("{0}: cannot open for writing ({1})").format(path, f.errorString()))
     if f.write(data) != len(data):
         err = f.errorString()
         f.cancelWriting()
         f.commit()
-        raise OSError(f"{path}: {err}")
+        raise OSError(tr("{0}: cannot write ({1})").format(path, err))
     f.setPermissions(_OWNER_RW)  # the temporary file, renamed over the copy: never readable by others
     if not f.commit():
-        raise OSError(f"{path}: {f.errorString()}")
+        raise OSError(tr("{0}: cannot write ({1})").format(path, f.errorString()))
     os.chmod(path, FILE_MODE)
 
 
@@ -93,7 +97,7 @@ class RecoveryStore:
         self._lock = self._lock_for(self.slot)
         self._held: dict[str, QLockFile] = {}
         if not self._lock.tryLock(0):
-            raise OSError(f"{self.folder}: cannot lock recovery slot {self.slot} ({self._lock.error()})")
+            raise OSError(tr("{0}: cannot lock recovery slot {1} ({2})").format(self.folder, self.slot, self._lock.error()))
         os.chmod(self.folder / f"{self.slot}.lock", FILE_MODE)
 
     def _lock_for(self, slot: str) -> QLockFile:
@@ -122,7 +126,7 @@ class RecoveryStore:
         for p in self._paths(self.slot):
             try:
                 p.unlink()
-            except FileNotFoundError:
+            except (FileNotFoundError, NotADirectoryError):  # no copy there (the folder is gone, or is a file now)
                 pass
 
     def release(self) -> None:
@@ -307,7 +311,7 @@ class Autosaver(QObject):
     def _report(self, path: Path | None, exc: OSError | None) -> None:
         if exc is not None or path is None:
             _log.warning("recovery copy failed: %s", exc)
-            self.failed.emit(f"Recovery copy could not be written: {exc}")
+            self.failed.emit(tr("Recovery copy could not be written: {0}").format(error_text(exc) if exc else ""))
             return
         self.saved.emit(str(path))
 

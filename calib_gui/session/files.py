@@ -102,7 +102,7 @@ class SessionFiles:
         if loaded is None:
             if not isinstance(exc, BaseCalError):
                 _log.error("opening %s failed", path, exc_info=exc)
-            self.openFailed.emit(error_text(exc) if isinstance(exc, BaseCalError) else f"{path}: cannot open: {exc}")
+            self.openFailed.emit(error_text(exc) if isinstance(exc, BaseCalError) else tr("{0}: cannot open: {1}").format(path, error_text(exc)))
             return
         self.scheduler.invalidate()
         self.document.reset(loaded[0], path, False)

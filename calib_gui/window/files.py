@@ -109,8 +109,8 @@ class SessionFiles:
         except FileChangedError:  # someone else saved it meanwhile: the operator decides
             return changed_on_disk.save_changed_on_disk(self._me(), path)
         except BaseCalError as exc:
-            self.show_status(tr("Save failed: {0}").format(exc))
-            QMessageBox.critical(self._me(), tr("Save failed"), tr("{0}\n\nNothing was lost: the session is still open, and the old file is unchanged.").format(exc))
+            self.show_status(tr("Save failed: {0}").format(error_text(exc)))
+            QMessageBox.critical(self._me(), tr("Save failed"), tr("{0}\n\nNothing was lost: the session is still open, and the old file is unchanged.").format(error_text(exc)))
             return False
         self._add_recent(path)
         self.settings.setValue("last_dir", str(path.resolve().parent))

@@ -2,11 +2,14 @@
 (a file that cannot be read or written) are translated; their English ``str()`` stays as it was."""
 from __future__ import annotations
 
+import errno
+import re
+
 import numpy as np
 import pytest
 
 from calib_gui import core_text
-from calib_gui.core_text import error_text
+from calib_gui.core_text import OS_ERROR_TEXTS, error_text, os_error_text
 from core.controllers.common import ControllerNameError, Frame
 from core.controllers.fanuc import check_uframe, write_program
 
@@ -42,3 +45,43 @@ def test_a_controller_name_errors_hint_is_translated_and_its_english_unchanged(m
     missing = raised(check_uframe, 10, 9)
     assert str(missing) == "<text>: UFRAME[10] does not exist on this controller (expected 1..9)"
     assert error_text(missing) == "<text>: <UFRAME[10] does not exist on this controller>< (expected <1..9>)>"
+
+
+def os_error(call, *args) -> OSError:
+    """The OSError a real file operation raises."""
+    with pytest.raises(OSError) as info:
+        call(*args)
+    return info.value
+
+
+def test_an_os_error_on_a_file_names_it_in_the_installed_language(marking, tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    under_a_file = os_error(open, blocker / "report.pdf", "w")
+    assert under_a_file.errno == errno.ENOTDIR
+    assert error_text(under_a_file) == f"<{blocker / 'report.pdf'}: a part of the path is a file, not a folder>"
+    missing = os_error(open, tmp_path / "gone" / "cell.yaml")
+    assert missing.errno == errno.ENOENT
+    assert os_error_text(missing) == f"<{tmp_path / 'gone' / 'cell.yaml'}: no such file or folder>"
+    assert error_text(os_error(blocker.mkdir)) == f"<{blocker}: already exists>"
+    assert error_text(os_error(blocker.rmdir)) == f"<{blocker}: a part of the path is a file, not a folder>"
+
+
+def test_other_os_errors_keep_the_systems_words(marking):
+    odd = OSError(errno.EIO, "Input/output error", "/dev/sdz")
+    assert errno.EIO not in OS_ERROR_TEXTS and error_text(odd) == str(odd) == "[Errno 5] Input/output error: '/dev/sdz'"
+    nameless = OSError(errno.ENOENT, "No such file or directory")
+    assert error_text(nameless) == str(nameless)
+    assert error_text(OSError("the recovery folder: cannot lock slot 3")) == "the recovery folder: cannot lock slot 3"
+
+
+def test_every_os_error_text_names_the_file_and_is_listed_for_translation():
+    assert {errno.ENOENT, errno.EACCES, errno.EPERM, errno.ENOSPC, errno.EROFS, errno.EEXIST, errno.EISDIR,
+            errno.ENOTDIR, errno.ENAMETOOLONG, errno.EBUSY} <= set(OS_ERROR_TEXTS)
+    assert all(re.fullmatch(r"\{0\}: [^{}]+", t) for t in OS_ERROR_TEXTS.values())
+
+
+def test_an_os_error_in_chinese(chinese, tmp_path):
+    missing = os_error(open, tmp_path / "gone" / "cell.yaml")
+    text = error_text(missing)
+    assert text.startswith(f"{tmp_path / 'gone' / 'cell.yaml'}") and re.search(r"[\u4e00-\u9fff]", text), text

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -191,3 +192,27 @@ def test_a_big_session_is_copied_on_a_worker_and_edits_meanwhile_go_into_the_nex
     assert not store.session_file.exists()
     saver.close()
     assert not (tmp_path / "rec" / f"{store.slot}.lock").exists()
+
+
+def test_a_failing_recovery_copy_is_told_in_the_installed_language_and_names_the_file(main_window, qtbot, tmp_path,
+                                                                                       monkeypatch):
+    from calib_gui import core_text
+    from calib_gui.session import autosave
+
+    def marked(text: str, *_: object) -> str:  # a fake translation: each translated text in angle brackets
+        return "<" + text + ">"
+
+    monkeypatch.setattr(autosave, "tr", marked)
+    monkeypatch.setattr(core_text, "tr", marked)
+    folder = tmp_path / "rec"
+    w = main_window(sample("dual_rb08.yaml"), recovery=folder)
+    for p in folder.iterdir():
+        p.unlink()
+    folder.rmdir()
+    folder.write_text("not a folder any more")  # the copy goes under a regular file: Qt cannot open it
+    edit(w)
+    with qtbot.waitSignal(w.autosaver.failed) as sig:
+        w.autosaver.save_now()
+    copy = w.autosaver.store.session_file
+    assert re.fullmatch(rf"<Recovery copy could not be written: <{re.escape(str(copy))}: cannot open for writing \(.+\)>>",
+                        sig.args[0]), sig.args[0]
