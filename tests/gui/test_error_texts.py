@@ -1,0 +1,87 @@
+"""Errors in the user's language: a controller file error's hint (what was expected) and an OS error
+(a file that cannot be read or written) are translated; their English ``str()`` stays as it was."""
+from __future__ import annotations
+
+import errno
+import re
+
+import numpy as np
+import pytest
+
+from calib_gui import core_text
+from calib_gui.core_text import OS_ERROR_TEXTS, error_text, os_error_text
+from core.controllers.common import ControllerNameError, Frame
+from core.controllers.fanuc import check_uframe, write_program
+
+
+def marked(text: str, *_: object) -> str:
+    """A fake translation: the English source in angle brackets, so each translated part shows."""
+    return "<" + text + ">"
+
+
+@pytest.fixture
+def marking(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(core_text, "tr", marked)
+
+
+def raised(call, *args, **kw) -> ControllerNameError:
+    with pytest.raises(ControllerNameError) as info:
+        call(*args, **kw)
+    return info.value
+
+
+def test_a_controller_name_errors_hint_is_translated_and_its_english_unchanged(marking):
+    T = np.eye(4)
+    out_of_range = raised(write_program, [Frame("table", T, number=12)], "R1", max_uframes=9)
+    # the English the f-strings made: f"{where}: {problem} (expected {what} {low}..{high})"
+    assert str(out_of_range) == "<text>: UFRAME 12 for 'table' is out of range (expected UFRAME 1..9)"
+    assert error_text(out_of_range) == "<text>: <UFRAME 12 for 'table' is out of range>< (expected <UFRAME 1..9>)>"
+    twice = raised(write_program, [Frame("table", T), Frame("table", T)], "R1")
+    assert str(twice) == "<text>: frame name 'table' is given twice (expected one frame per name)"
+    assert error_text(twice) == "<text>: <<frame> name 'table' is given twice>< (expected <one <frame> per name>)>"
+    taken = raised(write_program, [Frame("a", T, number=3), Frame("b", T, number=3)], "R1")
+    assert str(taken) == "<text>: UFRAME 3 is given twice (expected one frame per UFRAME)"
+    assert error_text(taken).endswith("< (expected <one frame per UFRAME>)>")
+    missing = raised(check_uframe, 10, 9)
+    assert str(missing) == "<text>: UFRAME[10] does not exist on this controller (expected 1..9)"
+    assert error_text(missing) == "<text>: <UFRAME[10] does not exist on this controller>< (expected <1..9>)>"
+
+
+def os_error(call, *args) -> OSError:
+    """The OSError a real file operation raises."""
+    with pytest.raises(OSError) as info:
+        call(*args)
+    return info.value
+
+
+def test_an_os_error_on_a_file_names_it_in_the_installed_language(marking, tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    under_a_file = os_error(open, blocker / "report.pdf", "w")
+    assert under_a_file.errno == errno.ENOTDIR
+    assert error_text(under_a_file) == f"<{blocker / 'report.pdf'}: a part of the path is a file, not a folder>"
+    missing = os_error(open, tmp_path / "gone" / "cell.yaml")
+    assert missing.errno == errno.ENOENT
+    assert os_error_text(missing) == f"<{tmp_path / 'gone' / 'cell.yaml'}: no such file or folder>"
+    assert error_text(os_error(blocker.mkdir)) == f"<{blocker}: already exists>"
+    assert error_text(os_error(blocker.rmdir)) == f"<{blocker}: a part of the path is a file, not a folder>"
+
+
+def test_other_os_errors_keep_the_systems_words(marking):
+    odd = OSError(errno.EIO, "Input/output error", "/dev/sdz")
+    assert errno.EIO not in OS_ERROR_TEXTS and error_text(odd) == str(odd) == "[Errno 5] Input/output error: '/dev/sdz'"
+    nameless = OSError(errno.ENOENT, "No such file or directory")
+    assert error_text(nameless) == str(nameless)
+    assert error_text(OSError("the recovery folder: cannot lock slot 3")) == "the recovery folder: cannot lock slot 3"
+
+
+def test_every_os_error_text_names_the_file_and_is_listed_for_translation():
+    assert {errno.ENOENT, errno.EACCES, errno.EPERM, errno.ENOSPC, errno.EROFS, errno.EEXIST, errno.EISDIR,
+            errno.ENOTDIR, errno.ENAMETOOLONG, errno.EBUSY} <= set(OS_ERROR_TEXTS)
+    assert all(re.fullmatch(r"\{0\}: [^{}]+", t) for t in OS_ERROR_TEXTS.values())
+
+
+def test_an_os_error_in_chinese(chinese, tmp_path):
+    missing = os_error(open, tmp_path / "gone" / "cell.yaml")
+    text = error_text(missing)
+    assert text.startswith(f"{tmp_path / 'gone' / 'cell.yaml'}") and re.search(r"[\u4e00-\u9fff]", text), text
