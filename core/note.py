@@ -20,10 +20,11 @@ layer, the robot connections included, can make Notes.
 """
 from __future__ import annotations
 
+import errno
 from collections.abc import Iterable
 from typing import Any
 
-__all__ = ["JOIN_TEXTS", "Note", "join_notes", "note_of"]
+__all__ = ["JOIN_TEXTS", "OS_REASON_TEXTS", "Note", "join_notes", "note_of", "os_reason"]
 
 #: Separator -> the template that joins two parts with it (a list of parts is joined pairwise, left to right).
 JOIN_TEXTS = {"; ": "{0}; {1}", ", ": "{0}, {1}", " or ": "{0} or {1}"}
@@ -69,3 +70,36 @@ def note_of(exc: BaseException) -> str:
     if len(exc.args) == 1 and isinstance(exc.args[0], Note):
         return exc.args[0]
     return str(exc)
+
+
+#: errno name -> the C library's words for it (``os.strerror`` as glibc words them), as templates the
+#: GUI translates.  :func:`os_reason` makes a Note of one only when it is the error's own ``strerror`` (a system
+#: that words it otherwise keeps its own words).
+OS_REASON_TEXTS = {
+    "ENOENT": "No such file or directory",
+    "EACCES": "Permission denied",
+    "EPERM": "Operation not permitted",
+    "ENOSPC": "No space left on device",
+    "EROFS": "Read-only file system",
+    "EEXIST": "File exists",
+    "EISDIR": "Is a directory",
+    "ENOTDIR": "Not a directory",
+    "ENAMETOOLONG": "File name too long",
+    "EBUSY": "Device or resource busy",
+    "ECONNREFUSED": "Connection refused",
+    "ETIMEDOUT": "Connection timed out",
+    "EHOSTUNREACH": "No route to host",
+    "ENETUNREACH": "Network is unreachable",
+    "ECONNRESET": "Connection reset by peer",
+    "EPIPE": "Broken pipe",
+}
+
+
+def os_reason(exc: BaseException) -> str:
+    """Why an OS call failed, in the system's words: ``exc.strerror`` (``str(exc)`` when it has none), as a Note
+    when it is one of :data:`OS_REASON_TEXTS` (so a front end shows it in its language; the English is the same)."""
+    reason = getattr(exc, "strerror", None)
+    if not reason:
+        return str(exc)
+    known = OS_REASON_TEXTS.get(errno.errorcode.get(getattr(exc, "errno", None) or 0, ""))
+    return Note(known) if known == reason else str(reason)

@@ -58,7 +58,7 @@ from core.export.report_html import Report, build_report
 from core.export.tables import FORMULA_START, csv_cell, frames_csv, touches_csv
 from core.io.session_file import dumps_session, dumps_yaml, session_to_dict
 from core.model.session import Session
-from core.note import Note
+from core.note import Note, os_reason
 from core.present.text import undetermined_sigmas
 from core.solve import Results
 from core.version import __version__
@@ -125,7 +125,7 @@ def check_destination(dest_root: Path) -> Path:
     except FileExistsError:
         raise ExportError(Note("{0}: cannot create export folder: it exists and is not a folder", dest_root)) from None
     except OSError as exc:
-        raise ExportError(Note("{0}: cannot create export folder: {1}", dest_root, exc.strerror or exc)) from None
+        raise ExportError(Note("{0}: cannot create export folder: {1}", dest_root, os_reason(exc))) from None
     if not dest_root.is_dir():
         raise ExportError(Note("{0}: cannot create export folder: it exists and is not a folder", dest_root))
     return dest_root
@@ -147,7 +147,7 @@ def staging_folder(dest_root: Path) -> Path:
     try:
         return Path(tempfile.mkdtemp(prefix=STAGING_PREFIX, suffix=STAGING_SUFFIX, dir=dest_root))
     except OSError as exc:
-        raise ExportError(Note("{0}: cannot create export folder: {1}", dest_root, exc.strerror or exc)) from None
+        raise ExportError(Note("{0}: cannot create export folder: {1}", dest_root, os_reason(exc))) from None
 
 
 def publish(staging: Path, dest_root: Path, stem: str, now: _dt.datetime) -> Path:
@@ -166,7 +166,7 @@ def publish(staging: Path, dest_root: Path, stem: str, now: _dt.datetime) -> Pat
         except OSError as exc:
             if os.path.lexists(folder):
                 continue  # taken between the check and the rename
-            raise ExportError(Note("{0}: cannot create export folder: {1}", folder, exc.strerror or exc)) from None
+            raise ExportError(Note("{0}: cannot create export folder: {1}", folder, os_reason(exc))) from None
         return folder
     raise ExportError(Note("{0}: cannot create export folder: {1} bundles named {2} already exist", dest_root, MAX_SAME_SECOND, base))
 
@@ -270,7 +270,7 @@ class _Writer:
             with open(path, "xb") as fh:
                 fh.write(data)
         except OSError as exc:
-            raise ExportError(Note("{0}: cannot write export: {1}", path, exc.strerror or exc)) from None
+            raise ExportError(Note("{0}: cannot write export: {1}", path, os_reason(exc))) from None
         self.files.append(path)
         return path
 

@@ -15,7 +15,7 @@ import time
 from pathlib import Path
 
 from core.errors import SessionError
-from core.note import Note
+from core.note import Note, os_reason
 
 #: A save writes ``.<name>.<8 random characters>.tmp`` beside the file and renames it; one left by a save
 #: that was killed (``kill -9``, a power cut) and older than this is removed by the next save of that file.
@@ -55,7 +55,7 @@ def write_atomic(target: Path, text: str) -> None:
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
     except OSError as exc:
-        raise SessionError(Note("cannot save: {0}", exc.strerror), str(target)) from None
+        raise SessionError(Note("cannot save: {0}", os_reason(exc)), str(target)) from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
@@ -72,7 +72,7 @@ def write_atomic(target: Path, text: str) -> None:
             os.unlink(tmp)
         except OSError:
             pass
-        raise SessionError(Note("cannot save: {0}", exc.strerror or exc), str(target)) from None
+        raise SessionError(Note("cannot save: {0}", os_reason(exc)), str(target)) from None
     try:  # make the rename itself durable
         dfd = os.open(folder, os.O_RDONLY)
         try:

@@ -31,7 +31,7 @@ from pathlib import Path
 
 from core.errors import SessionError
 from core.model.session import ALIGNMENTS, ANGLE_UNITS, LENGTH_UNITS, Touch, Units
-from core.note import Note
+from core.note import Note, os_reason
 
 _NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 _BRACKET = re.compile(r"^(.*?)\s*[\[(]\s*([^\])]*?)\s*[\])]\s*$")
@@ -254,7 +254,7 @@ def load_point_csv(path: str | os.PathLike[str], n_joints: int | None = None, un
     except IsADirectoryError:
         raise SessionError(Note("is a folder, not a point file"), p.name) from None
     except OSError as exc:
-        raise SessionError(Note("cannot read: {0}", exc.strerror), p.name) from None
+        raise SessionError(Note("cannot read: {0}", os_reason(exc)), p.name) from None
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError:

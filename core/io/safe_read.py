@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from core.errors import SessionError
-from core.note import Note
+from core.note import Note, os_reason
 
 #: Largest input file read, in bytes (16 MiB: about 100,000 touches; the 10,000-per-axis benchmark file is 3 MB).
 MAX_BYTES = 16 * 1024 * 1024
@@ -43,9 +43,9 @@ def _missing(p: Path) -> str:
         try:
             target = os.readlink(p)
         except OSError:
-            return "no such file"
-        return f"no such file: it is a link to '{target}', which does not exist (share not mounted?)"
-    return "no such file"
+            return Note("no such file")
+        return Note("no such file: it is a link to '{0}', which does not exist (share not mounted?)", target)
+    return Note("no such file")
 
 
 def read_limited(path: str | os.PathLike[str], limit: int | None = None) -> bytes:
@@ -67,21 +67,22 @@ def read_limited(path: str | os.PathLike[str], limit: int | None = None) -> byte
     except IsADirectoryError:
         raise SessionError(Note("is a folder, not a session file"), str(p)) from None
     except OSError as exc:
-        raise SessionError(Note("cannot read: {0}", exc.strerror), str(p)) from None
+        raise SessionError(Note("cannot read: {0}", os_reason(exc)), str(p)) from None
     try:
         st = os.fstat(fd)
         mode = st.st_mode
         if stat.S_ISDIR(mode):
             raise SessionError(Note("is a folder, not a session file"), str(p))
         if not stat.S_ISREG(mode):
-            kind = "a FIFO" if stat.S_ISFIFO(mode) else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) else "a socket or other special file"
+            kind = Note("a FIFO") if stat.S_ISFIFO(mode) else Note("a device") if stat.S_ISCHR(mode) or stat.S_ISBLK(mode) \
+                else Note("a socket or other special file")
             raise SessionError(Note("not a regular file ({0}): read sessions from ordinary files", kind), str(p))
         if st.st_size > limit:
             raise SessionError(Note("file is larger than the limit of {0} ({1})", _size_text(limit), _size_text(st.st_size)), str(p))
         with os.fdopen(fd, "rb", closefd=False) as f:
             data = f.read(limit + 1)  # the file may have grown since fstat
     except OSError as exc:
-        raise SessionError(Note("cannot read: {0}", exc.strerror), str(p)) from None
+        raise SessionError(Note("cannot read: {0}", os_reason(exc)), str(p)) from None
     finally:
         os.close(fd)
     if len(data) > limit:

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
-from core.note import Note, note_of
+from core.note import Note, note_of, os_reason
 
 from .base import (
     BadRobotURLError,
@@ -146,7 +146,7 @@ class KukaRobot(ThreadedRobot):
         except TimeoutError:
             return None
         except OSError as exc:
-            raise self.error(RobotLostError, Note("KUKAVARPROXY connection lost ({0})", exc.strerror or exc)) from None
+            raise self.error(RobotLostError, Note("KUKAVARPROXY connection lost ({0})", os_reason(exc))) from None
         except Exception as exc:  # noqa: BLE001 - py-openshowvar lets struct.error through on a short answer
             if getattr(self._client, "rsp", None) == b"":
                 raise self.error(RobotLostError, Note("KUKAVARPROXY closed the connection")) from None

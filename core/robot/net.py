@@ -5,7 +5,7 @@ from __future__ import annotations
 import errno
 import socket
 
-from core.note import Note
+from core.note import Note, os_reason
 
 from .base import RobotConnectError, ThreadedRobot
 
@@ -20,7 +20,7 @@ def describe_socket_error(exc: BaseException, port: int) -> str:
         return Note("no answer on port {0} (timed out; wrong address or firewall?)", port)
     if isinstance(exc, socket.gaierror):
         return Note("unknown host name")
-    return Note("cannot connect to port {0} ({1})", port, exc.strerror or exc) if isinstance(exc, OSError) else str(exc)
+    return Note("cannot connect to port {0} ({1})", port, os_reason(exc)) if isinstance(exc, OSError) else str(exc)
 
 
 def connect_socket(robot: ThreadedRobot, host: str, port: int, timeout: float, hint: str = "") -> socket.socket:

@@ -41,7 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.poses import matrix_from_convention
-from core.note import Note, note_of
+from core.note import Note, note_of, os_reason
 
 from .base import (
     BadRobotURLError,
@@ -161,7 +161,7 @@ class YaskawaRobot(ThreadedRobot):
             sock.connect((self.host, self.port))  # connected UDP: a closed port shows as "refused"
         except OSError as exc:
             sock.close()
-            raise self.error(RobotConnectError, Note("cannot reach UDP port {0} ({1})", self.port, exc.strerror or exc)) from None
+            raise self.error(RobotConnectError, Note("cannot reach UDP port {0} ({1})", self.port, os_reason(exc))) from None
         sock.settimeout(self.io_timeout)
         self._sock = sock
 

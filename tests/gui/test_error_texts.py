@@ -12,6 +12,9 @@ from calib_gui import core_text
 from calib_gui.core_text import OS_ERROR_TEXTS, error_text, os_error_text
 from core.controllers.common import ControllerNameError, Frame
 from core.controllers.fanuc import check_uframe, write_program
+from core.errors import SessionError
+from core.io.safe_read import read_limited
+from core.note import Note, os_reason
 
 
 def marked(text: str, *_: object) -> str:
@@ -85,3 +88,26 @@ def test_an_os_error_in_chinese(chinese, tmp_path):
     missing = os_error(open, tmp_path / "gone" / "cell.yaml")
     text = error_text(missing)
     assert text.startswith(f"{tmp_path / 'gone' / 'cell.yaml'}") and re.search(r"[\u4e00-\u9fff]", text), text
+
+
+def test_the_cores_os_reasons_are_the_systems_words_and_translated(marking, tmp_path):
+    """The core wraps an OS error's reason into its own messages (``cannot read: {0}``): the English is the
+    system's ``strerror``, a Note when it is one of the listed words, so the GUI translates that part too."""
+    missing = os_error(open, tmp_path / "gone.yaml")
+    reason = os_reason(missing)
+    assert reason == missing.strerror == "No such file or directory" and isinstance(reason, Note)
+    blocker = tmp_path / "a-file"
+    blocker.write_text("x")
+    assert os_reason(os_error(open, blocker / "x", "w")) == "Not a directory"
+    odd = OSError(errno.EIO, "Input/output error")  # not listed: the words as they are, untranslated
+    assert os_reason(odd) == "Input/output error" and not isinstance(os_reason(odd), Note)
+    worded_otherwise = OSError(errno.ENOENT, "Datei nicht gefunden")  # a system that words it otherwise
+    assert os_reason(worded_otherwise) == "Datei nicht gefunden" and not isinstance(os_reason(worded_otherwise), Note)
+    assert os_reason(OSError("socket closed")) == "socket closed"  # no strerror: str(exc)
+    with pytest.raises(SessionError) as info:
+        read_limited(blocker / "cell.yaml")
+    assert str(info.value) == f"{blocker / 'cell.yaml'}: cannot read: Not a directory"  # the English as before
+    assert error_text(info.value) == f"{blocker / 'cell.yaml'}: <cannot read: <Not a directory>>"
+    with pytest.raises(SessionError) as info:
+        read_limited(tmp_path / "gone.yaml")
+    assert error_text(info.value) == f"{tmp_path / 'gone.yaml'}: <no such file>"
