@@ -293,7 +293,12 @@ class SessionController(StructureEdits, SessionFiles, LaserAlignment, RobotRecor
         if path is None or path.touch is None:
             self.statusMessage.emit(tr("Cannot apply the suggestion: {0} is not a touch").format(s.where))
             return False
-        ref = ListRef("axis", path.positioner, path.axis or 0) if path.positioner is not None else ListRef("pair", path.pair or 0)
+        if path.positioner is not None:
+            ref = ListRef("axis", path.positioner, path.axis or 0)
+        elif path.track is not None:
+            ref = ListRef("track", path.track)
+        else:
+            ref = ListRef("pair", path.pair or 0)
         rows = ref.resolve(self.session)
         if rows is None or not 0 <= path.touch < len(rows):
             self.statusMessage.emit(tr("Cannot apply the suggestion: {0} is gone").format(s.label))

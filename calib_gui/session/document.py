@@ -20,15 +20,16 @@ from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QUndoCommand, QUndoStack
 
 from calib_gui.tr import tr
-from core.model.paths import SessionPath, pair_path, positioner_path
-from core.model.session import PairTouch, Session, Touch
+from core.model.paths import SessionPath, pair_path, positioner_path, track_path
+from core.model.session import PairTouch, Session, Touch, TrackTouch
 
-AnyTouch = Touch | PairTouch
+AnyTouch = Touch | PairTouch | TrackTouch
 
 
 @dataclass(frozen=True)
 class ListRef:
-    """A touch list of the session: one positioner axis (``kind='axis'``) or one pair (``'pair'``)."""
+    """A touch list of the session: one positioner axis (``kind='axis'``), one pair (``'pair'``) or the
+    fixed-point touches of one track (``'track'``, ``index`` into ``session.tracks``)."""
 
     kind: str
     index: int
@@ -36,7 +37,9 @@ class ListRef:
 
     @cached_property
     def path(self) -> SessionPath:
-        """The list's :class:`~core.model.paths.SessionPath` (an axis or a pair)."""
+        """The list's :class:`~core.model.paths.SessionPath` (an axis, a pair or a track)."""
+        if self.kind == "track":
+            return track_path(self.index)
         return positioner_path(self.index, self.axis) if self.kind == "axis" else pair_path(self.index)
 
     def resolve(self, session: Session) -> list[Any] | None:
@@ -47,13 +50,15 @@ class ListRef:
         try:
             if self.kind == "axis":
                 return session.positioners[self.index].axes[self.axis].touches
+            if self.kind == "track":
+                return session.tracks[self.index].touches
             return session.pairs[self.index].touches
         except IndexError:
             return None
 
     @property
     def where(self) -> str:
-        """Session path as used in core problems: ``positioners[0].axes[1]`` or ``pairs[2]``."""
+        """Session path as used in core problems: ``positioners[0].axes[1]``, ``pairs[2]`` or ``tracks[0]``."""
         return str(self.path)
 
     def touch_where(self, row: int) -> str:
@@ -100,6 +105,11 @@ def describe_where(session: Session, where: str) -> str:
                 parts.append(axis.name)
                 if path.touch is not None:
                     parts.append(axis.touches[path.touch].label or tr("row {0}").format(path.touch + 1))
+        elif path.track is not None:
+            track = session.tracks[path.track]
+            parts.append(tr("track of {0}").format(track.robot))
+            if path.touch is not None:
+                parts.append(track.touches[path.touch].label or tr("row {0}").format(path.touch + 1))
         else:
             pair = session.pairs[path.pair]  # type: ignore[index]
             parts.append(tr("pair {0}-{1}").format(pair.master, pair.slave))

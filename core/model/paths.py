@@ -2,7 +2,8 @@
 
 The text form is the one every message and results document uses:
 ``positioners[0]``, ``positioners[0].axes[1]``, ``positioners[0].axes[1].touches[2]``,
-``positioners[0].checks[1]``, ``pairs[2]``, ``pairs[2].touches[3]``, ``pairs[2].checks[0]``.
+``positioners[0].checks[1]``, ``pairs[2]``, ``pairs[2].touches[3]``, ``pairs[2].checks[0]``,
+``tracks[0]``, ``tracks[0].touches[4]`` (a robot's fixed-point touches at several track values).
 :class:`SessionPath` is that text as a value: build it from indices, ``str()`` it, parse it
 back (:meth:`SessionPath.parse`, or :meth:`SessionPath.split` for a path followed by a field
 such as ``.joints``), and walk a session to the object it names (:meth:`SessionPath.resolve`).
@@ -17,7 +18,8 @@ from .session import Session
 
 _PATH = re.compile(
     r"(?:positioners\[(?P<p>\d+)\](?:\.axes\[(?P<a>\d+)\](?:\.touches\[(?P<t>\d+)\])?|\.checks\[(?P<pc>\d+)\])?"
-    r"|pairs\[(?P<q>\d+)\](?:\.touches\[(?P<qt>\d+)\]|\.checks\[(?P<qc>\d+)\])?)"
+    r"|pairs\[(?P<q>\d+)\](?:\.touches\[(?P<qt>\d+)\]|\.checks\[(?P<qc>\d+)\])?"
+    r"|tracks\[(?P<k>\d+)\](?:\.touches\[(?P<kt>\d+)\])?)"
 )
 
 
@@ -27,10 +29,10 @@ def _opt(value: str | None) -> int | None:
 
 @dataclass(frozen=True)
 class SessionPath:
-    """A positioner, axis, touch, check or pair of a session, by index.
+    """A positioner, axis, touch, check, pair or track of a session, by index.
 
-    Exactly one of ``positioner`` and ``pair`` is set; ``axis`` only with a
-    positioner; ``touch`` with an axis or a pair; ``check`` with a positioner
+    Exactly one of ``positioner``, ``pair`` and ``track`` is set; ``axis`` only with a
+    positioner; ``touch`` with an axis, a pair or a track; ``check`` with a positioner
     or a pair (never with ``touch``).
     """
 
@@ -39,10 +41,13 @@ class SessionPath:
     touch: int | None = None
     pair: int | None = None
     check: int | None = None
+    track: int | None = None
 
     def __post_init__(self) -> None:
-        if (self.positioner is None) == (self.pair is None):
-            raise ValueError("a session path names either a positioner or a pair")
+        if sum(v is not None for v in (self.positioner, self.pair, self.track)) != 1:
+            raise ValueError("a session path names one positioner, pair or track")
+        if self.track is not None and self.check is not None:
+            raise ValueError("a track has touches, not checks")
         if self.axis is not None and self.positioner is None:
             raise ValueError("an axis path needs a positioner")
         if self.touch is not None and self.check is not None:
@@ -51,15 +56,15 @@ class SessionPath:
             raise ValueError("a positioner touch path needs an axis")
         if self.check is not None and self.axis is not None:
             raise ValueError("checks belong to a positioner, not to an axis")
-        for name in ("positioner", "axis", "touch", "pair", "check"):
+        for name in ("positioner", "axis", "touch", "pair", "check", "track"):
             value = getattr(self, name)
             if value is not None and value < 0:
                 raise ValueError(f"session path {name} index must be >= 0, got {value}")
 
     # ------------------------------------------------------------ building
     def with_touch(self, touch: int) -> SessionPath:
-        """The path of touch ``touch`` of this axis or pair."""
-        return SessionPath(self.positioner, self.axis, touch, self.pair)
+        """The path of touch ``touch`` of this axis, pair or track."""
+        return SessionPath(self.positioner, self.axis, touch, self.pair, track=self.track)
 
     def with_check(self, check: int) -> SessionPath:
         """The path of check ``check`` of this positioner or pair."""
@@ -71,14 +76,14 @@ class SessionPath:
 
     @property
     def top(self) -> SessionPath:
-        """The positioner or pair this path is in."""
-        return SessionPath(self.positioner, pair=self.pair)
+        """The positioner, pair or track this path is in."""
+        return SessionPath(self.positioner, pair=self.pair, track=self.track)
 
     @property
     def parent(self) -> SessionPath | None:
-        """One level up (a touch's axis or pair, an axis's positioner); None for a positioner or pair."""
+        """One level up (a touch's axis, pair or track, an axis's positioner); None for a positioner, pair or track."""
         if self.touch is not None:
-            return SessionPath(self.positioner, self.axis, pair=self.pair)
+            return SessionPath(self.positioner, self.axis, pair=self.pair, track=self.track)
         if self.check is not None or self.axis is not None:
             return self.top
         return None
@@ -89,8 +94,10 @@ class SessionPath:
             text = f"positioners[{self.positioner}]"
             if self.axis is not None:
                 text += f".axes[{self.axis}]"
-        else:
+        elif self.pair is not None:
             text = f"pairs[{self.pair}]"
+        else:
+            text = f"tracks[{self.track}]"
         if self.touch is not None:
             text += f".touches[{self.touch}]"
         if self.check is not None:
@@ -106,8 +113,10 @@ class SessionPath:
         g = m.groupdict()
         if g["p"] is not None:
             path = cls(int(g["p"]), _opt(g["a"]), _opt(g["t"]), check=_opt(g["pc"]))
-        else:
+        elif g["q"] is not None:
             path = cls(pair=int(g["q"]), touch=_opt(g["qt"]), check=_opt(g["qc"]))
+        else:
+            path = cls(track=int(g["k"]), touch=_opt(g["kt"]))
         return path, text[m.end():]
 
     @classmethod
@@ -120,7 +129,7 @@ class SessionPath:
 
     # ------------------------------------------------------------ walking
     def resolve(self, session: Session) -> Any:
-        """The positioner, axis, touch, check or pair of ``session`` this path names (IndexError when it has none)."""
+        """The positioner, axis, touch, check, pair or track of ``session`` this path names (IndexError when it has none)."""
         if self.positioner is not None:
             pos = session.positioners[self.positioner]
             if self.check is not None:
@@ -129,6 +138,9 @@ class SessionPath:
                 return pos
             axis = pos.axes[self.axis]
             return axis if self.touch is None else axis.touches[self.touch]
+        if self.track is not None:
+            track = session.tracks[self.track]
+            return track if self.touch is None else track.touches[self.touch]
         pair = session.pairs[self.pair]  # type: ignore[index]
         if self.check is not None:
             return pair.checks[self.check]
@@ -164,7 +176,12 @@ def pair_path(pair: int, touch: int | None = None) -> SessionPath:
     return SessionPath(pair=pair, touch=touch)
 
 
-__all__ = ["SessionPath", "pair_path", "parent_field", "positioner_path"]
+def track_path(track: int, touch: int | None = None) -> SessionPath:
+    """``tracks[k]`` or ``tracks[k].touches[t]``."""
+    return SessionPath(track=track, touch=touch)
+
+
+__all__ = ["SessionPath", "pair_path", "parent_field", "positioner_path", "track_path"]
 
 
 def touch_label(touch: Any, index: int) -> str:

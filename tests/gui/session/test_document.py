@@ -14,7 +14,7 @@ from calib_gui.session.undo import (
     WorldCommand,
 )
 from core.model import edits
-from core.model.session import Axis, Pair, PairTouch, Positioner, Session, Touch
+from core.model.session import Axis, Pair, PairTouch, Positioner, Session, Touch, Track, TrackTouch
 
 AXIS = ListRef("axis", 0, 1)
 PAIR = ListRef("pair", 0)
@@ -143,3 +143,20 @@ def test_describe_where_in_the_operators_words(doc: SessionDocument) -> None:
     assert describe_where(s, "pairs[0].slave") == "pair A-B"
     assert describe_where(s, "positioners[4]") == "positioners[4]"  # no such positioner: the path as it is
     assert describe_where(s, "touch_sigma.laser") == "touch_sigma.laser"
+
+
+def test_track_list_ref_and_its_words(doc: SessionDocument) -> None:
+    s = doc.session
+    s.tracks = [Track("B", [TrackTouch(0.0, [1.0, 2.0, 3.0], "T1"), TrackTouch(500.0, [1.0, 502.0, 3.0])])]
+    ref = ListRef("track", 0)
+    assert ref.where == "tracks[0]" and ref.touch_where(1) == "tracks[0].touches[1]"
+    assert ref.resolve(s) is s.tracks[0].touches and ListRef("track", 1).resolve(s) is None
+    assert describe_where(s, "tracks[0].touches[0].xyz") == "track of B / T1"
+    assert describe_where(s, "tracks[0].touches[1]") == "track of B / row 2"  # no label: the row number
+    assert describe_where(s, "tracks[0].robot") == "track of B"
+    assert describe_where(s, "tracks[3]") == "tracks[3]"
+    doc.push(SetFieldsCommand(doc, ref, [(0, "track", 10.0), (1, "xyz.1", 501.0)], "edit"))
+    assert s.tracks[0].touches[1].xyz[1] == 501.0
+    assert s.tracks[0].touches[0].track == 10.0
+    doc.undo_stack.undo()
+    assert s.tracks[0].touches[0].track == 0.0 and s.tracks[0].touches[1].xyz[1] == 502.0
