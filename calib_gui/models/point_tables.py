@@ -4,7 +4,7 @@ This module holds the base model (the Qt interface and the controller's
 notifications); its jobs are mixins: editing and validation in
 :mod:`calib_gui.models.editing`, flags, tints and tooltips in
 :mod:`calib_gui.models.appearance`, copy and paste in :mod:`calib_gui.models.paste`.
-The axis and pair tables are in :mod:`calib_gui.models.touch_tables`, the
+The axis, pair and track tables are in :mod:`calib_gui.models.touch_tables`, the
 cells' columns, colours and parsing in :mod:`calib_gui.models.cells`.
 
 The models are the only path by which the GUI edits points: ``setData``,
@@ -169,7 +169,7 @@ class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableMod
         touch = touches[row]
         col = self.columns[index.column()]
         if role == SOURCE_ROLE:
-            return touch.source or "typed"
+            return getattr(touch, "source", None) or "typed"  # a track touch records no source
         if role == _DISPLAY or role == _EDIT:
             if col.kind == "enabled":
                 return None

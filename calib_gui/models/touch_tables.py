@@ -1,4 +1,4 @@
-"""The two point tables: one positioner axis's touches, and one robot pair's common points."""
+"""The point tables: one positioner axis's touches, one robot pair's common points, one track's fixed-point touches."""
 from __future__ import annotations
 
 import math
@@ -8,7 +8,7 @@ from typing import Any
 from PySide6.QtWidgets import QWidget
 
 from calib_gui.tr import tr
-from core.model.session import PairTouch, Touch
+from core.model.session import PairTouch, Touch, TrackTouch
 
 from ..controller import SessionController
 from ..session.document import ListRef
@@ -154,4 +154,56 @@ class PairTableModel(PointTableModel):
         return None
 
 
-__all__ = ["PairTableModel", "TouchTableModel"]
+class TrackTableModel(PointTableModel):
+    """Fixed-point touches of one robot's track (``tracks[k]``): label, track value, X Y Z, alignment, enabled, residual.
+
+    The robot touches one fixed point at several track values; the residual is
+    each touch's distance from the point as the session's track fit predicts it
+    (:attr:`core.calibration.track.TrackFit.residuals`: the pair fit that uses the
+    track when there is one, else the track's own fit).
+    """
+
+    def __init__(self, controller: SessionController, track: int, parent: QWidget | None = None) -> None:
+        super().__init__(controller, ListRef("track", track), parent)
+
+    def robot(self) -> str | None:
+        tracks = self.ctl.session.tracks
+        return tracks[self.ref.index].robot if 0 <= self.ref.index < len(tracks) else None
+
+    def _make_columns(self) -> list[Column]:
+        L = self.ctl.session.units.length
+        if self.robot() is None:
+            return []
+        cols = [Column("label", tr("Label"), kind="text"), Column("track", tr("Track"), L)]
+        cols += [Column(f"xyz.{i}", n, L) for i, n in enumerate("XYZ")]
+        cols += [Column("alignment", tr("Alignment"), kind="alignment"), Column("enabled", tr("Enabled"), kind="enabled"),
+                 Column("residual", tr("Residual"), L, kind="residual")]
+        return cols
+
+    def new_touch(self, row: int) -> TrackTouch:
+        touches = self.touches
+        if row > 0 and row - 1 < len(touches):
+            return self.new_touch_after(touches[row - 1])
+        return TrackTouch(track=None, xyz=[None, None, None], label="T1")
+
+    def new_touch_after(self, above: TrackTouch) -> TrackTouch:
+        # the track moves between these touches: its value is typed for each row (none is taken from above)
+        alignment = "visual" if self.ctl.sensor_connected else above.alignment
+        return TrackTouch(track=None, xyz=[None, None, None], alignment=alignment,
+                          label=_next_label(above.label, f"T{len(self.touches) + 1}"))
+
+    def loo_text(self, loo: dict[str, Any]) -> str:
+        """Never asked: the diagnostics judge positioner and pair touches, not track touches (their residual cell
+        flags a residual over OUTLIER_SIGMAS touch sigmas instead)."""
+        return ""
+
+    def residual(self, row: int) -> float | None:
+        res = self.ctl.results
+        robot = self.robot()
+        fit = res.track(robot) if res is not None and robot is not None else None
+        if fit is None:
+            return None
+        return fit.residuals[row] if row < len(fit.residuals) else None
+
+
+__all__ = ["PairTableModel", "TouchTableModel", "TrackTableModel"]
