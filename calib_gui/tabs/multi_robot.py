@@ -70,6 +70,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         #: One table per session track (``tracks[k]``), in :attr:`track_tabs`.
         self.track_views: list[PointTableView] = []
         self._tracks_shape = -1
+        self._tables_balanced = False  # the pair and track tables' heights shared by their rows (_balance_tables)
         #: Called before focusing a widget of this tab (the window makes the tab current).
         self.reveal: Callable[[], None] = lambda: None
 
@@ -176,7 +177,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
 
     def _make_track_box(self) -> QGroupBox:
         """The tracks' fixed-point touches: one table per track (a tab each, the bar hidden for one), add / remove row."""
-        box = QGroupBox(tr("Track touches: one fixed point at several track values"), self)
+        box = QGroupBox(self)  # titled by _title_track_box: the track shown
         box.setObjectName("trackBox")
         box.setToolTip(tr("The robot on the track touches one fixed point with the track at several values;\n"
                           "the fit finds the track's direction from them (with the pair touches that record a track value)"))
@@ -195,8 +196,15 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         self.track_tabs.setObjectName("trackTabs")
         self.track_tabs.setTabBarAutoHide(True)  # one track: no bar to pick from
         self.track_tabs.setDocumentMode(True)
+        self.track_tabs.currentChanged.connect(self._title_track_box)
         lay.addWidget(self.track_tabs, 1)
         return box
+
+    def _title_track_box(self, *_args: Any) -> None:
+        tracks = self.ctl.session.tracks
+        k = self.track_index
+        robot = tracks[k].robot if 0 <= k < len(tracks) else ""
+        self.track_box.setTitle(tr("Track of {0}: touches of one fixed point at several track values").format(robot))
 
     @property
     def track_index(self) -> int:
@@ -246,8 +254,29 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
             extent = room if wide else self.work_split.height()
             first = table if wide else self._table_height(extent)
             self.work_split.setSizes([first, max(extent - first, 1)])
+            self._tables_balanced = False
         elif wide and self.work_split.sizes()[0] < table:
             self.work_split.setSizes([table, max(room - table, 1)])
+        if not self._tables_balanced:
+            QTimer.singleShot(0, self._balance_tables)  # once the splitter above has laid the tables out
+
+    @staticmethod
+    def _rows_height(view: PointTableView) -> int:
+        """The height that shows a table's header and every row and one more."""
+        rows = view.model().rowCount() + 1
+        return view.horizontalHeader().height() + rows * view.verticalHeader().defaultSectionSize() + 2 * view.frameWidth()
+
+    def _balance_tables(self) -> None:
+        """Share the height between the pair table and the track table by their rows: the pair table as tall as its
+        rows (at most half), the track table the rest.  Done once per arrangement: a dragged handle stays."""
+        pair, track = (self.views[max(self.index, 0)] if self.views else None), self.track_view()
+        extent = self.table_split.height()
+        if pair is None or track is None or not self.track_box.isVisibleTo(self) or extent <= 0:
+            return
+        self._tables_balanced = True
+        chrome = self.pair_tabs.height() - pair.height()  # the pair tabs' bar and frame
+        first = min(chrome + self._rows_height(pair), extent // 2)
+        self.table_split.setSizes([first, max(extent - first - self.table_split.handleWidth(), 1)])
 
     def _table_height(self, extent: int) -> int:
         """Stacked: the height of the choosers and the pair table with every row and one more (and of the track table
@@ -257,8 +286,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
             return int(0.3 * extent)
         tables = [v for v in (view, self.track_view()) if v is not None and v.isVisibleTo(self)]
         chrome = self.work_split.widget(0).height() - sum(v.height() for v in tables)  # choosers, tab bars, the box
-        table = sum(v.horizontalHeader().height() + (v.model().rowCount() + 1) * v.verticalHeader().defaultSectionSize()
-                    + 2 * v.frameWidth() for v in tables)
+        table = sum(self._rows_height(v) for v in tables)
         most = 0.7 if len(tables) > 1 else 0.6
         return int(min(max(chrome + table, 0.3 * extent), most * extent))
 
@@ -423,11 +451,13 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
                 self.show_track_of(pairs[self.index].slave)
         for k, track in enumerate(tracks):
             self.track_tabs.setTabText(k, tr("Track of {0}").format(track.robot))
+        self._title_track_box()
         self.track_box.setVisible(bool(tracks))
 
     def _build_tracks(self, n: int) -> None:
         """One table per track, as :meth:`_build_pairs` does for the pairs (the window wires each: ``viewCreated``)."""
         self._tracks_shape = n
+        self._tables_balanced = False
         self.track_tabs.blockSignals(True)
         while self.track_tabs.count():
             w = self.track_tabs.widget(0)
