@@ -175,8 +175,8 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
         """Point tables report their current touch; switching tab, positioner or pair refocuses the 3D view."""
         for tab in (self.positioner_tab, self.robots_tab):
             tab.viewCreated.connect(self._wire_view)
-            for v in tab.views:
-                self._wire_view(v)
+        for v in self.table_views():
+            self._wire_view(v)
         QApplication.instance().focusChanged.connect(self._focus_changed)
         self.tabs.currentChanged.connect(lambda _i: self._refocus())
         self.positioner_tab.combo.currentIndexChanged.connect(lambda _i: QTimer.singleShot(0, self._refocus))
@@ -204,16 +204,21 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
             if m is not None and ix.isValid():
                 self.ctl.set_current_touch(m.ref, ix.row(), m.columns[ix.column()].key)
 
+    def table_views(self) -> list[PointTableView]:
+        """Every point table: the positioner axes', the pairs' and the tracks'."""
+        return self.positioner_tab.views + self.robots_tab.views + self.robots_tab.track_views
+
     def current_view(self) -> PointTableView | None:
         """The point table the operator worked in last (if still on screen)."""
-        views = self.positioner_tab.views + self.robots_tab.views
-        if self.last_view in views:
+        if self.last_view in self.table_views():
             return self.last_view
         tab = self.tabs.currentWidget()
         if tab is self.positioner_tab and self.positioner_tab.views:
             return self.positioner_tab.views[0]
         if tab is self.robots_tab and self.robots_tab.views:
             return self.robots_tab.views[max(self.robots_tab.index, 0)]
+        if tab is self.robots_tab:
+            return self.robots_tab.track_view()  # a robot on a track and no pair yet
         return None
 
     def _on_view(self, method: str) -> None:

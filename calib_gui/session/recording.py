@@ -28,7 +28,7 @@ from PySide6.QtCore import QTimer
 
 from calib_gui.core_text import error_text
 from calib_gui.tr import tr
-from core.model.session import PairTouch, Touch
+from core.model.session import PairTouch, Touch, TrackTouch
 from core.robot import RobotError, record_touch
 
 from .document import ListRef, describe_where
@@ -171,19 +171,22 @@ class RobotRecording:
 
     def _record_changes(self, ref: ListRef, field: str, fields: dict[str, Any], aligned: bool) -> list[tuple[str, Any]]:
         units = self.document.session.units
-        side = "xyz" if ref.kind == "axis" else ("slave" if field.startswith("slave") else "master")
+        side = "xyz" if ref.kind in ("axis", "track") else ("slave" if field.startswith("slave") else "master")
         changes: list[tuple[str, Any]] = [(f"{side}.{i}", float(v) / units.length_to_mm) for i, v in enumerate(fields["xyz"])]
         if ref.kind == "axis":
             per_deg = math.pi / 180.0 / units.angle_to_rad  # exactly 1.0 for a session in deg
             changes += [(f"joints.{j}", float(v) * per_deg) for j, v in enumerate(fields["joints"])]
-        changes += [("alignment", fields["alignment"]), ("aligned_at", fields["aligned_at"] if aligned else None),
-                    ("source", "controller")]
+        changes += [("alignment", fields["alignment"]), ("aligned_at", fields["aligned_at"] if aligned else None)]
+        if ref.kind != "track":  # a track touch records no source (its track value is typed)
+            changes.append(("source", "controller"))
         return changes
 
-    def _blank(self, ref: ListRef) -> Touch | PairTouch:
+    def _blank(self, ref: ListRef) -> Touch | PairTouch | TrackTouch:
         if ref.kind == "axis":
             n = len(self.document.session.positioners[ref.index].axes)
             return Touch([None] * n, [None, None, None])
+        if ref.kind == "track":
+            return TrackTouch(None, [None, None, None])
         return PairTouch([None, None, None], [None, None, None])
 
     def _advance(self, ref: ListRef, row: int, field: str) -> None:
@@ -194,7 +197,7 @@ class RobotRecording:
             else:
                 self._move_to(ref, row + 1, "master.0")
             return
-        if row + 1 < len(rows):
+        if row + 1 < len(rows) or ref.kind == "track":  # a track's next touch: its next row (a new one after the last)
             self._move_to(ref, row + 1, field)
             return
         axes = self.document.session.positioners[ref.index].axes

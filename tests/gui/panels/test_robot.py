@@ -186,3 +186,29 @@ def test_record_after_the_last_row_appends_and_pairs_fill_master_then_slave(main
     assert w.ctl.session.pairs[0].touches[n].master == pytest.approx([10.0, 20.0, 30.0])
     w.ctl.undo_stack.undo()
     assert len(w.ctl.session.pairs[0].touches) == n
+
+
+def test_record_into_a_track_touch_fills_its_x_y_z_and_moves_down(main_window, qtbot, factory, fakes, settings):
+    panel = RobotPanel(factory, settings)
+    w = main_window(SAMPLES / "track_positioner.yaml", robot=panel)
+    panel.choose_driver("kuka", "10.0.0.5")
+    panel.connect_robot()
+    fake = fakes[0]
+    connected(qtbot, panel, fake)
+    w.tabs.setCurrentWidget(w.robots_tab)
+    view = w.robots_tab.track_view()
+    m = view.point_model()
+    n = m.rowCount()
+    view.setFocus()
+    view.set_cell(n - 1, m.column_of("xyz.0"))
+    assert panel.target_label.text().endswith("track of B / T5")
+    w.record_action.trigger()
+    t = w.ctl.session.tracks[0].touches[n - 1]
+    assert t.xyz == pytest.approx([1000.0, 250.0, -5.0]) and t.track == 2000 and not hasattr(t, "source")
+    assert "new row 6" in panel.target_label.text()
+    w.record_action.trigger()  # after the last touch: a new row, its track value still to type
+    new = w.ctl.session.tracks[0].touches[n]
+    assert new.xyz == pytest.approx([1000.0, 250.0, -5.0]) and new.track is None
+    w.ctl.undo_stack.undo()
+    w.ctl.undo_stack.undo()
+    assert w.ctl.session == load_session(SAMPLES / "track_positioner.yaml")
