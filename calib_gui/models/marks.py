@@ -7,16 +7,14 @@ marked cell red with the mark's message as its tooltip.
 """
 from __future__ import annotations
 
-import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
 from core.errors import BaseCalError
 from core.io.lenient import CellMark, load_session_lenient
+from core.model.paths import SessionPath
 from core.model.session import Session
-
-_WHERE = re.compile(r"^(?:positioners\[(\d+)\]\.axes\[(\d+)\]|pairs\[(\d+)\])\.touches\[(\d+)\]$")
 
 
 class CellMarks:
@@ -53,14 +51,11 @@ class CellMarks:
 
 
 def _touch(session: Session, where: str) -> Any:
-    m = _WHERE.match(where)
-    if m is None:
-        return None
-    p, a, q, t = m.groups()
+    """The touch ``where`` names (an axis's, a pair's or a track's), None when it names none."""
     try:
-        touches = session.positioners[int(p)].axes[int(a)].touches if p is not None else session.pairs[int(q)].touches
-        return touches[int(t)]
-    except IndexError:
+        path = SessionPath.parse(where)
+        return path.resolve(session) if path.touch is not None else None
+    except (ValueError, IndexError):
         return None
 
 

@@ -4,7 +4,7 @@
 which is right for the CLI but leaves a GUI user unable to open (and so to
 fix) a file with one mistyped coordinate.  :func:`load_session_lenient` reads
 the same file with the same loader; each time the loader refuses a *value of a
-touch* (a coordinate or joint value that is not a finite number, an unknown
+touch* (a coordinate, joint or track value that is not a finite number, an unknown
 alignment, an ``enabled`` that is not true/false, a coordinate list of the
 wrong length) it reads that value as missing (``null``; ``visual``; ``true``)
 in its copy of the text, notes a :class:`CellMark` with the loader's own
@@ -31,10 +31,10 @@ from core.note import Note
 
 #: At most this many values are read as missing before the file is refused after all.
 MAX_MARKS = 500
-_TOUCH_FIELD = re.compile(r"^(?P<touch>(?:positioners\[\d+\]\.axes\[\d+\]|pairs\[\d+\])\.touches\[\d+\])\."
-                          r"(?P<field>joints|xyz|master|slave|alignment|enabled|label|feature)$")
+_TOUCH_FIELD = re.compile(r"^(?P<touch>(?:positioners\[\d+\]\.axes\[\d+\]|pairs\[\d+\]|tracks\[\d+\])\.touches\[\d+\])\."
+                          r"(?P<field>joints|xyz|master|slave|track|alignment|enabled|label|feature)$")
 _STEP = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
-_DEFAULTS = {"alignment": "visual", "enabled": "true", "label": "''", "feature": "null"}
+_DEFAULTS = {"alignment": "visual", "enabled": "true", "label": "''", "feature": "null", "track": "null"}
 
 
 @dataclass(frozen=True)

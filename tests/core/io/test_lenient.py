@@ -58,6 +58,23 @@ def test_pair_values_too(tmp_path):
     assert path.read_text(encoding="utf-8") == text  # the file is not touched
 
 
+def test_track_values_and_track_touches_too():
+    text = "format: basecal-session\nversion: 1\nrobots: [A, B]\npairs:\n- master: A\n  slave: B\n  touches:\n" \
+           "  - {label: P1, master: [1, 2, 3], slave: [4, 5, 6], track: 1OOO}\n" \
+           "tracks:\n- robot: B\n  touches:\n" \
+           "  - {label: T1, track: 0, xyz: [1, 2, 3]}\n" \
+           "  - {label: T2, track: 5OO, xyz: [1, 2, x]}\n"
+    s, marks = loads_session_lenient(text, "track.yaml")
+    assert s.pairs[0].touches[0].track is None
+    t1, t2 = s.tracks[0].touches
+    assert (t1.track, t1.xyz) == (0.0, [1.0, 2.0, 3.0]) and (t2.track, t2.xyz) == (None, [1.0, 2.0, None])
+    assert marks == [
+        CellMark("pairs[0].touches[0]", "track", "line 8: expected a number, got '1OOO'"),
+        CellMark("tracks[0].touches[1]", "track", "line 13: expected a number, got '5OO'"),
+        CellMark("tracks[0].touches[1]", "xyz.2", "line 13: 'x' is not a finite number"),
+    ]
+
+
 @pytest.mark.parametrize("text, match", [
     ("a: [1, 2\n", r"bad.yaml:\d+: invalid YAML"),
     ("format: something-else\nversion: 1\n", "bad.yaml:1: format"),

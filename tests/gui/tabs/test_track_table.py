@@ -15,7 +15,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import QAbstractItemView, QApplication
 
-from calib_gui.models.cells import MISSING_BG, OUTLIER_BG, OUTLIER_MARK
+from calib_gui.models.cells import INVALID_BG, MISSING_BG, OUTLIER_BG, OUTLIER_MARK
 from calib_gui.views.point_table import INVALID_EDITOR_STYLE
 from core.calibration.track import calibrate_track_pair
 from core.io.session_file import load_session
@@ -206,3 +206,27 @@ def test_the_track_table_shows_every_number_without_scrolling(main_window, size)
     assert_fits(view)
     assert view.viewport().height() >= view.verticalHeader().length()  # every touch in view, no vertical scrolling
     assert_fits(w.robots_tab.views[0])  # and the pair table above it still fits
+
+
+def test_a_file_with_a_bad_track_value_opens_with_that_cell_red(main_window, qtbot, dialogs, tmp_path):
+    text = sample(SAMPLE).read_text(encoding="utf-8").replace("{label: T2, track: 500,", "{label: T2, track: 5OO,")
+    path = tmp_path / "typo.yaml"
+    path.write_text(text, encoding="utf-8")
+    w = main_window(None, recovery=False)
+    activate(qtbot, w)
+    assert w.open_path(path, ask=False)
+    assert dialogs.kinds() == [] and "typo.yaml with 1 bad value marked red" in w.statusBar().currentMessage()
+    _tab, view, m = track_table(w)
+    ix = m.index(1, m.column_of("track"))
+    assert m.data(ix) == "" and m.data(ix, Qt.ItemDataRole.BackgroundRole).color() == INVALID_BG
+    line = next(i for i, ln in enumerate(text.splitlines(), start=1) if "5OO" in ln)
+    assert m.data(ix, Qt.ItemDataRole.ToolTipRole).startswith(f"The file's value is bad (line {line}: expected a number, got '5OO')")
+    assert m.residual(1) is None  # left out of the fit until typed
+    view.setFocus()
+    view.set_cell(1, m.column_of("track"))
+    type_in(qtbot, "500")
+    key(qtbot, Qt.Key.Key_Return)
+    qtbot.waitUntil(lambda: m.data(ix, Qt.ItemDataRole.BackgroundRole) is None)
+    w.ctl.wait_idle()
+    assert w.ctl.session == load_session(sample(SAMPLE))
+    assert shown_residuals(m) == [f"{r:.3f}" for r in core_pair_track_residuals(w.ctl.session)]
