@@ -173,6 +173,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         split.setStretchFactor(1, 1)
         split.setSizes([120, 1080])
         self.robot_list.currentRowChanged.connect(self._robot_selected)
+        self.robot_list.itemClicked.connect(lambda item: self._robot_selected(self.robot_list.row(item)))  # the current one too
         self._finish_setup(split, table_shortcuts=9)
 
     def _make_track_box(self) -> QGroupBox:

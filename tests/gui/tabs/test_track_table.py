@@ -230,3 +230,19 @@ def test_a_file_with_a_bad_track_value_opens_with_that_cell_red(main_window, qtb
     w.ctl.wait_idle()
     assert w.ctl.session == load_session(sample(SAMPLE))
     assert shown_residuals(m) == [f"{r:.3f}" for r in core_pair_track_residuals(w.ctl.session)]
+
+
+def test_two_tracks_get_a_tab_each_and_the_selection_picks_one(main_window, qtbot):
+    s = load_session(sample(SAMPLE))
+    s.tracks.append(Track("A", [TrackTouch(track=0.0, xyz=[1.0, 2.0, 3.0], label="T1")]))
+    w = main_window(session=s)
+    tab, view, m = track_table(w)
+    assert tab.track_tabs.tabBar().isVisible() and [tab.track_tabs.tabText(k) for k in range(2)] == ["Track of B", "Track of A"]
+    assert tab.track_index == 0 and m.rowCount() == 5  # the pair's slave B
+    robot_a = tab.robot_list.item(0)
+    assert robot_a.text() == "A"
+    qtbot.mouseClick(tab.robot_list.viewport(), Qt.MouseButton.LeftButton, pos=tab.robot_list.visualItemRect(robot_a).center())
+    assert tab.track_index == 1 and tab.track_view().point_model().rowCount() == 1
+    assert tab.track_box.title().startswith("Track of A")
+    tab.robot_list.setCurrentRow(1)  # robot B, by the keyboard
+    assert tab.track_index == 0 and tab.track_box.title().startswith("Track of B")
