@@ -167,13 +167,14 @@ class TrackTableModel(PointTableModel):
         super().__init__(controller, ListRef("track", track), parent)
 
     def robot(self) -> str | None:
+        """The robot on this track (None when the session has no such track any more)."""
         tracks = self.ctl.session.tracks
         return tracks[self.ref.index].robot if 0 <= self.ref.index < len(tracks) else None
 
     def _make_columns(self) -> list[Column]:
-        L = self.ctl.session.units.length
         if self.robot() is None:
             return []
+        L = self.ctl.session.units.length
         cols = [Column("label", tr("Label"), kind="text"), Column("track", tr("Track"), L)]
         cols += [Column(f"xyz.{i}", n, L) for i, n in enumerate("XYZ")]
         cols += [Column("alignment", tr("Alignment"), kind="alignment"), Column("enabled", tr("Enabled"), kind="enabled"),
