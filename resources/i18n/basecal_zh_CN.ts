@@ -3,10 +3,20 @@
 <context>
     <name />
     <message>
-        <location filename="../../calib_gui/app.py" line="101" />
+        <location filename="../../calib_gui/app.py" line="102" />
         <source>Unexpected error</source>
-        <extracomment>What --tab shows first: a tab's index ("guided": the Positioner tab in guided mode).</extracomment>
+        <extracomment>What --tab shows first: a tab's index ("guided": the Positioner tab in guided mode). Title of the dialog that shows a bug's traceback (BaseCal keeps running).</extracomment>
         <translation>意外错误</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/app.py" line="104" />
+        <source>BaseCal keeps running; your session is unchanged.</source>
+        <translation>BaseCal 仍在运行；您的会话未受影响。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/app.py" line="105" />
+        <source>Details are in {0}.</source>
+        <translation>详细信息见 {0}。</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/export.py" line="60" />
@@ -251,17 +261,17 @@
         <translation>工作站(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="253" />
+        <location filename="../../calib_gui/main_window.py" line="260" />
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="253" />
+        <location filename="../../calib_gui/main_window.py" line="260" />
         <source>Start BaseCal again now, in {0}? The session file is opened again; unsaved changes are asked about first.</source>
         <translation>现在以{0}重新启动 BaseCal？会话文件会重新打开；未保存的更改会先询问。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="267" />
+        <location filename="../../calib_gui/main_window.py" line="274" />
         <source>Could not start BaseCal again: start it yourself to use the new language</source>
         <translation>无法重新启动 BaseCal：请手动启动以使用新语言</translation>
     </message>
@@ -436,17 +446,17 @@
         <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="129" />
+        <location filename="../../calib_gui/window/menus.py" line="130" />
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="132" />
+        <location filename="../../calib_gui/window/menus.py" line="133" />
         <source>Ce&amp;ll</source>
         <translation>工作站(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="137" />
+        <location filename="../../calib_gui/window/menus.py" line="138" />
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
@@ -456,37 +466,37 @@
         <translation>语言（下次启动时生效）(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="150" />
+        <location filename="../../calib_gui/window/menus.py" line="151" />
         <source>Main</source>
         <translation>主工具栏</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="154" />
+        <location filename="../../calib_gui/window/menus.py" line="155" />
         <source> Con&amp;vention </source>
         <translation> 姿态约定(&amp;V) </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="159" />
+        <location filename="../../calib_gui/window/menus.py" line="160" />
         <source>name for the record</source>
         <translation>记录用姓名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="160" />
+        <location filename="../../calib_gui/window/menus.py" line="161" />
         <source>Operator: written into every export (results and report); remembered</source>
         <translation>操作员：写入每次导出（结果和报告）；会被记住</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/menus.py" line="163" />
+        <location filename="../../calib_gui/window/menus.py" line="164" />
         <source> Op&amp;erator </source>
         <translation> 操作员(&amp;E) </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="239" />
+        <location filename="../../calib_gui/main_window.py" line="246" />
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="240" />
+        <location filename="../../calib_gui/main_window.py" line="247" />
         <source>{0}[*] — BaseCal</source>
         <translation>{0}[*] — BaseCal</translation>
     </message>
@@ -497,7 +507,7 @@
         <translation>三维视图未更新：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="249" />
+        <location filename="../../calib_gui/main_window.py" line="256" />
         <source>Language: {0}. It applies when BaseCal is started again.</source>
         <translation>语言：{0}。重新启动 BaseCal 后生效。</translation>
     </message>
@@ -906,6 +916,11 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>已打开 {0}</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/session/files.py" line="105" />
+        <source>{0}: cannot open: {1}</source>
+        <translation>{0}：无法打开：{1}</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/session/files.py" line="136" />
         <source>Saved {0}</source>
         <translation>已保存 {0}</translation>
@@ -1067,33 +1082,34 @@ and guide the touches one by one</source>
         <translation>规划触碰点 — {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/recovery.py" line="20" />
+        <location filename="../../calib_gui/dialogs/recovery.py" line="21" />
         <source>an unsaved session</source>
         <translation>一个未保存的会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/recovery.py" line="21" />
+        <location filename="../../calib_gui/dialogs/recovery.py" line="22" />
         <source>Restore unsaved changes?</source>
         <translation>恢复未保存的更改吗？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/recovery.py" line="22" />
+        <location filename="../../calib_gui/dialogs/recovery.py" line="23" />
         <source>BaseCal did not close properly. Restore the unsaved changes to {0} (recovery copy of {1})?</source>
         <translation>BaseCal 上次未正常关闭。恢复对 {0} 的未保存更改吗（恢复副本时间 {1}）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/recovery.py" line="30" />
+        <location filename="../../calib_gui/dialogs/recovery.py" line="31" />
         <source>Recovery copy unreadable: {0}</source>
         <translation>恢复副本无法读取：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/dialogs/recovery.py" line="36" />
+        <location filename="../../calib_gui/dialogs/recovery.py" line="37" />
         <source>Restored unsaved changes from {0}: save them to keep them</source>
         <translation>已恢复 {0} 的未保存更改：请保存以保留</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="42" />
         <location filename="../../calib_gui/models/touch_tables.py" line="108" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="178" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="51" />
         <source>Label</source>
@@ -1102,18 +1118,21 @@ and guide the touches one by one</source>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
         <location filename="../../calib_gui/models/touch_tables.py" line="113" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="180" />
         <source>Alignment</source>
         <translation>对准方式</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="45" />
         <location filename="../../calib_gui/models/touch_tables.py" line="113" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="180" />
         <source>Enabled</source>
         <translation>启用</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/touch_tables.py" line="46" />
         <location filename="../../calib_gui/models/touch_tables.py" line="114" />
+        <location filename="../../calib_gui/models/touch_tables.py" line="181" />
         <location filename="../../calib_gui/panels/diagnostics.py" line="48" />
         <source>Residual</source>
         <translation>残差</translation>
@@ -1147,6 +1166,11 @@ and guide the touches one by one</source>
         <location filename="../../calib_gui/models/touch_tables.py" line="144" />
         <source>moves {0}'s base {1:.2f} {2} (at the touch centroid) and turns it {3:.3f} {4}</source>
         <translation>{0} 的基座移动 {1:.2f} {2}（在触点质心处），转动 {3:.3f} {4}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/touch_tables.py" line="178" />
+        <source>Track</source>
+        <translation>导轨位置</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/alignment.py" line="96" />
@@ -1190,7 +1214,7 @@ and guide the touches one by one</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="460" />
+        <location filename="../../calib_gui/core_notes.py" line="525" />
         <location filename="../../calib_gui/panels/device_dock.py" line="154" />
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1553,8 +1577,9 @@ and guide the touches one by one</source>
         <location filename="../../calib_gui/models/editing.py" line="52" />
         <location filename="../../calib_gui/models/editing.py" line="68" />
         <location filename="../../calib_gui/panels/guide.py" line="76" />
-        <location filename="../../calib_gui/session/document.py" line="102" />
-        <location filename="../../calib_gui/session/document.py" line="108" />
+        <location filename="../../calib_gui/session/document.py" line="107" />
+        <location filename="../../calib_gui/session/document.py" line="112" />
+        <location filename="../../calib_gui/session/document.py" line="118" />
         <location filename="../../calib_gui/session/recording.py" line="162" />
         <source>row {0}</source>
         <translation>第 {0} 行</translation>
@@ -1877,7 +1902,8 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="140" />
-        <location filename="../../calib_gui/core_notes.py" line="407" />
+        <location filename="../../calib_gui/core_notes.py" line="441" />
+        <location filename="../../calib_gui/core_notes.py" line="513" />
         <location filename="../../calib_gui/panels/results.py" line="160" />
         <source>none</source>
         <extracomment>PASS / FAIL / "" per quantity, as shown (for tests and reports).</extracomment>
@@ -2126,84 +2152,111 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="66" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
         <source>Add &amp;robot</source>
-        <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
+        <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). One table per session track (``tracks[k]``), in :attr:`track_tabs`. Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>添加机器人(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="69" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="80" />
         <source>Remove robot</source>
         <translation>删除机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="71" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="82" />
         <source>Add p&amp;air</source>
         <translation>添加机器人对(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="74" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="85" />
         <source>Remove pair</source>
         <translation>删除机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="88" />
         <source>Robots</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="83" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="94" />
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>直接输入或按 F2 重命名机器人；其机器人对和变位机随之更新</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="101" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="112" />
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares：对全部触碰点做刚体拟合（默认）；
 paper：圆 P1..P3 + 方向 P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="102" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="113" />
         <source>on a trac&amp;k</source>
         <translation>在导轨上(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="104" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="115" />
         <source>The slave rides a track (a linear 7th axis): each touch records the track value
 its pendant shows, and the fit finds the track's direction with the base</source>
         <translation>从机器人在导轨上（直线第 7 轴）：每个触点记录示教器显示的导轨位置，
 拟合同时求出导轨方向和基坐标</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="111" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="122" />
         <source>Mas&amp;ter</source>
         <translation>主机器人(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="112" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="123" />
         <source>S&amp;lave</source>
         <translation>从机器人(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="116" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="127" />
         <source>Met&amp;hod</source>
         <translation>方法(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="122" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="133" />
         <source>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</source>
         <translation>还没有机器人对。请添加第二台机器人，然后“添加机器人对”（Ctrl+Shift+A）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="136" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="156" />
         <location filename="../../calib_gui/tabs/positioner.py" line="143" />
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="183" />
+        <source>The robot on the track touches one fixed point with the track at several values;
+the fit finds the track's direction from them (with the pair touches that record a track value)</source>
+        <translation>导轨上的机器人在多个导轨位置触碰同一固定点；
+拟合由这些触碰点（以及记录了导轨位置的机器人对触碰点）求出导轨方向</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="188" />
+        <source>Add track touch</source>
+        <translation>添加导轨触碰点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="190" />
+        <source>Remove track touch</source>
+        <translation>删除导轨触碰点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="208" />
+        <source>Track of {0}: touches of one fixed point at several track values</source>
+        <translation>{0} 的导轨：在多个导轨位置触碰同一固定点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="454" />
+        <source>Track of {0}</source>
+        <translation>{0} 的导轨</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/tabs/common.py" line="69" />
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="138" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="158" />
         <location filename="../../calib_gui/tabs/positioner.py" line="145" />
         <source>Diagnostics</source>
         <translation>诊断</translation>
@@ -2771,27 +2824,27 @@ e.g. tilt, then turn</source>
         <translation>无法应用建议：{0} 不是触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/controller.py" line="299" />
+        <location filename="../../calib_gui/controller.py" line="304" />
         <source>Cannot apply the suggestion: {0} is gone</source>
         <translation>无法应用建议：{0} 已不存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/controller.py" line="303" />
+        <location filename="../../calib_gui/controller.py" line="308" />
         <source>{0} changed since the suggestion: not applied</source>
         <translation>{0} 在建议后已被修改：未应用</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/controller.py" line="306" />
+        <location filename="../../calib_gui/controller.py" line="311" />
         <source>Did you mean: {0} ({1})</source>
         <translation>是否应为：{0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/controller.py" line="307" />
+        <location filename="../../calib_gui/controller.py" line="312" />
         <source>Applied: {0} (Undo takes it back)</source>
         <translation>已应用：{0}（可撤销）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/controller.py" line="326" />
+        <location filename="../../calib_gui/controller.py" line="331" />
         <location filename="../../calib_gui/session/scheduler.py" line="170" />
         <source>could not solve: {0}</source>
         <translation>无法求解：{0}</translation>
@@ -2823,91 +2876,147 @@ e.g. tilt, then turn</source>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="33" />
+        <location filename="../../calib_gui/core_text.py" line="35" />
         <source>outlier</source>
         <extracomment>Code words of the core shown as they are in English (a touch's flag, a verdict's state, a slip kind), by value.</extracomment>
         <translation>离群点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="34" />
+        <location filename="../../calib_gui/core_text.py" line="36" />
         <source>one of</source>
         <translation>候选之一</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="35" />
+        <location filename="../../calib_gui/core_text.py" line="37" />
         <source>suspect</source>
         <translation>可疑</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="36" />
+        <location filename="../../calib_gui/core_text.py" line="38" />
         <source>unchecked</source>
         <translation>无法检验</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="99" />
-        <location filename="../../calib_gui/core_text.py" line="37" />
+        <location filename="../../calib_gui/core_text.py" line="39" />
         <source>consistent</source>
         <translation>一致</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="38" />
+        <location filename="../../calib_gui/core_text.py" line="40" />
         <source>inconsistent</source>
         <translation>不一致</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="39" />
+        <location filename="../../calib_gui/core_text.py" line="41" />
         <source>failed</source>
         <translation>失败</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="40" />
+        <location filename="../../calib_gui/core_text.py" line="42" />
         <source>laser</source>
         <translation>激光</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="41" />
+        <location filename="../../calib_gui/core_text.py" line="43" />
         <source>visual</source>
         <translation>目视</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="108" />
-        <location filename="../../calib_gui/core_text.py" line="42" />
+        <location filename="../../calib_gui/core_text.py" line="44" />
         <source>master</source>
         <translation>主机器人</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="111" />
-        <location filename="../../calib_gui/core_text.py" line="43" />
+        <location filename="../../calib_gui/core_text.py" line="45" />
         <source>slave</source>
         <translation>从机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="45" />
+        <location filename="../../calib_gui/core_text.py" line="47" />
         <source>sign</source>
         <translation>符号</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="46" />
+        <location filename="../../calib_gui/core_text.py" line="48" />
         <source>swap</source>
         <translation>数字对调</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="47" />
+        <location filename="../../calib_gui/core_text.py" line="49" />
         <source>digit</source>
         <translation>错一位数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="48" />
+        <location filename="../../calib_gui/core_text.py" line="50" />
         <source>decimal</source>
         <translation>小数点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="49" />
+        <location filename="../../calib_gui/core_text.py" line="51" />
         <source>columns</source>
         <translation>列对调</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_text.py" line="76" />
+        <location filename="../../calib_gui/core_text.py" line="58" />
+        <source>{0}: no such file or folder</source>
+        <extracomment>errno -&gt; what the GUI says when a file cannot be read or written, ``{0}`` the file's name (the system's own words, ``OSError.strerror``, are in the language the system was installed in).</extracomment>
+        <translation>{0}：文件或文件夹不存在</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="59" />
+        <source>{0}: permission denied</source>
+        <translation>{0}：权限不足</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="60" />
+        <source>{0}: operation not permitted</source>
+        <translation>{0}：不允许此操作</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="61" />
+        <source>{0}: no space left on the disk</source>
+        <translation>{0}：磁盘空间不足</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="62" />
+        <source>{0}: the disk is read-only</source>
+        <translation>{0}：磁盘为只读</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="63" />
+        <source>{0}: already exists</source>
+        <translation>{0}：已存在</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="64" />
+        <source>{0}: is a folder, not a file</source>
+        <translation>{0}：是文件夹，不是文件</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="65" />
+        <source>{0}: a part of the path is a file, not a folder</source>
+        <translation>{0}：路径中的某一部分是文件，不是文件夹</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="66" />
+        <source>{0}: the name is too long</source>
+        <translation>{0}：名称太长</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="67" />
+        <source>{0}: in use by another program</source>
+        <translation>{0}：正被其他程序使用</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="70" />
+        <source>{0}: disk quota exceeded</source>
+        <translation>{0}：超出磁盘配额</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_text.py" line="105" />
         <source> (expected {0})</source>
         <translation>（应为 {0}）</translation>
     </message>
@@ -3390,29 +3499,29 @@ e.g. tilt, then turn</source>
         <translation>机器人“{0}”的导轨至少需要 {1} 个启用的触点，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="272" />
+        <location filename="../../calib_gui/core_notes.py" line="301" />
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 位于过 P1..P3 圆心的法线上：X 方向无法确定</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="273" />
+        <location filename="../../calib_gui/core_notes.py" line="302" />
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>主、从机器人点数不同（{0} 对 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274" />
+        <location filename="../../calib_gui/core_notes.py" line="303" />
         <source>the three touches</source>
         <translation>这三个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="275" />
+        <location filename="../../calib_gui/core_notes.py" line="304" />
         <source>the touches</source>
         <translation>这些触点</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="78" />
         <location filename="../../calib_gui/core_notes.py" line="92" />
-        <location filename="../../calib_gui/core_notes.py" line="276" />
+        <location filename="../../calib_gui/core_notes.py" line="305" />
         <source>touches</source>
         <translation>触点</translation>
     </message>
@@ -3564,1344 +3673,1794 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="194" />
+        <source>-name "..." or a SECTION: line</source>
+        <translation>-name "..." 或 SECTION: 行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="195" />
         <source>-{0} of {1!r} is {2!r}</source>
         <translation>{1!r} 的 -{0} 为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="195" />
+        <location filename="../../calib_gui/core_notes.py" line="196" />
+        <source>ROBOT: or SINGLE: instances</source>
+        <translation>ROBOT: 或 SINGLE: 实例</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="197" />
+        <source>a first line like MOC:CFG_1.0:6:0::</source>
+        <translation>形如 MOC:CFG_1.0:6:0:: 的首行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <source>a number</source>
+        <translation>一个数字</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="199" />
         <source>base frame of {0!r} has a zero quaternion</source>
         <translation>{0!r} 的基坐标系四元数为零</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="196" />
-        <location filename="../../calib_gui/core_notes.py" line="220" />
-        <location filename="../../calib_gui/core_notes.py" line="234" />
-        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <location filename="../../calib_gui/core_notes.py" line="200" />
+        <location filename="../../calib_gui/core_notes.py" line="241" />
+        <location filename="../../calib_gui/core_notes.py" line="260" />
+        <location filename="../../calib_gui/core_notes.py" line="267" />
         <source>cannot read {0!r}</source>
         <translation>无法读取 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="197" />
+        <location filename="../../calib_gui/core_notes.py" line="201" />
         <source>not a cfg file</source>
         <translation>不是 cfg 文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="198" />
+        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <source>u0..u3 not all 0</source>
+        <translation>u0..u3 不全为 0</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="204" />
         <source>wobjdata {0} cannot be read</source>
         <translation>无法读取 wobjdata {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201" />
+        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <source>$config.dat/$machine.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</source>
+        <translation>$config.dat/$machine.dat、MOC.cfg、RAPID 模块、TP .LS、UFRAME.CND 或 .script</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <source>PR[m,1..6]=value lines</source>
+        <translation>PR[m,1..6]=值 的行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="209" />
         <source>SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)</source>
         <translation>SYSFRAME.VA 是控制器不会载入的列表文件（控制器载入 SYSFRAME.SV）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <source>a TP program from fanuc.write_program to set the frames</source>
+        <translation>由 fanuc.write_program 生成的设置坐标系的 TP 程序</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <source>a frame in the file</source>
+        <translation>文件中的一个坐标系</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="212" />
         <source>no frame {0!r} to patch</source>
         <translation>没有可修补的坐标系 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="203" />
+        <location filename="../../calib_gui/core_notes.py" line="213" />
         <source>not a controller file BaseCal reads</source>
         <translation>不是 BaseCal 可读取的控制器文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204" />
+        <location filename="../../calib_gui/core_notes.py" line="214" />
         <source>{0} is not set element by element; cannot patch it in place</source>
         <translation>{0} 不是逐元素设置的；无法原位修补</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207" />
+        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <source>frame</source>
+        <translation>坐标系</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="218" />
+        <source>names that differ after the controller's rules</source>
+        <translation>按控制器规则转换后仍互不相同的名称</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="219" />
         <source>no frame found</source>
         <translation>未找到坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="208" />
+        <location filename="../../calib_gui/core_notes.py" line="220" />
         <source>no free {0} left for {1!r}</source>
         <translation>没有空闲的 {0} 可分配给 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="209" />
+        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <source>one frame per {0}</source>
+        <translation>每个 {0} 一个坐标系</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <source>one {0} per name</source>
+        <translation>每个名称一个{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="223" />
         <source>{0} name {1!r} is given twice</source>
         <translation>{0} 名称 {1!r} 重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210" />
+        <location filename="../../calib_gui/core_notes.py" line="224" />
         <source>{0} {1!r} would stand for both {2!r} and {3!r}</source>
         <translation>{0} {1!r} 会同时对应 {2!r} 和 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211" />
+        <location filename="../../calib_gui/core_notes.py" line="225" />
         <source>{0} {1} for {2!r} is out of range</source>
         <translation>{2!r} 的 {0} {1} 超出范围</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212" />
+        <location filename="../../calib_gui/core_notes.py" line="226" />
         <source>{0} {1} is given twice</source>
         <translation>{0} {1} 重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215" />
+        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <source>{0} {1}..{2}</source>
+        <translation>{0} {1}..{2}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="230" />
+        <source>$MNUFRAME elements with X: Y: Z: / W: P: R:</source>
+        <translation>含 X: Y: Z: / W: P: R: 的 $MNUFRAME 元素</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="231" />
         <source>$MNUFRAME[{0},{1}]: lines out of order</source>
         <translation>$MNUFRAME[{0},{1}]：行顺序错乱</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216" />
+        <location filename="../../calib_gui/core_notes.py" line="232" />
+        <source>/PROG and /MN sections</source>
+        <translation>/PROG 和 /MN 段</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="233" />
+        <source>PR[{0},1..6] or PR[{0}]=P[n] before it</source>
+        <translation>在其之前的 PR[{0},1..6] 或 PR[{0}]=P[n]</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="234" />
         <source>PR[{0},{1}] is not a Cartesian element</source>
         <translation>PR[{0},{1}] 不是笛卡尔元素</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217" />
+        <location filename="../../calib_gui/core_notes.py" line="235" />
         <source>P[{0}] is not in /POS</source>
         <translation>P[{0}] 不在 /POS 中</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="218" />
+        <location filename="../../calib_gui/core_notes.py" line="236" />
+        <source>UFRAME[n]=PR[m] in /MN</source>
+        <translation>/MN 中的 UFRAME[n]=PR[m]</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="237" />
         <source>UFRAME[{0}] does not exist on this controller</source>
         <translation>该控制器上不存在 UFRAME[{0}]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="219" />
+        <location filename="../../calib_gui/core_notes.py" line="238" />
         <source>UFRAME[{0}] is set from PR[{1}], which the program does not set</source>
         <translation>UFRAME[{0}] 取自 PR[{1}]，但程序未设置该 PR</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221" />
+        <location filename="../../calib_gui/core_notes.py" line="239" />
+        <source>X: Y: Z: then W: P: R:</source>
+        <translation>先 X: Y: Z: 后 W: P: R:</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <source>a Cartesian P[n] in /POS</source>
+        <translation>/POS 中的笛卡尔 P[n]</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="242" />
         <source>no $MNUFRAME array</source>
         <translation>没有 $MNUFRAME 数组</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222" />
+        <location filename="../../calib_gui/core_notes.py" line="243" />
         <source>not a TP program</source>
         <translation>不是 TP 程序</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225" />
+        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <location filename="../../calib_gui/core_notes.py" line="256" />
+        <source>{0}..{1}</source>
+        <translation>{0}..{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <source>MACHINE_DEF ROOT and $ETk_TA1KR</source>
+        <translation>MACHINE_DEF ROOT 和 $ETk_TA1KR</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="248" />
         <source>MACHINE_DEF[{0}] is out of range</source>
         <translation>MACHINE_DEF[{0}] 超出范围</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="226" />
+        <location filename="../../calib_gui/core_notes.py" line="249" />
         <source>missing {0}</source>
         <translation>缺少 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227" />
+        <location filename="../../calib_gui/core_notes.py" line="250" />
         <source>more than 6 external axes</source>
         <translation>外部轴超过 6 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="228" />
+        <location filename="../../calib_gui/core_notes.py" line="251" />
         <source>more than 6 external kinematics</source>
         <translation>外部运动学超过 6 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="229" />
+        <location filename="../../calib_gui/core_notes.py" line="253" />
         <source>{0} has no ROOT frame</source>
         <translation>{0} 没有 ROOT 坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="230" />
+        <location filename="../../calib_gui/core_notes.py" line="254" />
         <source>{0} is not a braced aggregate</source>
         <translation>{0} 不是花括号聚合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="231" />
+        <location filename="../../calib_gui/core_notes.py" line="255" />
+        <source>{0}, MACHINE_DEF, $ROBROOT or FRAME $ETk_.. lines</source>
+        <translation>{0}、MACHINE_DEF、$ROBROOT 或 FRAME $ETk_.. 行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="257" />
         <source>{0}: cannot read {1!r} as a frame</source>
         <translation>{0}：无法把 {1!r} 读作坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235" />
+        <location filename="../../calib_gui/core_notes.py" line="261" />
         <source>pose {0} does not have six numbers</source>
         <translation>位姿 {0} 不是六个数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238" />
+        <location filename="../../calib_gui/core_notes.py" line="264" />
+        <source>////BUSER x,y,z,rx,ry,rz after //UFRAME n</source>
+        <translation>//UFRAME n 之后的 ////BUSER x,y,z,rx,ry,rz</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="265" />
+        <source>//UFRAME n blocks</source>
+        <translation>//UFRAME n 块</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="266" />
         <source>//UFRAME {0} has no ////BUSER line</source>
         <translation>//UFRAME {0} 没有 ////BUSER 行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240" />
+        <location filename="../../calib_gui/core_notes.py" line="268" />
         <source>no //UFRAME block</source>
         <translation>没有 //UFRAME 块</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="243" />
+        <location filename="../../calib_gui/core_notes.py" line="271" />
         <source>controller files withheld: the calibration is marked FAIL ({0}); {1} file(s) not written (force writes them with the FAIL header)</source>
         <translation>控制器文件未写出：标定判为不合格（{0}）；{1} 个文件未写入（强制导出时会带 FAIL 文件头写入）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244" />
+        <location filename="../../calib_gui/core_notes.py" line="272" />
         <source>report.pdf not written: no PDF renderer installed (entry point 'pdf' in group {0}); report.html has the same record</source>
         <translation>未写入 report.pdf：未安装 PDF 渲染器（{0} 组中的入口点 pdf）；report.html 含相同记录</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245" />
+        <location filename="../../calib_gui/core_notes.py" line="273" />
         <source>report.pdf not written: the PDF renderer could not be loaded ({0}: {1})</source>
         <translation>未写入 report.pdf：无法加载 PDF 渲染器（{0}：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246" />
+        <location filename="../../calib_gui/core_notes.py" line="274" />
         <source>report.pdf not written: the renderer produced no file</source>
         <translation>未写入 report.pdf：渲染器未生成文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247" />
+        <location filename="../../calib_gui/core_notes.py" line="275" />
         <source>report.pdf not written: {0}: {1}</source>
         <translation>未写入 report.pdf：{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="248" />
+        <location filename="../../calib_gui/core_notes.py" line="276" />
         <source>snapshot ignored: {0}</source>
         <translation>已忽略截图：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="249" />
+        <location filename="../../calib_gui/core_notes.py" line="277" />
         <source>{0}: cannot create export folder: it exists and is not a folder</source>
         <translation>{0}：无法创建导出文件夹：同名对象已存在且不是文件夹</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="250" />
+        <location filename="../../calib_gui/core_notes.py" line="278" />
         <source>{0}: cannot create export folder: it is a link to {1!r}, which does not exist (share not mounted?)</source>
         <translation>{0}：无法创建导出文件夹：它是指向 {1!r} 的链接，而目标不存在（共享未挂载？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="251" />
+        <location filename="../../calib_gui/core_notes.py" line="279" />
         <source>{0}: cannot create export folder: {1}</source>
         <translation>{0}：无法创建导出文件夹：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <location filename="../../calib_gui/core_notes.py" line="280" />
         <source>{0}: cannot create export folder: {1} bundles named {2} already exist</source>
         <translation>{0}：无法创建导出文件夹：已有 {1} 个名为 {2} 的结果包</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="253" />
+        <location filename="../../calib_gui/core_notes.py" line="281" />
         <source>{0}: cannot write export: {1}</source>
         <translation>{0}：无法写入导出：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="256" />
+        <location filename="../../calib_gui/core_notes.py" line="284" />
+        <source>$config.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</source>
+        <translation>$config.dat、MOC.cfg、RAPID 模块、TP .LS、UFRAME.CND 或 .script</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="285" />
         <source>--map {0!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)</source>
         <translation>--map {0!r}：应为 NEW=OLD（标定中的坐标系名或键 = 备份中的键或名称）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="257" />
+        <location filename="../../calib_gui/core_notes.py" line="286" />
         <source>FANUC {0}: {1} user frames, {2} frame(s) left out: {3}</source>
         <translation>FANUC {0}：只有 {1} 个用户坐标系，{2} 个坐标系未写入：{3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="258" />
+        <location filename="../../calib_gui/core_notes.py" line="287" />
         <source>no controller file with frames in this folder</source>
         <translation>此文件夹中没有含坐标系的控制器文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="259" />
+        <location filename="../../calib_gui/core_notes.py" line="288" />
         <source>no such file or folder</source>
         <translation>文件或文件夹不存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="260" />
+        <location filename="../../calib_gui/core_notes.py" line="289" />
         <source>not patched: {0}</source>
         <translation>未修补：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="261" />
+        <location filename="../../calib_gui/core_notes.py" line="290" />
         <source>{0}: --map {1}={2}: no frame {2!r} in the file (frames: {3})</source>
         <translation>{0}：--map {1}={2}：文件中没有坐标系 {2!r}（现有：{3}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="262" />
+        <location filename="../../calib_gui/core_notes.py" line="291" />
         <source>{0}: compared only (SYSFRAME.VA is a listing; load the TP program from the bundle)</source>
         <translation>{0}：仅作比对（SYSFRAME.VA 是列表文件；请载入结果包中的 TP 程序）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="263" />
+        <location filename="../../calib_gui/core_notes.py" line="292" />
         <source>{0}: nothing matched, not patched</source>
         <translation>{0}：没有匹配项，未修补</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="264" />
+        <location filename="../../calib_gui/core_notes.py" line="293" />
         <source>{0}: read back {1} frames, wrote {2}</source>
         <translation>{0}：回读 {1} 个坐标系，写入的是 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="265" />
+        <location filename="../../calib_gui/core_notes.py" line="294" />
         <source>{0}: robot {1!r} has no {2} frames (robots: {3})</source>
         <translation>{0}：机器人 {1!r} 没有 {2} 坐标系（机器人：{3}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="266" />
+        <location filename="../../calib_gui/core_notes.py" line="295" />
         <source>{0}: the calibration has no frame for a {1} {2} file</source>
         <translation>{0}：标定结果中没有适用于 {1} {2} 文件的坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="267" />
+        <location filename="../../calib_gui/core_notes.py" line="296" />
         <source>{0}: whose controller is this backup from? give --robot (robots: {1})</source>
         <translation>{0}：这是哪台机器人控制器的备份？请给出 --robot（机器人：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="268" />
+        <location filename="../../calib_gui/core_notes.py" line="297" />
         <source>{0}:{1}: {2} reads back differently from what was written</source>
         <translation>{0}:{1}：{2} 回读结果与写入不符</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="269" />
+        <location filename="../../calib_gui/core_notes.py" line="298" />
         <source>{0}:{1}: {2} {3!r} is patched with {4} (matched by number: check it is that frame, or --map another)</source>
         <translation>{0}:{1}：{2} {3!r} 用 {4} 修补（按编号匹配：请确认是该坐标系，或用 --map 指定其他）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="277" />
+        <location filename="../../calib_gui/core_notes.py" line="306" />
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0}共线（在长 {2:.3g} 的直线两侧仅离散 {1:.3g}）：圆或坐标系需要不在直线上的点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="280" />
+        <location filename="../../calib_gui/core_notes.py" line="309" />
         <source>cannot save: {0}</source>
         <translation>无法保存：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="283" />
+        <location filename="../../calib_gui/core_notes.py" line="312" />
         <source>no touch of the writer's form at offset {0}</source>
         <translation>偏移 {0} 处没有写入格式的触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="286" />
+        <location filename="../../calib_gui/core_notes.py" line="315" />
         <source>a list or mapping</source>
         <translation>列表或映射</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="287" />
+        <location filename="../../calib_gui/core_notes.py" line="316" />
         <source>line {0}: '{1}' is not a finite number</source>
         <translation>第 {0} 行：“{1}”不是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291" />
+        <location filename="../../calib_gui/core_notes.py" line="320" />
         <source>'{0}' cannot be converted to {1}</source>
         <translation>“{0}”无法换算为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="292" />
+        <location filename="../../calib_gui/core_notes.py" line="321" />
         <source>'{0}' is not a number (an axis letter only goes in an X, Y or Z column)</source>
         <translation>“{0}”不是数字（轴字母只能填在 X、Y 或 Z 列）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="293" />
+        <location filename="../../calib_gui/core_notes.py" line="322" />
         <source>'{0}' is not part of a pose</source>
         <translation>“{0}”不属于位姿</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294" />
+        <location filename="../../calib_gui/core_notes.py" line="323" />
         <source>'{0}': typed {1} into the {2} column</source>
         <translation>“{0}”：把 {1} 输入到了 {2} 列</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="295" />
+        <location filename="../../calib_gui/core_notes.py" line="324" />
         <source>mixed length units in one pose</source>
         <translation>同一位姿中混用了长度单位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="296" />
+        <location filename="../../calib_gui/core_notes.py" line="325" />
         <source>no [x,y,z] in the robtarget</source>
         <translation>robtarget 中没有 [x,y,z]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="297" />
+        <location filename="../../calib_gui/core_notes.py" line="326" />
         <source>orientation quaternion</source>
         <translation>姿态四元数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="298" />
+        <location filename="../../calib_gui/core_notes.py" line="327" />
         <source>pose: unknown value '{0}' (expected X Y Z and rotation A B C)</source>
         <translation>位姿：未知值“{0}”（应为 X Y Z 及旋转 A B C）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299" />
+        <location filename="../../calib_gui/core_notes.py" line="328" />
         <source>pose: {0} missing</source>
         <translation>位姿：缺少 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300" />
+        <location filename="../../calib_gui/core_notes.py" line="329" />
         <source>rotation</source>
         <translation>旋转</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301" />
+        <location filename="../../calib_gui/core_notes.py" line="330" />
         <source>rotation A B C</source>
         <translation>旋转 A B C</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302" />
+        <location filename="../../calib_gui/core_notes.py" line="331" />
         <source>the robtarget's position has {0} values, expected 3</source>
         <translation>robtarget 的位置有 {0} 个值，应为 3 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303" />
+        <location filename="../../calib_gui/core_notes.py" line="332" />
         <source>{0} ({1}) ignored: a touch is a position only</source>
         <translation>已忽略{0}（{1}）：触点只记录位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="304" />
+        <location filename="../../calib_gui/core_notes.py" line="333" />
         <source>{0} appears twice</source>
         <translation>{0} 出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="307" />
+        <location filename="../../calib_gui/core_notes.py" line="336" />
         <source>'{0}' is not a finite number</source>
         <translation>“{0}”不是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308" />
+        <location filename="../../calib_gui/core_notes.py" line="337" />
         <source>'{0}' is not a number</source>
         <translation>“{0}”不是数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309" />
+        <location filename="../../calib_gui/core_notes.py" line="338" />
         <source>'{0}' is not a number (use one decimal mark, no thousands separators)</source>
         <translation>“{0}”不是数字（只用一个小数点，不要千位分隔符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310" />
-        <location filename="../../calib_gui/core_notes.py" line="333" />
+        <location filename="../../calib_gui/core_notes.py" line="339" />
+        <location filename="../../calib_gui/core_notes.py" line="365" />
         <source>cannot read: {0}</source>
         <translation>无法读取：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311" />
+        <location filename="../../calib_gui/core_notes.py" line="340" />
         <source>column '{0}' takes no unit</source>
         <translation>列“{0}”不带单位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="312" />
+        <location filename="../../calib_gui/core_notes.py" line="341" />
         <source>expected true or false, got '{0}'</source>
         <translation>应为 true 或 false，输入为“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="313" />
+        <location filename="../../calib_gui/core_notes.py" line="342" />
         <source>expected {0} columns ({1!r}-separated), got {2}</source>
         <translation>应有 {0} 列（以 {1!r} 分隔），实际 {2} 列</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="314" />
+        <location filename="../../calib_gui/core_notes.py" line="343" />
         <source>expected {0}, got '{1}'</source>
         <translation>应为 {0}，输入为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315" />
+        <location filename="../../calib_gui/core_notes.py" line="344" />
         <source>file is empty (expected a header line label,joint...,x,y,z)</source>
         <translation>文件为空（应有表头行 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="316" />
+        <location filename="../../calib_gui/core_notes.py" line="345" />
         <source>header: column '{0}' appears twice</source>
         <translation>表头：列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="317" />
+        <location filename="../../calib_gui/core_notes.py" line="346" />
         <source>header: columns x, y, z not found (expected label,joint...,x,y,z)</source>
         <translation>表头：找不到 x、y、z 列（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="318" />
+        <location filename="../../calib_gui/core_notes.py" line="347" />
         <source>header: expected {0} joint columns (one per axis), got {1} ({2})</source>
         <translation>表头：应有 {0} 个关节列（每轴一列），实际 {1} 个（{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319" />
+        <location filename="../../calib_gui/core_notes.py" line="348" />
         <source>header: joint column '{0}' appears twice</source>
         <translation>表头：关节列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="320" />
+        <location filename="../../calib_gui/core_notes.py" line="349" />
         <source>header: the first column must be 'label' (expected label,joint...,x,y,z)</source>
         <translation>表头：第一列必须是 label（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="321" />
+        <location filename="../../calib_gui/core_notes.py" line="350" />
         <source>header: unknown column '{0}' after x, y, z (allowed: {1})</source>
         <translation>表头：x、y、z 之后有未知列“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="322" />
+        <location filename="../../calib_gui/core_notes.py" line="351" />
         <source>is a folder, not a point file</source>
         <translation>是文件夹，不是点位文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="323" />
+        <location filename="../../calib_gui/core_notes.py" line="352" />
         <source>missing value</source>
         <translation>缺少数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="324" />
+        <location filename="../../calib_gui/core_notes.py" line="353" />
+        <location filename="../../calib_gui/core_notes.py" line="372" />
         <source>no such file</source>
         <translation>文件不存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325" />
+        <location filename="../../calib_gui/core_notes.py" line="354" />
         <source>no touches after the header</source>
         <translation>表头之后没有触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="326" />
+        <location filename="../../calib_gui/core_notes.py" line="355" />
         <source>unit '{0}' contradicts the header's '{1}'</source>
         <translation>单位“{0}”与表头的“{1}”矛盾</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="327" />
+        <location filename="../../calib_gui/core_notes.py" line="356" />
         <source>unknown angle unit '{0}' (use {1})</source>
         <translation>未知角度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="328" />
+        <location filename="../../calib_gui/core_notes.py" line="357" />
         <source>unknown length unit '{0}' (use {1})</source>
         <translation>未知长度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="331" />
+        <location filename="../../calib_gui/core_notes.py" line="360" />
         <source>UTF-16 text (byte order mark at the start): save the session as UTF-8</source>
         <translation>UTF-16 文本（开头有字节顺序标记）：请将会话另存为 UTF-8</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="332" />
+        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <source>a FIFO</source>
+        <translation>一个 FIFO（命名管道）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="362" />
+        <source>a device</source>
+        <translation>一个设备</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="363" />
+        <source>a socket or other special file</source>
+        <translation>一个套接字或其他特殊文件</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="364" />
         <source>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</source>
         <translation>是二进制数据而非文本（第 {0} 字节为 NUL；UTF-16 文本也有）：请将会话另存为 UTF-8 文本</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="334" />
+        <location filename="../../calib_gui/core_notes.py" line="366" />
         <source>document is larger than the limit of {0} ({1})</source>
         <translation>文档超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335" />
+        <location filename="../../calib_gui/core_notes.py" line="367" />
         <source>file is larger than the limit of {0}</source>
         <translation>文件超过 {0} 的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336" />
+        <location filename="../../calib_gui/core_notes.py" line="368" />
         <source>file is larger than the limit of {0} ({1})</source>
         <translation>文件超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="337" />
+        <location filename="../../calib_gui/core_notes.py" line="369" />
         <source>is a folder, not a session file</source>
         <translation>是文件夹，不是会话文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="338" />
+        <location filename="../../calib_gui/core_notes.py" line="370" />
         <source>nested more than {0} levels deep in brackets ([ and {{), the limit</source>
         <translation>嵌套超过 {0} 层括号（[ 和 {{）的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="339" />
+        <location filename="../../calib_gui/core_notes.py" line="371" />
         <source>nested more than {0} levels deep in indentation, the limit</source>
         <translation>缩进嵌套超过 {0} 层的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340" />
+        <location filename="../../calib_gui/core_notes.py" line="373" />
+        <source>no such file: it is a link to '{0}', which does not exist (share not mounted?)</source>
+        <translation>没有此文件：它是指向“{0}”的链接，而目标不存在（共享未挂载？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="374" />
         <source>not UTF-8 text (byte {0})</source>
         <translation>不是 UTF-8 文本（第 {0} 字节）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341" />
+        <location filename="../../calib_gui/core_notes.py" line="375" />
         <source>not a regular file ({0}): read sessions from ordinary files</source>
         <translation>不是普通文件（{0}）：请从普通文件读取会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344" />
+        <location filename="../../calib_gui/core_notes.py" line="378" />
         <source>anchors and aliases (&amp;, *) are not allowed in session files</source>
         <translation>会话文件中不允许使用锚点和别名（&amp;、*）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345" />
+        <location filename="../../calib_gui/core_notes.py" line="379" />
         <source>file is empty (expected a BaseCal session)</source>
         <translation>文件为空（应为 BaseCal 会话）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="346" />
+        <location filename="../../calib_gui/core_notes.py" line="380" />
         <source>file is empty (expected {0})</source>
         <translation>文件为空（应为 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="347" />
+        <location filename="../../calib_gui/core_notes.py" line="381" />
         <source>invalid YAML: nested too deeply</source>
         <translation>YAML 无效：嵌套过深</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="348" />
+        <location filename="../../calib_gui/core_notes.py" line="382" />
         <source>invalid YAML: {0}</source>
         <translation>YAML 无效：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="349" />
+        <location filename="../../calib_gui/core_notes.py" line="383" />
         <source>no migration from version {0}</source>
         <translation>无法从版本 {0} 迁移</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352" />
+        <location filename="../../calib_gui/core_notes.py" line="386" />
         <source>duplicate key</source>
         <translation>键重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353" />
+        <location filename="../../calib_gui/core_notes.py" line="387" />
         <source>expected a list of {0}, got {1}</source>
         <translation>应为由{0}组成的列表，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354" />
+        <location filename="../../calib_gui/core_notes.py" line="388" />
         <source>expected a list, got {0}</source>
         <translation>应为列表，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355" />
+        <location filename="../../calib_gui/core_notes.py" line="389" />
         <source>expected a mapping (key: value), got {0}</source>
         <translation>应为映射（键: 值），实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356" />
+        <location filename="../../calib_gui/core_notes.py" line="390" />
         <source>expected a number, got {0}</source>
         <translation>应为数字，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357" />
+        <location filename="../../calib_gui/core_notes.py" line="391" />
         <source>expected a whole number &gt;= 1, got {0}</source>
         <translation>应为 &gt;= 1 的整数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="358" />
+        <location filename="../../calib_gui/core_notes.py" line="392" />
         <source>expected one of {0}, got '{1}'</source>
         <translation>应为 {0} 之一，实际为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="359" />
+        <location filename="../../calib_gui/core_notes.py" line="393" />
         <source>expected text, got {0}</source>
         <translation>应为文本，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360" />
+        <location filename="../../calib_gui/core_notes.py" line="394" />
         <source>expected true or false, got {0}</source>
         <translation>应为 true 或 false，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="361" />
+        <location filename="../../calib_gui/core_notes.py" line="395" />
         <source>expected {0} {1}, got {2}</source>
         <translation>应为 {0} 个{1}，实际为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="362" />
+        <location filename="../../calib_gui/core_notes.py" line="396" />
         <source>expected {0}, got {1}</source>
         <translation>应为{0}，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="363" />
+        <location filename="../../calib_gui/core_notes.py" line="397" />
         <source>give exactly one of {0}, got {1}</source>
         <translation>请恰好给出 {0} 之一，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="364" />
+        <location filename="../../calib_gui/core_notes.py" line="398" />
         <source>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</source>
         <translation>无效文本：孤立代理项 \u{0:04x}（不是 Unicode 字符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="365" />
+        <location filename="../../calib_gui/core_notes.py" line="399" />
         <source>joint values</source>
         <translation>关节值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366" />
+        <location filename="../../calib_gui/core_notes.py" line="400" />
         <source>keys must be plain names</source>
         <translation>键必须是普通名称</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="367" />
+        <location filename="../../calib_gui/core_notes.py" line="401" />
         <source>missing required key 'version'</source>
         <translation>缺少必需的键 version</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="368" />
+        <location filename="../../calib_gui/core_notes.py" line="402" />
         <source>missing required key '{0}'</source>
         <translation>缺少必需的键“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="369" />
+        <location filename="../../calib_gui/core_notes.py" line="403" />
         <source>must be a finite number, got {0}</source>
         <translation>必须是有限数值，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="370" />
+        <location filename="../../calib_gui/core_notes.py" line="404" />
         <source>must be a positive number, got {0}</source>
         <translation>必须为正数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="371" />
+        <location filename="../../calib_gui/core_notes.py" line="405" />
         <source>must not be empty</source>
         <translation>不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="372" />
+        <location filename="../../calib_gui/core_notes.py" line="406" />
         <source>not a BaseCal session (expected 'format: {0}')</source>
         <translation>不是 BaseCal 会话（应有 format: {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="373" />
+        <location filename="../../calib_gui/core_notes.py" line="407" />
         <source>numbers</source>
         <translation>数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="375" />
+        <location filename="../../calib_gui/core_notes.py" line="409" />
         <source>unknown rotation convention '{0}' (use one of {1})</source>
         <translation>未知旋转约定“{0}”（可用 {1} 之一）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="376" />
+        <location filename="../../calib_gui/core_notes.py" line="410" />
         <source>unknown unit kind (units has length and angle)</source>
         <translation>未知单位类别（units 只有 length 和 angle）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="377" />
+        <location filename="../../calib_gui/core_notes.py" line="411" />
         <source>value {0} must be a finite number, got {1}</source>
         <translation>第 {0} 个值必须是有限数值，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="378" />
+        <location filename="../../calib_gui/core_notes.py" line="412" />
         <source>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</source>
         <translation>版本 {0} 由更新的 BaseCal 生成（本程序最高读取 {1}）；请升级 BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="381" />
+        <location filename="../../calib_gui/core_notes.py" line="415" />
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>公差 {0}：必须为正数，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="382" />
+        <location filename="../../calib_gui/core_notes.py" line="416" />
         <source>a pair needs two robots: add a robot first</source>
         <translation>机器人对需要两台机器人：请先添加机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="383" />
+        <location filename="../../calib_gui/core_notes.py" line="417" />
         <source>a positioner has at most {0} axes</source>
         <translation>变位机最多有 {0} 个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="384" />
+        <location filename="../../calib_gui/core_notes.py" line="418" />
         <source>a positioner needs at least one axis</source>
         <translation>变位机至少需要一个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="385" />
+        <location filename="../../calib_gui/core_notes.py" line="419" />
+        <location filename="../../calib_gui/core_notes.py" line="505" />
         <source>axis</source>
         <translation>轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="386" />
+        <location filename="../../calib_gui/core_notes.py" line="420" />
         <source>every robot is already paired with {0}</source>
         <translation>每台机器人都已与 {0} 组成机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="387" />
+        <location filename="../../calib_gui/core_notes.py" line="421" />
         <source>master and slave must be different robots</source>
         <translation>主、从机器人必须不同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="388" />
+        <location filename="../../calib_gui/core_notes.py" line="202" />
+        <location filename="../../calib_gui/core_notes.py" line="252" />
+        <location filename="../../calib_gui/core_notes.py" line="422" />
         <source>positioner</source>
         <translation>变位机</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="389" />
+        <location filename="../../calib_gui/core_notes.py" line="423" />
         <source>robot</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="390" />
+        <location filename="../../calib_gui/core_notes.py" line="424" />
         <source>robot '{0}' is used by {1}: change or remove that first</source>
         <translation>机器人“{0}”被 {1} 使用：请先修改或删除</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="391" />
+        <location filename="../../calib_gui/core_notes.py" line="425" />
         <source>the {0} name must not be empty</source>
         <translation>{0}名称不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="392" />
+        <location filename="../../calib_gui/core_notes.py" line="426" />
         <source>there is already a {0} (or robot) named '{1}'</source>
         <translation>已有名为“{1}”的{0}（或机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="393" />
+        <location filename="../../calib_gui/core_notes.py" line="427" />
         <source>unknown fit '{0}'</source>
         <translation>未知拟合“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="394" />
+        <location filename="../../calib_gui/core_notes.py" line="428" />
         <source>unknown method '{0}'</source>
         <translation>未知方法“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="395" />
+        <location filename="../../calib_gui/core_notes.py" line="429" />
         <source>unknown robot '{0}'</source>
         <translation>未知机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="398" />
+        <location filename="../../calib_gui/core_notes.py" line="432" />
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>名称必须是一行可见文字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="399" />
+        <location filename="../../calib_gui/core_notes.py" line="433" />
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>变位机有 1 到 {0} 个轴，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="400" />
+        <location filename="../../calib_gui/core_notes.py" line="434" />
         <source>duplicate axis name '{0}'</source>
         <translation>轴名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="401" />
+        <location filename="../../calib_gui/core_notes.py" line="435" />
         <source>duplicate positioner '{0}' measured by '{1}'</source>
         <translation>由“{1}”测量的变位机“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="402" />
+        <location filename="../../calib_gui/core_notes.py" line="436" />
         <source>duplicate robot name '{0}'</source>
         <translation>机器人名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="403" />
+        <location filename="../../calib_gui/core_notes.py" line="437" />
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>应有 {0} 个关节值（每轴一个），实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="404" />
+        <location filename="../../calib_gui/core_notes.py" line="438" />
         <source>expected {0} joint values, got {1}</source>
         <translation>应有 {0} 个关节值，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="405" />
+        <location filename="../../calib_gui/core_notes.py" line="439" />
         <source>master and slave are the same robot '{0}'</source>
         <translation>主、从机器人是同一台机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="406" />
+        <location filename="../../calib_gui/core_notes.py" line="440" />
         <source>must be a positive number, got {0!r}</source>
         <translation>必须为正数，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="408" />
+        <location filename="../../calib_gui/core_notes.py" line="442" />
         <source>positioner name '{0}' is also a robot name</source>
         <translation>变位机名称“{0}”与机器人名称相同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="409" />
+        <location filename="../../calib_gui/core_notes.py" line="443" />
         <source>robot '{0}' is on two tracks</source>
         <translation>机器人“{0}”在两条导轨上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="410" />
+        <location filename="../../calib_gui/core_notes.py" line="444" />
         <source>robot '{0}' rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>机器人“{0}”在导轨上：请将其设为该机器人对的从机器人（导轨位置按从机器人记录）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="374" />
-        <location filename="../../calib_gui/core_notes.py" line="411" />
+        <location filename="../../calib_gui/core_notes.py" line="408" />
+        <location filename="../../calib_gui/core_notes.py" line="445" />
         <source>unknown alignment method '{0}' (use laser or visual)</source>
         <translation>未知对准方式“{0}”（可用 laser 或 visual）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="412" />
+        <location filename="../../calib_gui/core_notes.py" line="446" />
         <source>unknown angle unit '{0}' (use deg or rad)</source>
         <translation>未知角度单位“{0}”（可用 deg 或 rad）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="413" />
+        <location filename="../../calib_gui/core_notes.py" line="447" />
         <source>unknown axis type '{0}' (use rotary or linear)</source>
         <translation>未知轴类型“{0}”（可用 rotary 或 linear）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="414" />
+        <location filename="../../calib_gui/core_notes.py" line="448" />
         <source>unknown fit '{0}' (use {1})</source>
         <translation>未知拟合“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="415" />
+        <location filename="../../calib_gui/core_notes.py" line="449" />
         <source>unknown length unit '{0}' (use mm or m)</source>
         <translation>未知长度单位“{0}”（可用 mm 或 m）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="416" />
+        <location filename="../../calib_gui/core_notes.py" line="450" />
         <source>unknown method '{0}' (use {1})</source>
         <translation>未知方法“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="417" />
+        <location filename="../../calib_gui/core_notes.py" line="451" />
         <source>unknown robot '{0}' ({1}; robots are: {2})</source>
         <translation>未知机器人“{0}”（{1}；现有机器人：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="420" />
+        <location filename="../../calib_gui/core_notes.py" line="454" />
+        <source>Broken pipe</source>
+        <translation>管道已断开</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="455" />
+        <source>Connection refused</source>
+        <translation>连接被拒绝</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="456" />
+        <source>Connection reset by peer</source>
+        <translation>连接被对方重置</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="457" />
+        <source>Connection timed out</source>
+        <translation>连接超时</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="458" />
+        <source>Device or resource busy</source>
+        <translation>设备或资源忙</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="459" />
+        <source>File exists</source>
+        <translation>文件已存在</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="460" />
+        <source>File name too long</source>
+        <translation>文件名过长</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="461" />
+        <source>Is a directory</source>
+        <translation>是一个目录</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="462" />
+        <source>Network is unreachable</source>
+        <translation>网络不可达</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="463" />
+        <source>No route to host</source>
+        <translation>没有到主机的路由</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="464" />
+        <source>No space left on device</source>
+        <translation>设备上没有空间</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="465" />
+        <source>No such file or directory</source>
+        <translation>没有那个文件或目录</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="466" />
+        <source>Not a directory</source>
+        <translation>不是目录</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="467" />
+        <source>Operation not permitted</source>
+        <translation>不允许的操作</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="468" />
+        <source>Permission denied</source>
+        <translation>权限不够</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="469" />
+        <source>Read-only file system</source>
+        <translation>只读文件系统</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="470" />
         <source>{0} or {1}</source>
         <translation>{0} 或 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="421" />
+        <location filename="../../calib_gui/core_notes.py" line="471" />
         <source>{0}, {1}</source>
         <translation>{0}，{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="422" />
+        <location filename="../../calib_gui/core_notes.py" line="472" />
         <source>{0}; {1}</source>
         <translation>{0}；{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="425" />
+        <location filename="../../calib_gui/core_notes.py" line="475" />
         <source>RWS connection lost ({0})</source>
         <translation>RWS 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="426" />
+        <location filename="../../calib_gui/core_notes.py" line="476" />
         <source>RWS error {0}: {1}</source>
         <translation>RWS 错误 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="427" />
+        <location filename="../../calib_gui/core_notes.py" line="477" />
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS 拒绝登录（用户名/密码？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="428" />
+        <location filename="../../calib_gui/core_notes.py" line="478" />
         <source>RWS: {0}</source>
         <translation>RWS：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="429" />
+        <location filename="../../calib_gui/core_notes.py" line="479" />
         <source>expected an abb:// URL</source>
         <translation>应为 abb:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="430" />
+        <location filename="../../calib_gui/core_notes.py" line="480" />
+        <source>expected an ms-robtargets answer, got {0!r}</source>
+        <translation>应为 ms-robtargets 应答，收到 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="481" />
+        <source>external axes: expected 6 finite numbers, got {0}</source>
+        <translation>外部轴：应为 6 个有限数值，收到 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="482" />
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>Robot Web Services 是否可达（WAN 口）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="431" />
+        <location filename="../../calib_gui/core_notes.py" line="483" />
         <source>malformed robtarget answer: {0}</source>
         <translation>robtarget 应答格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="432" />
+        <location filename="../../calib_gui/core_notes.py" line="484" />
         <source>malformed robtarget: {0}</source>
         <translation>robtarget 格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="433" />
+        <location filename="../../calib_gui/core_notes.py" line="485" />
         <source>option 'coordinate': use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="436" />
-        <location filename="../../calib_gui/core_notes.py" line="524" />
+        <location filename="../../calib_gui/core_notes.py" line="486" />
+        <source>orientation: expected 4 finite numbers q1..q4, got {0}</source>
+        <translation>姿态：应为 4 个有限数值 q1..q4，收到 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="487" />
+        <source>orientation: quaternion norm is {0:.6f}, not 1</source>
+        <translation>姿态：四元数模长为 {0:.6f}，不是 1</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="488" />
+        <source>position: expected 3 finite numbers, got {0}</source>
+        <translation>位置：应为 3 个有限数值，收到 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="489" />
+        <source>robtarget answer lacks '{0}'</source>
+        <translation>robtarget 应答缺少“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="492" />
+        <location filename="../../calib_gui/core_notes.py" line="603" />
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="437" />
+        <location filename="../../calib_gui/core_notes.py" line="493" />
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>{0:g} s 无应答（控制器死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="438" />
+        <location filename="../../calib_gui/core_notes.py" line="494" />
         <source>no reading within {0:g} s (state {1})</source>
         <translation>{0:g} s 内无读数（状态 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="439" />
-        <location filename="../../calib_gui/core_notes.py" line="494" />
+        <location filename="../../calib_gui/core_notes.py" line="495" />
+        <location filename="../../calib_gui/core_notes.py" line="564" />
         <source>robot URL must not be empty</source>
         <translation>机器人地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="442" />
+        <location filename="../../calib_gui/core_notes.py" line="498" />
         <source>the {0} client library is not installed ({1}); install it with: pip install 'basecal[{2}]'</source>
         <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install 'basecal[{2}]'</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="445" />
+        <location filename="../../calib_gui/core_notes.py" line="501" />
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY 关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="446" />
+        <location filename="../../calib_gui/core_notes.py" line="502" />
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY 立即关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="447" />
+        <location filename="../../calib_gui/core_notes.py" line="503" />
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="448" />
+        <location filename="../../calib_gui/core_notes.py" line="504" />
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="449" />
+        <location filename="../../calib_gui/core_notes.py" line="506" />
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="450" />
+        <location filename="../../calib_gui/core_notes.py" line="507" />
+        <source>cannot read field {0!r} (expected NAME number)</source>
+        <translation>无法读取字段 {0!r}（应为 名称 数值）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="508" />
+        <source>expected a KRL structure in braces, got {0!r}</source>
+        <translation>应为花括号中的 KRL 结构，收到 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="509" />
         <source>expected a kuka:// URL</source>
         <translation>应为 kuka:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="451" />
+        <location filename="../../calib_gui/core_notes.py" line="510" />
+        <source>field {0} appears twice</source>
+        <translation>字段 {0} 出现了两次</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="511" />
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="452" />
+        <location filename="../../calib_gui/core_notes.py" line="512" />
+        <source>no {0} in the pose (fields: {1})</source>
+        <translation>位姿中没有 {0}（字段：{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="514" />
         <source>option 'var': not a KRL variable name: {0!r}</source>
         <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="453" />
+        <location filename="../../calib_gui/core_notes.py" line="515" />
+        <source>pose values must be finite</source>
+        <translation>位姿数值必须是有限数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="516" />
+        <source>the structure has no fields</source>
+        <translation>该结构没有字段</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="517" />
+        <source>{0} is a joint value ({1}), not a pose; read $POS_ACT</source>
+        <translation>{0} 是关节值（{1}），不是位姿；请读取 $POS_ACT</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="518" />
         <source>{0}: {1}</source>
         <translation>{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="456" />
+        <location filename="../../calib_gui/core_notes.py" line="521" />
         <source>cannot connect to port {0} ({1})</source>
         <translation>无法连接端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="457" />
-        <location filename="../../calib_gui/core_notes.py" line="482" />
+        <location filename="../../calib_gui/core_notes.py" line="522" />
+        <location filename="../../calib_gui/core_notes.py" line="551" />
         <source>connection refused on port {0}</source>
         <translation>端口 {0} 拒绝连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="458" />
+        <location filename="../../calib_gui/core_notes.py" line="523" />
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="459" />
+        <location filename="../../calib_gui/core_notes.py" line="524" />
         <source>unknown host name</source>
         <translation>未知主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="463" />
+        <location filename="../../calib_gui/core_notes.py" line="528" />
         <source>cell '{0}' already exists with {1}={2:g}</source>
         <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="464" />
+        <location filename="../../calib_gui/core_notes.py" line="529" />
+        <source>cell '{0}' has no feature '{1}' (features: {2})</source>
+        <translation>工作站“{0}”没有特征“{1}”（特征：{2}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="530" />
+        <source>cell '{0}' has no robot '{1}' (robots: {2})</source>
+        <translation>工作站“{0}”没有机器人“{1}”（机器人：{2}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="531" />
         <source>connection lost (simulated)</source>
         <translation>连接中断（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="465" />
+        <location filename="../../calib_gui/core_notes.py" line="532" />
         <source>connection refused (simulated)</source>
         <translation>拒绝连接（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="466" />
+        <location filename="../../calib_gui/core_notes.py" line="533" />
+        <source>expected 2 finite joint values (tilt, turn), got {0}</source>
+        <translation>应为 2 个有限关节值（tilt, turn），收到 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="534" />
         <source>expected a sim:// URL</source>
         <translation>应为 sim:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="467" />
+        <location filename="../../calib_gui/core_notes.py" line="535" />
         <source>option 'robot': cell '{0}' has robots {1}, not {2!r}</source>
         <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="468" />
+        <location filename="../../calib_gui/core_notes.py" line="536" />
         <source>option 'seed': must be a whole number</source>
         <translation>选项 seed：必须为整数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="469" />
+        <location filename="../../calib_gui/core_notes.py" line="537" />
         <source>option 'tol': must be &gt; 0</source>
         <translation>选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="472" />
+        <location filename="../../calib_gui/core_notes.py" line="538" />
+        <source>unknown fault {0!r} (use {1})</source>
+        <translation>未知故障 {0!r}（可用：{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="541" />
         <source>external axis {0} is not in use on this controller</source>
         <translation>该控制器未使用外部轴 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="473" />
+        <location filename="../../calib_gui/core_notes.py" line="542" />
         <source>no external axis '{0}' (the controller reports {1})</source>
         <translation>没有外部轴“{0}”（控制器报告的是 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="474" />
+        <location filename="../../calib_gui/core_notes.py" line="543" />
         <source>the controller reports no external axes, so there is no '{0}'</source>
         <translation>控制器未报告外部轴，因此没有“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="475" />
+        <location filename="../../calib_gui/core_notes.py" line="544" />
         <source>the controller reports no external axes, so there is no '{0}' (a UR arm has no external axes: type the positioner joints)</source>
         <translation>控制器未报告外部轴，因此没有“{0}”（UR 机械臂没有外部轴：请手动输入变位机关节值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="478" />
+        <location filename="../../calib_gui/core_notes.py" line="547" />
         <source>RTDE connection lost</source>
         <translation>RTDE 连接中断</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="479" />
+        <location filename="../../calib_gui/core_notes.py" line="548" />
         <source>RTDE read failed ({0})</source>
         <translation>RTDE 读取失败（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="480" />
+        <location filename="../../calib_gui/core_notes.py" line="549" />
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="481" />
+        <location filename="../../calib_gui/core_notes.py" line="550" />
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="483" />
+        <location filename="../../calib_gui/core_notes.py" line="552" />
+        <source>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</source>
+        <translation>应为 6 个有限数值 [x,y,z,rx,ry,rz]，收到 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="553" />
         <source>expected a ur:// URL</source>
         <translation>应为 ur:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="484" />
+        <location filename="../../calib_gui/core_notes.py" line="554" />
         <source>is the controller on and RTDE reachable?</source>
         <translation>控制器是否开机，RTDE 是否可达？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="485" />
+        <location filename="../../calib_gui/core_notes.py" line="555" />
         <source>ur-rtde always connects to port {0}; remove ':{1}'</source>
         <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="488" />
+        <location filename="../../calib_gui/core_notes.py" line="558" />
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="489" />
+        <location filename="../../calib_gui/core_notes.py" line="559" />
         <source>missing host name</source>
         <translation>缺少主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="490" />
+        <location filename="../../calib_gui/core_notes.py" line="560" />
         <source>option '{0}': expected a number, got {1!r}</source>
         <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="491" />
+        <location filename="../../calib_gui/core_notes.py" line="561" />
         <source>option '{0}': expected at most {1} visible characters, got {2!r}</source>
         <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="492" />
+        <location filename="../../calib_gui/core_notes.py" line="562" />
         <source>option '{0}': must be &gt;= {1:g}, got {2}</source>
         <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="493" />
+        <location filename="../../calib_gui/core_notes.py" line="563" />
         <source>port must be a number 0-65535</source>
         <translation>端口必须是 0-65535 的数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="495" />
+        <location filename="../../calib_gui/core_notes.py" line="565" />
         <source>unknown controller scheme '{0}' (use {1})</source>
         <translation>未知控制器协议“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="496" />
+        <location filename="../../calib_gui/core_notes.py" line="566" />
         <source>unknown option '{0}' (allowed: {1})</source>
         <translation>未知选项“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499" />
+        <location filename="../../calib_gui/core_notes.py" line="569" />
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500" />
+        <location filename="../../calib_gui/core_notes.py" line="570" />
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 实例 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="501" />
+        <location filename="../../calib_gui/core_notes.py" line="571" />
+        <source>answer has {0} data bytes, its header says {1}</source>
+        <translation>应答有 {0} 个数据字节，其报头写的是 {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="572" />
+        <source>answer of {0} bytes is shorter than the 32-byte header</source>
+        <translation>{0} 字节的应答比 32 字节的报头还短</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="573" />
+        <source>answer to request {0}, expected {1}</source>
+        <translation>是对请求 {0} 的应答，应为 {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="574" />
+        <source>answer to service 0x{0:02x}, expected 0x{1:02x}</source>
+        <translation>是对服务 0x{0:02x} 的应答，应为 0x{1:02x}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="575" />
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>无法访问 UDP 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="502" />
+        <location filename="../../calib_gui/core_notes.py" line="576" />
+        <source>controller error: status 0x{0:02x}, added status 0x{1:04x}</source>
+        <translation>控制器错误：状态 0x{0:02x}，附加状态 0x{1:04x}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="577" />
         <source>expected a yaskawa:// URL</source>
         <translation>应为 yaskawa:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="503" />
+        <location filename="../../calib_gui/core_notes.py" line="578" />
+        <source>expected at least 6 axis values, got {0}</source>
+        <translation>应至少有 6 个轴值，收到 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="579" />
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="504" />
+        <location filename="../../calib_gui/core_notes.py" line="580" />
+        <source>not a robot-control answer (ACK {0}, division {1})</source>
+        <translation>不是机器人控制应答（ACK {0}，division {1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="581" />
+        <source>not an HSES answer (starts with {0!r})</source>
+        <translation>不是 HSES 应答（以 {0!r} 开头）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="582" />
         <source>option 'ppu' (pulses per deg or mm of each station axis) is required with 'station'</source>
         <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="505" />
+        <location filename="../../calib_gui/core_notes.py" line="583" />
         <source>option 'ppu': 1 to 8 positive numbers</source>
         <translation>选项 ppu：1 到 8 个正数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="506" />
+        <location filename="../../calib_gui/core_notes.py" line="584" />
         <source>option 'ppu': expected numbers separated by commas, got {0!r}</source>
         <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="507" />
+        <location filename="../../calib_gui/core_notes.py" line="585" />
         <source>option '{0}': expected {1}..{2}, got {3!r}</source>
         <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="508" />
+        <location filename="../../calib_gui/core_notes.py" line="586" />
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="509" />
+        <location filename="../../calib_gui/core_notes.py" line="587" />
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="512" />
+        <location filename="../../calib_gui/core_notes.py" line="590" />
         <source>sensor URL must not be empty</source>
         <translation>传感器地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="515" />
+        <location filename="../../calib_gui/core_notes.py" line="593" />
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="516" />
+        <location filename="../../calib_gui/core_notes.py" line="594" />
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="517" />
+        <location filename="../../calib_gui/core_notes.py" line="595" />
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="518" />
+        <location filename="../../calib_gui/core_notes.py" line="596" />
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="519" />
+        <location filename="../../calib_gui/core_notes.py" line="597" />
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="520" />
+        <location filename="../../calib_gui/core_notes.py" line="598" />
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="523" />
+        <location filename="../../calib_gui/core_notes.py" line="601" />
+        <source>dead_after ({0}) must be &gt;= stale_after ({1})</source>
+        <translation>dead_after（{0}）必须 &gt;= stale_after（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="602" />
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="525" />
+        <location filename="../../calib_gui/core_notes.py" line="604" />
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="526" />
+        <location filename="../../calib_gui/core_notes.py" line="605" />
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="529" />
+        <location filename="../../calib_gui/core_notes.py" line="606" />
+        <source>{0} must be &gt; 0, got {1!r}</source>
+        <translation>{0} 必须 &gt; 0，输入为 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="609" />
+        <source>ERR needs a numeric code, got {0!r}</source>
+        <translation>ERR 需要数字代码，收到 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="610" />
+        <source>LEVEL must be 0-100, got {0}</source>
+        <translation>LEVEL 必须为 0-100，收到 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="611" />
+        <source>LEVEL needs an integer, got {0!r}</source>
+        <translation>LEVEL 需要整数，收到 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="612" />
+        <source>bad protocol version {0!r} in {1!r}</source>
+        <translation>{1!r} 中的协议版本 {0!r} 无效</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="613" />
+        <source>empty line</source>
+        <translation>空行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="614" />
+        <source>expected 0 or 1, got {0!r} in {1!r}</source>
+        <translation>应为 0 或 1，{1!r} 中为 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="615" />
+        <source>line is {0} bytes, at most {1} allowed</source>
+        <translation>该行有 {0} 字节，最多允许 {1} 字节</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="616" />
+        <source>line must not contain a line break: {0!r}</source>
+        <translation>行中不得含有换行符：{0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="617" />
+        <source>not a LaserBuzz greeting: {0!r}</source>
+        <translation>不是 LaserBuzz 握手：{0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="618" />
+        <source>unknown command {0!r}</source>
+        <translation>未知命令 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="619" />
+        <source>unknown message {0!r}</source>
+        <translation>未知消息 {0!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="620" />
+        <source>{0} needs an argument 0 or 1</source>
+        <translation>{0} 需要参数 0 或 1</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="621" />
+        <source>{0} needs one argument 0 or 1, got {1!r}</source>
+        <translation>{0} 需要一个参数 0 或 1，收到 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="622" />
+        <source>{0} takes no argument, got {1!r}</source>
+        <translation>{0} 不带参数，收到 {1!r}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="625" />
         <source>expected a sim:// URL, got {0!r}</source>
         <translation>应为 sim:// 地址，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="530" />
+        <location filename="../../calib_gui/core_notes.py" line="626" />
         <source>sim option 'beam': expected 0 or 1, got {0!r}</source>
         <translation>模拟选项 beam：应为 0 或 1，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="531" />
+        <location filename="../../calib_gui/core_notes.py" line="627" />
         <source>sim option 'capture': must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
         <translation>模拟选项 capture：必须 &gt; 0 mm（超过此偏移便收不到光），输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="532" />
+        <location filename="../../calib_gui/core_notes.py" line="628" />
         <source>sim option 'fault': expected one of {0}, got {1!r}</source>
         <translation>模拟选项 fault：应为 {0} 之一，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="533" />
+        <location filename="../../calib_gui/core_notes.py" line="629" />
         <source>sim option 'fw': expected 1-32 letters, digits or . _ + -, got {0!r}</source>
         <translation>模拟选项 fw：应为 1-32 个字母、数字或 . _ + -，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="534" />
+        <location filename="../../calib_gui/core_notes.py" line="630" />
         <source>sim option 'tol': must be &gt; 0</source>
         <translation>模拟选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="535" />
+        <location filename="../../calib_gui/core_notes.py" line="631" />
         <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
         <translation>模拟选项 {0!r}：应为 ±{1:g} mm 以内的 3 个有限数值，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="536" />
+        <location filename="../../calib_gui/core_notes.py" line="632" />
         <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为 3 个数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="537" />
+        <location filename="../../calib_gui/core_notes.py" line="633" />
         <source>sim option {0!r}: expected a finite number, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为有限数值，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="538" />
+        <location filename="../../calib_gui/core_notes.py" line="634" />
         <source>sim option {0!r}: expected a number, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="539" />
+        <location filename="../../calib_gui/core_notes.py" line="635" />
         <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为 x,y,z，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="540" />
+        <location filename="../../calib_gui/core_notes.py" line="636" />
         <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
         <translation>模拟选项 {0!r}：必须 &gt;= {1:g}，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="541" />
+        <location filename="../../calib_gui/core_notes.py" line="637" />
         <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
         <translation>模拟选项 {0!r}：孔轴方向不能为零，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="542" />
+        <location filename="../../calib_gui/core_notes.py" line="638" />
         <source>unknown sim option {0!r}</source>
         <translation>未知模拟选项 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="545" />
+        <location filename="../../calib_gui/core_notes.py" line="641" />
+        <source>hole axis direction must not be zero</source>
+        <translation>孔轴线方向不能为零</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="644" />
         <source>capture range must be &gt; 0 mm, got {0!r}</source>
         <translation>捕获范围必须 &gt; 0 mm，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="548" />
+        <location filename="../../calib_gui/core_notes.py" line="647" />
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>
@@ -4946,7 +5505,12 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>已导出 {0} 个文件到 {1}，控制器文件标明 FAIL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/document.py" line="105" />
+        <location filename="../../calib_gui/session/document.py" line="110" />
+        <source>track of {0}</source>
+        <translation>{0} 的导轨</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/document.py" line="115" />
         <source>pair {0}-{1}</source>
         <translation>机器人对 {0}-{1}</translation>
     </message>
@@ -5129,7 +5693,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>（单位 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="288" />
+        <location filename="../../calib_gui/core_notes.py" line="317" />
         <location filename="../../calib_gui/models/paste.py" line="92" />
         <source>line {0}: {1}</source>
         <translation>第 {0} 行：{1}</translation>
@@ -5186,6 +5750,33 @@ The record is in {1}, without controller files. Export again with the controller
         <source>diagnostics failed: {0}</source>
         <extracomment>Three solves in a row slower than this (ms) move later solves off the GUI thread. Diagnostics are computed this long (ms) after the last new result (one per pause in typing). Sessions with more touches than this are solved on a worker thread from the start. Leave-one-out variant of the live diagnostics (see :func:`core.analysis.diagnostics.diagnose`).</extracomment>
         <translation>诊断失败：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/report_pdf.py" line="99" />
+        <source>{0}: Qt wrote no PDF (is the folder writable?)</source>
+        <translation>{0}：Qt 未写出 PDF（文件夹是否可写？）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="69" />
+        <source>{0}: cannot open for writing ({1})</source>
+        <extracomment>Delay between the last edit and the recovery copy (ms). Sessions with more touches than this are written on a worker thread. Permissions of the recovery folder and of the files in it.</extracomment>
+        <translation>{0}：无法打开以写入（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="74" />
+        <location filename="../../calib_gui/session/autosave.py" line="77" />
+        <source>{0}: cannot write ({1})</source>
+        <translation>{0}：无法写入（{1}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="100" />
+        <source>{0}: cannot lock recovery slot {1} ({2})</source>
+        <translation>{0}：无法锁定恢复槽 {1}（{2}）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="314" />
+        <source>Recovery copy could not be written: {0}</source>
+        <translation>无法写入恢复副本：{0}</translation>
     </message>
 </context>
 </TS>
