@@ -206,7 +206,7 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
 
     def table_views(self) -> list[PointTableView]:
         """Every point table: the positioner axes', the pairs' and the tracks'."""
-        return self.positioner_tab.views + self.robots_tab.views + self.robots_tab.track_views
+        return self.positioner_tab.views + self.robots_tab.views + self.robots_tab.track_box.views
 
     def current_view(self) -> PointTableView | None:
         """The point table the operator worked in last (if still on screen)."""
@@ -218,7 +218,7 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
         if tab is self.robots_tab and self.robots_tab.views:
             return self.robots_tab.views[max(self.robots_tab.index, 0)]
         if tab is self.robots_tab:
-            return self.robots_tab.track_view()  # a robot on a track and no pair yet
+            return self.robots_tab.track_box.current_view()  # a robot on a track and no pair yet
         return None
 
     def _on_view(self, method: str) -> None:

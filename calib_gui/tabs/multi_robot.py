@@ -1,11 +1,8 @@
 """The Multi-robot tab: robots, one point table per pair, the tracks' touches, the pair results and the pair's diagnostics.
 
-Under the pair tables, when the session has tracks, one table per track of its
-fixed-point touches (``tracks[k]``: label, track value, X Y Z...; the same
-:class:`~calib_gui.views.point_table.PointTableView` and undoable editing as a
-pair table, :class:`~calib_gui.models.touch_tables.TrackTableModel`).  The
-track shown follows the selected pair's slave or robot; a tab bar picks one
-when there are several.
+Under the pair tables, when the session has tracks, the tracks' fixed-point
+touches (:class:`~calib_gui.tabs.track_box.TrackBox`); the track shown follows
+the selected pair's slave or the robot picked in the list.
 
 A pair table's ten columns need ~700 px to show every number whole; the
 results column beside it ~380 px.  Where the tab is narrower than both (a
@@ -39,10 +36,11 @@ from core.model.paths import SessionPath
 from core.model.session import PAIR_METHODS
 
 from ..controller import SessionController
-from ..models.touch_tables import PairTableModel, TrackTableModel
+from ..models.touch_tables import PairTableModel
 from ..panels.pair_results import PairResultsPanel, method_name
 from ..views.point_table import PointTableView
 from .common import DiagnosticsSide, button, enter_table, labelled, select_row
+from .track_box import TrackBox
 
 #: The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px).
 SIDE_MIN_WIDTH = 380
@@ -67,9 +65,6 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         self.ctl = controller
         self.views: list[PointTableView] = []
         self._pairs_shape = -1
-        #: One table per session track (``tracks[k]``), in :attr:`track_tabs`.
-        self.track_views: list[PointTableView] = []
-        self._tracks_shape = -1
         self._tables_balanced = False  # the pair and track tables' heights shared by their rows (_balance_tables)
         #: Called before focusing a widget of this tab (the window makes the tab current).
         self.reveal: Callable[[], None] = lambda: None
@@ -132,7 +127,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         self.pair_tabs.currentChanged.connect(self._pair_selected)
         self.empty_label = QLabel(tr("No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A)."), self)
         self.empty_label.setWordWrap(True)
-        self.track_box = self._make_track_box()
+        self.track_box = TrackBox(controller, self, self.viewCreated.emit, self._arrange)
         # the pair tables above the track's touches (shown when the session has a track)
         self.table_split = QSplitter(Qt.Orientation.Vertical, self)
         self.table_split.setObjectName("pairTrackSplit")
@@ -176,60 +171,6 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         self.robot_list.itemClicked.connect(lambda item: self._robot_selected(self.robot_list.row(item)))  # the current one too
         self._finish_setup(split, table_shortcuts=9)
 
-    def _make_track_box(self) -> QGroupBox:
-        """The tracks' fixed-point touches: one table per track (a tab each, the bar hidden for one), add / remove row."""
-        box = QGroupBox(self)  # titled by _title_track_box: the track shown
-        box.setObjectName("trackBox")
-        box.setToolTip(tr("The robot on the track touches one fixed point with the track at several values;\n"
-                          "the fit finds the track's direction from them (with the pair touches that record a track value)"))
-        lay = QVBoxLayout(box)
-        lay.setContentsMargins(4, 4, 4, 4)
-        bar = QHBoxLayout()
-        self.add_track_row_action = QAction(tr("Add track touch"), self)
-        self.add_track_row_action.triggered.connect(lambda: self._on_track_view("add_row"))
-        self.remove_track_row_action = QAction(tr("Remove track touch"), self)
-        self.remove_track_row_action.triggered.connect(lambda: self._on_track_view("remove_selected_rows"))
-        for a in (self.add_track_row_action, self.remove_track_row_action):
-            bar.addWidget(button(a, box))
-        bar.addStretch(1)
-        lay.addLayout(bar)
-        self.track_tabs = QTabWidget(box)
-        self.track_tabs.setObjectName("trackTabs")
-        self.track_tabs.setTabBarAutoHide(True)  # one track: no bar to pick from
-        self.track_tabs.setDocumentMode(True)
-        self.track_tabs.currentChanged.connect(self._title_track_box)
-        lay.addWidget(self.track_tabs, 1)
-        return box
-
-    def _title_track_box(self, *_args: Any) -> None:
-        tracks = self.ctl.session.tracks
-        k = self.track_index
-        robot = tracks[k].robot if 0 <= k < len(tracks) else ""
-        self.track_box.setTitle(tr("Track of {0}: touches of one fixed point at several track values").format(robot))
-
-    @property
-    def track_index(self) -> int:
-        """The session track whose touches are shown (-1: none)."""
-        return self.track_tabs.currentIndex()
-
-    def track_view(self) -> PointTableView | None:
-        k = self.track_index
-        return self.track_views[k] if 0 <= k < len(self.track_views) else None
-
-    def _on_track_view(self, method: str) -> None:
-        view = self.track_view()
-        if view is not None:
-            getattr(view, method)()
-            view.setFocus()
-
-    def show_track_of(self, robot: str | None) -> bool:
-        """Show the track carrying ``robot`` (False when it has none)."""
-        robots = [t.robot for t in self.ctl.session.tracks]
-        if robot not in robots or robots.index(robot) >= self.track_tabs.count():
-            return False
-        self.track_tabs.setCurrentIndex(robots.index(robot))
-        return True
-
     def table_width(self) -> int:
         """The width the current pair table (or the track table under it, if wider) needs to show every column whole,
         with room for a vertical scroll bar."""
@@ -237,10 +178,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         view = self.views[max(self.index, 0)] if self.views else None
         if view is not None and view.needed_width():
             need = view.needed_width() + self.pair_tabs.width() - view.width()  # the pair tabs' frame around the table
-        track = self.track_view()
-        if track is not None and self.track_box.isVisibleTo(self) and track.needed_width():
-            need = max(need, track.needed_width() + self.track_box.width() - track.width())  # the box's frame and margins
-        return need
+        return max(need, self.track_box.needed_width())
 
     def _arrange(self) -> None:
         """Results beside the pair table when the tab is wide enough for both, else under it (no horizontal scrolling)."""
@@ -270,7 +208,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
     def _balance_tables(self) -> None:
         """Share the height between the pair table and the track table by their rows: the pair table as tall as its
         rows (at most half), the track table the rest.  Done once per arrangement: a dragged handle stays."""
-        pair, track = (self.views[max(self.index, 0)] if self.views else None), self.track_view()
+        pair, track = (self.views[max(self.index, 0)] if self.views else None), self.track_box.current_view()
         extent = self.table_split.height()
         if pair is None or track is None or not self.track_box.isVisibleTo(self) or extent <= 0:
             return
@@ -282,10 +220,10 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
     def _table_height(self, extent: int) -> int:
         """Stacked: the height of the choosers and the pair table with every row and one more (and of the track table
         when shown), within 30-60 % of ``extent`` (70 % with a track table)."""
-        view = self.views[max(self.index, 0)] if self.views else self.track_view()
+        view = self.views[max(self.index, 0)] if self.views else self.track_box.current_view()
         if view is None:
             return int(0.3 * extent)
-        tables = [v for v in (view, self.track_view()) if v is not None and v.isVisibleTo(self)]
+        tables = [v for v in (view, self.track_box.current_view()) if v is not None and v.isVisibleTo(self)]
         chrome = self.work_split.widget(0).height() - sum(v.height() for v in tables)  # choosers, tab bars, the box
         table = sum(self._rows_height(v) for v in tables)
         most = 0.7 if len(tables) > 1 else 0.6
@@ -303,11 +241,10 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         in track k's table."""
         path = _touch_path(where)
         if path is not None and path.track is not None and path.touch is not None:
-            if not 0 <= path.track < len(self.track_views):
+            if not 0 <= path.track < len(self.track_box.views):
                 return False
             self.reveal()
-            self.track_tabs.setCurrentIndex(path.track)
-            return select_row(self.track_views[path.track], path.touch, focus)
+            return self.track_box.select(path.track, path.touch, focus)
         if path is None or path.pair is None or path.touch is None:
             return False
         q, r = path.pair, path.touch
@@ -383,12 +320,12 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
     def _robot_selected(self, row: int) -> None:
         robots = self.ctl.session.robots
         if 0 <= row < len(robots):
-            self.show_track_of(robots[row])
+            self.track_box.show_track_of(robots[row])
 
     def _pair_selected(self, _i: int) -> None:
         pairs = self.ctl.session.pairs
         if 0 <= self.index < len(pairs):
-            self.show_track_of(pairs[self.index].slave)  # the track of the pair's slave, when it rides one
+            self.track_box.show_track_of(pairs[self.index].slave)  # the track of the pair's slave, when it rides one
         self._sync_choosers()
         self.results.set_index(self.index)
         self.show_diagnostics()
@@ -442,38 +379,9 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
             self.method_combo.setCurrentIndex(max(0, self.method_combo.findData(s.pairs[q].method)))
 
     def _sync_tracks(self) -> None:
-        tracks = self.ctl.session.tracks
-        keep = self.track_tabs.currentIndex()
-        if len(tracks) != self._tracks_shape:
-            self._build_tracks(len(tracks))
-            self.track_tabs.setCurrentIndex(min(max(keep, 0), len(tracks) - 1) if tracks else -1)
-            pairs = self.ctl.session.pairs
-            if keep < 0 and 0 <= self.index < len(pairs):
-                self.show_track_of(pairs[self.index].slave)
-        for k, track in enumerate(tracks):
-            self.track_tabs.setTabText(k, tr("Track of {0}").format(track.robot))
-        self._title_track_box()
-        self.track_box.setVisible(bool(tracks))
-
-    def _build_tracks(self, n: int) -> None:
-        """One table per track, as :meth:`_build_pairs` does for the pairs (the window wires each: ``viewCreated``)."""
-        self._tracks_shape = n
-        self._tables_balanced = False
-        self.track_tabs.blockSignals(True)
-        while self.track_tabs.count():
-            w = self.track_tabs.widget(0)
-            self.track_tabs.removeTab(0)
-            w.deleteLater()
-        self.track_views = []
-        for k in range(n):
-            view = PointTableView(self.track_tabs)
-            view.setObjectName(f"trackTable{k}")
-            view.setModel(TrackTableModel(self.ctl, k, view))
-            self.track_tabs.addTab(view, "")
-            view.horizontalHeader().sectionResized.connect(lambda *_: QTimer.singleShot(0, self._arrange))
-            self.track_views.append(view)
-            self.viewCreated.emit(view)
-        self.track_tabs.blockSignals(False)
+        pairs = self.ctl.session.pairs
+        if self.track_box.sync(pairs[self.index].slave if 0 <= self.index < len(pairs) else None):
+            self._tables_balanced = False
 
     def _build_pairs(self, n: int) -> None:
         self._pairs_shape = n

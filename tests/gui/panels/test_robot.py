@@ -196,7 +196,7 @@ def test_record_into_a_track_touch_fills_its_x_y_z_and_moves_down(main_window, q
     fake = fakes[0]
     connected(qtbot, panel, fake)
     w.tabs.setCurrentWidget(w.robots_tab)
-    view = w.robots_tab.track_view()
+    view = w.robots_tab.track_box.current_view()
     m = view.point_model()
     n = m.rowCount()
     view.setFocus()

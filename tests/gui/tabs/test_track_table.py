@@ -34,7 +34,7 @@ def track_table(w):
     tab = w.robots_tab
     w.tabs.setCurrentWidget(tab)
     settle(w)
-    view = tab.track_view()
+    view = tab.track_box.current_view()
     assert view is not None and tab.track_box.isVisible()
     return tab, view, view.point_model()
 
@@ -173,7 +173,7 @@ def test_a_pasted_pendant_line_fills_x_y_z_of_the_row(main_window, qtbot):
 def test_add_and_remove_track_touches(main_window, qtbot):
     w = main_window(sample(SAMPLE))
     tab, view, m = track_table(w)
-    tab.add_track_row_action.trigger()
+    tab.track_box.add_row_action.trigger()
     touches = w.ctl.session.tracks[0].touches
     assert m.rowCount() == len(touches) == 6
     new = touches[5]
@@ -182,7 +182,7 @@ def test_add_and_remove_track_touches(main_window, qtbot):
     w.ctl.wait_idle()
     assert not [e for e in w.ctl.results.errors]  # a row still to type is left out, not an error
     view.set_cell(0, 0)
-    tab.remove_track_row_action.trigger()
+    tab.track_box.remove_row_action.trigger()
     assert [t.label for t in w.ctl.session.tracks[0].touches] == ["T2", "T3", "T4", "T5", "T6"]
     w.ctl.undo_stack.undo()
     w.ctl.undo_stack.undo()
@@ -193,7 +193,7 @@ def test_a_problem_on_a_track_touch_selects_its_row(main_window):
     w = main_window(sample(SAMPLE))
     tab, view, m = track_table(w)
     assert tab.select_touch("tracks[0].touches[3]")
-    assert view.currentIndex().row() == 3 and tab.track_index == 0
+    assert view.currentIndex().row() == 3 and tab.track_box.index == 0
     assert not tab.select_touch("tracks[1].touches[0]")
 
 
@@ -237,12 +237,12 @@ def test_two_tracks_get_a_tab_each_and_the_selection_picks_one(main_window, qtbo
     s.tracks.append(Track("A", [TrackTouch(track=0.0, xyz=[1.0, 2.0, 3.0], label="T1")]))
     w = main_window(session=s)
     tab, view, m = track_table(w)
-    assert tab.track_tabs.tabBar().isVisible() and [tab.track_tabs.tabText(k) for k in range(2)] == ["Track of B", "Track of A"]
-    assert tab.track_index == 0 and m.rowCount() == 5  # the pair's slave B
+    assert tab.track_box.tabs.tabBar().isVisible() and [tab.track_box.tabs.tabText(k) for k in range(2)] == ["Track of B", "Track of A"]
+    assert tab.track_box.index == 0 and m.rowCount() == 5  # the pair's slave B
     robot_a = tab.robot_list.item(0)
     assert robot_a.text() == "A"
     qtbot.mouseClick(tab.robot_list.viewport(), Qt.MouseButton.LeftButton, pos=tab.robot_list.visualItemRect(robot_a).center())
-    assert tab.track_index == 1 and tab.track_view().point_model().rowCount() == 1
+    assert tab.track_box.index == 1 and tab.track_box.current_view().point_model().rowCount() == 1
     assert tab.track_box.title().startswith("Track of A")
     tab.robot_list.setCurrentRow(1)  # robot B, by the keyboard
-    assert tab.track_index == 0 and tab.track_box.title().startswith("Track of B")
+    assert tab.track_box.index == 0 and tab.track_box.title().startswith("Track of B")
