@@ -29,7 +29,7 @@ from pathlib import Path
 from PySide6.QtCore import QFileDevice, QIODevice, QLockFile, QObject, QRunnable, QSaveFile, QThreadPool, QTimer, Signal, Slot
 
 from calib_gui.core_text import error_text
-from calib_gui.tr import tr
+from calib_gui.tr import QT_TR_NOOP, tr
 from core.io.session_file import dumps_session, load_session
 from core.model.session import Session
 
@@ -43,6 +43,13 @@ _log = logging.getLogger(__name__)
 AUTOSAVE_DELAY_MS = 3000
 #: Sessions with more touches than this are written on a worker thread.
 BACKGROUND_TOUCHES = 1000
+#: Why a recovery slot's lock file could not be taken (``QLockFile.error()``), for the message.
+LOCK_ERRORS = {
+    QLockFile.LockError.NoError: QT_TR_NOOP("no error"),
+    QLockFile.LockError.LockFailedError: QT_TR_NOOP("another BaseCal window holds it"),
+    QLockFile.LockError.PermissionError: QT_TR_NOOP("no permission to create the lock file"),
+    QLockFile.LockError.UnknownError: QT_TR_NOOP("unknown error"),
+}
 
 
 @dataclass(frozen=True)
@@ -97,7 +104,8 @@ class RecoveryStore:
         self._lock = self._lock_for(self.slot)
         self._held: dict[str, QLockFile] = {}
         if not self._lock.tryLock(0):
-            raise OSError(tr("{0}: cannot lock recovery slot {1} ({2})").format(self.folder, self.slot, self._lock.error()))
+            raise OSError(tr("{0}: cannot lock recovery slot {1} ({2})").format(self.folder, self.slot,
+                                                                               tr(LOCK_ERRORS[self._lock.error()])))
         os.chmod(self.folder / f"{self.slot}.lock", FILE_MODE)
 
     def _lock_for(self, slot: str) -> QLockFile:

@@ -163,8 +163,10 @@ def test_a_failing_recovery_copy_says_so_and_keeps_the_session(main_window, qtbo
 
 def test_store_refuses_a_taken_slot(tmp_path):
     a = RecoveryStore(tmp_path, slot="same")
-    with pytest.raises(OSError, match="cannot lock recovery slot same"):
+    with pytest.raises(OSError) as info:
         RecoveryStore(tmp_path, slot="same")
+    # the lock's reason in words, not Qt's enum name (LockError.LockFailedError)
+    assert str(info.value) == f"{tmp_path}: cannot lock recovery slot same (another BaseCal window holds it)"
     a.release()
 
 
