@@ -178,6 +178,10 @@ class RobotPanel(DeviceDock):
         """The external axes giving the positioner joints, in axis order."""
         return self.form.axes_map()
 
+    def track_axis(self) -> str:
+        """The external axis giving the track position ("": the track values are typed)."""
+        return self.form.track_axis()
+
     def set_target(self, text: str) -> None:
         """Name the row the next Record goes to."""
         self.target_label.setText(tr("Record goes to: {0}").format(text) if text

@@ -1,7 +1,7 @@
-"""The Robot dock's choice of controller: driver, address and external axes, remembered per driver in QSettings.
+"""The Robot dock's choice of controller: driver, address, external axes and track axis, remembered per driver in QSettings.
 
-Keys: ``robot/driver`` (the scheme last used), ``robot/address/<scheme>`` and
-``robot/axes/<scheme>`` (what was typed for that driver).
+Keys: ``robot/driver`` (the scheme last used), ``robot/address/<scheme>``,
+``robot/axes/<scheme>`` and ``robot/track/<scheme>`` (what was typed for that driver).
 """
 from __future__ import annotations
 
@@ -31,7 +31,8 @@ def robot_url(scheme: str, address: str) -> str:
 
 
 class RobotForm(QFormLayout):
-    """Driver combo (``driver_combo``), address (``address_edit``) and external axes (``axes_edit``)."""
+    """Driver combo (``driver_combo``), address (``address_edit``), external axes (``axes_edit``) and the track's
+    external axis (``track_edit``)."""
 
     def __init__(self, body: QWidget, settings: QSettings | None = None) -> None:
         super().__init__()
@@ -53,6 +54,11 @@ class RobotForm(QFormLayout):
         self.axes_edit.setToolTip(tr("The controller's external axes giving the positioner's joints, in axis order "
                                      "(e.g. E1, E2); empty: type the joint values"))
         self.addRow(tr("&External axes"), self.axes_edit)
+        self.track_edit = QLineEdit(body)
+        self.track_edit.setObjectName("robotTrackAxis")
+        self.track_edit.setToolTip(tr("The controller's external axis giving the track position of a robot on a track "
+                                      "(e.g. E1 on a KUKA KL track, eax_a on an ABB IRBT); empty: type the track values"))
+        self.addRow(tr("Track axis"), self.track_edit)
         self._restore()
 
     @property
@@ -65,6 +71,10 @@ class RobotForm(QFormLayout):
     def axes_map(self) -> list[str]:
         """The external axes giving the positioner joints, in axis order."""
         return [a.strip() for a in self.axes_edit.text().replace(";", ",").split(",") if a.strip()]
+
+    def track_axis(self) -> str:
+        """The external axis giving the track position ("": none, the track values are typed)."""
+        return self.track_edit.text().strip()
 
     def set_enabled(self, on: bool) -> None:
         """Let the driver and address be changed (not while connected)."""
@@ -86,6 +96,7 @@ class RobotForm(QFormLayout):
         self._settings.setValue("robot/driver", scheme)
         self._settings.setValue(f"robot/address/{scheme}", self.address_edit.text().strip())
         self._settings.setValue(f"robot/axes/{scheme}", self.axes_edit.text().strip())
+        self._settings.setValue(f"robot/track/{scheme}", self.track_axis())
 
     @Slot(int)
     def _driver_chosen(self, index: int) -> None:
@@ -95,6 +106,7 @@ class RobotForm(QFormLayout):
             axes = str(self._settings.value(f"robot/axes/{scheme}", axes))
         self.address_edit.setText(address)
         self.axes_edit.setText(axes)
+        self.track_edit.setText(str(self._settings.value(f"robot/track/{scheme}", "")) if self._settings is not None else "")
 
     def choose_driver(self, scheme: str, address: str | None = None) -> None:
         """Select the driver ``scheme`` (``ur``, ``abb``, ``kuka``, ``yaskawa``, ``sim``) and optionally an address."""

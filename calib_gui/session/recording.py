@@ -6,13 +6,15 @@
 touch in its table) and ``recordTargetChanged(str)`` signals, the command
 builders of the controller, the current row and alignment panel of
 :class:`~calib_gui.session.alignment.LaserAlignment`, and a robot panel
-(:meth:`attach_robot`) with ``read_now()``, ``axes_map()``, ``connected`` and ``auto_record``.
+(:meth:`attach_robot`) with ``read_now()``, ``axes_map()``, ``track_axis()``, ``connected`` and ``auto_record``.
 
 A record writes, through the document's public primitives (one
 :class:`~calib_gui.session.undo.MacroCommand`): ``xyz`` (converted from the
 controller's mm to the session unit), the positioner's joints from the mapped
-external axes (deg to the session unit), ``alignment``/``aligned_at`` (laser
-only when the laser reports ALIGNED now) and ``source: controller``.  Then the
+external axes (deg to the session unit), a track touch's (or a tracked slave's)
+track value from the track's external axis when one is named (mm to the session
+unit), ``alignment``/``aligned_at`` (laser only when the laser reports ALIGNED
+now) and ``source: controller``.  Then the
 target moves on: the next row; after the last row of an axis, the first empty
 row of a later axis of the same positioner, else a new row at the end.  On a
 pair, the master side first, then the slave side of the same row (the same point,
@@ -142,9 +144,12 @@ class RobotRecording:
         axes = panel.axes_map()
         if ref.kind == "axis":
             axes = axes[:len(session.positioners[ref.index].axes)]
+        track = self._records_track(ref, field)
+        if ref.kind != "axis":  # a track value read with the TCP when the track's axis is named, else typed
+            axes = [panel.track_axis()] if track and panel.track_axis() else []
         try:
             reading = panel.read_now()
-            fields = record_touch(reading, axes if ref.kind == "axis" else [],
+            fields = record_touch(reading, axes,
                                   alignment="laser" if aligned else "visual",
                                   aligned_at=self.alignment_panel.last_aligned_at if aligned else None)
         except RobotError as exc:
@@ -154,7 +159,7 @@ class RobotRecording:
                 np.linalg.norm(np.asarray(fields["xyz"]) - self._last_auto_xyz) < AUTO_MIN_MOVE_MM:
             return False  # still the touch recorded last: wait for the next one
         self._last_auto_xyz = np.asarray(fields["xyz"]) if auto else None
-        changes = self._record_changes(ref, field, fields, aligned)
+        changes = self._record_changes(ref, field, fields, aligned, track)
         rows = self.document.touches(ref)
         parts: list[QUndoCommand] = []
         if row == len(rows):
@@ -162,20 +167,36 @@ class RobotRecording:
         label = rows[row].label if row < len(rows) and rows[row].label else tr("row {0}").format(row + 1)
         parts.append(self.set_fields_command(ref, [(row, f, v) for f, v in changes], "record"))
         self.compound(tr("Record {0} from the controller").format(label), parts)
-        joints = "" if ref.kind != "axis" else (tr(", joints {0}").format(", ".join(axes)) if axes else
-                                                  tr(" (no external axes mapped: type the joint values)"))
+        if ref.kind == "axis":
+            joints = tr(", joints {0}").format(", ".join(axes)) if axes else \
+                tr(" (no external axes mapped: type the joint values)")
+        elif track:
+            joints = tr(", track {0}").format(axes[0]) if axes else tr(" (no track axis named: type the track value)")
+        else:
+            joints = ""
         self.statusMessage.emit(tr("Recorded {0} from {1}").format(label, reading.url) + joints
                                 + (tr(" - laser aligned") if aligned else ""))
         self._advance(ref, row, field)
         return True
 
-    def _record_changes(self, ref: ListRef, field: str, fields: dict[str, Any], aligned: bool) -> list[tuple[str, Any]]:
+    def _records_track(self, ref: ListRef, field: str) -> bool:
+        """Whether a Record into ``field`` of ``ref`` takes a track value: a track's touch, or the slave side of a pair
+        whose slave rides a track."""
+        if ref.kind == "track":
+            return True
+        session = self.document.session
+        return ref.kind == "pair" and field.startswith("slave") and session.slave_rides_track(session.pairs[ref.index])
+
+    def _record_changes(self, ref: ListRef, field: str, fields: dict[str, Any], aligned: bool,
+                        track: bool) -> list[tuple[str, Any]]:
         units = self.document.session.units
         side = "xyz" if ref.kind in ("axis", "track") else ("slave" if field.startswith("slave") else "master")
         changes: list[tuple[str, Any]] = [(f"{side}.{i}", float(v) / units.length_to_mm) for i, v in enumerate(fields["xyz"])]
         if ref.kind == "axis":
             per_deg = math.pi / 180.0 / units.angle_to_rad  # exactly 1.0 for a session in deg
             changes += [(f"joints.{j}", float(v) * per_deg) for j, v in enumerate(fields["joints"])]
+        elif track and fields["joints"]:  # the track value, mm as the controller reports it
+            changes.append(("track", float(fields["joints"][0]) / units.length_to_mm))
         changes += [("alignment", fields["alignment"]), ("aligned_at", fields["aligned_at"] if aligned else None)]
         if ref.kind != "track":  # a track touch records no source (its track value is typed)
             changes.append(("source", "controller"))

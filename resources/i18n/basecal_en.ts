@@ -1580,7 +1580,7 @@ and guide the touches one by one</translation>
         <location filename="../../calib_gui/session/document.py" line="107" />
         <location filename="../../calib_gui/session/document.py" line="112" />
         <location filename="../../calib_gui/session/document.py" line="118" />
-        <location filename="../../calib_gui/session/recording.py" line="162" />
+        <location filename="../../calib_gui/session/recording.py" line="167" />
         <source>row {0}</source>
         <translation>row {0}</translation>
     </message>
@@ -2152,111 +2152,112 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>Plan '{0}': {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="72" />
         <source>Add &amp;robot</source>
-        <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). One table per session track (``tracks[k]``), in :attr:`track_tabs`. Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
+        <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>Add &amp;robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="80" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="75" />
         <source>Remove robot</source>
         <translation>Remove robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="82" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
         <source>Add p&amp;air</source>
         <translation>Add p&amp;air</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="85" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="80" />
         <source>Remove pair</source>
         <translation>Remove pair</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="88" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="83" />
         <source>Robots</source>
         <translation>Robots</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="94" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="89" />
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>Type or F2 to rename a robot; its pairs and positioners follow</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="112" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="107" />
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="113" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="108" />
         <source>on a trac&amp;k</source>
         <translation>on a trac&amp;k</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="115" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="110" />
         <source>The slave rides a track (a linear 7th axis): each touch records the track value
 its pendant shows, and the fit finds the track's direction with the base</source>
         <translation>The slave rides a track (a linear 7th axis): each touch records the track value
 its pendant shows, and the fit finds the track's direction with the base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="122" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="117" />
         <source>Mas&amp;ter</source>
         <translation>Mas&amp;ter</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="123" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="118" />
         <source>S&amp;lave</source>
         <translation>S&amp;lave</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="127" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="122" />
         <source>Met&amp;hod</source>
         <translation>Met&amp;hod</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="133" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="128" />
         <source>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</source>
         <translation>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="156" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="151" />
         <location filename="../../calib_gui/tabs/positioner.py" line="143" />
         <source>Results</source>
         <translation>Results</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="183" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="44" />
         <source>The robot on the track touches one fixed point with the track at several values;
 the fit finds the track's direction from them (with the pair touches that record a track value)</source>
+        <extracomment>One table per session track (``tracks[k]``), in :attr:`tabs`.</extracomment>
         <translation>The robot on the track touches one fixed point with the track at several values;
 the fit finds the track's direction from them (with the pair touches that record a track value)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="188" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="49" />
         <source>Add track touch</source>
         <translation>Add track touch</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="190" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="51" />
         <source>Remove track touch</source>
         <translation>Remove track touch</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="208" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="135" />
         <source>Track of {0}: touches of one fixed point at several track values</source>
         <translation>Track of {0}: touches of one fixed point at several track values</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="454" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="107" />
         <source>Track of {0}</source>
         <translation>Track of {0}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="69" />
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="158" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="153" />
         <location filename="../../calib_gui/tabs/positioner.py" line="145" />
         <source>Diagnostics</source>
         <translation>Diagnostics</translation>
@@ -2610,47 +2611,47 @@ e.g. tilt, then turn</translation>
         <translation>Record the touch whenever the laser sensor reports ALIGNED</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="183" />
+        <location filename="../../calib_gui/panels/robot.py" line="187" />
         <source>Record goes to: {0}</source>
         <translation>Record goes to: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="184" />
+        <location filename="../../calib_gui/panels/robot.py" line="188" />
         <source>Record goes to: no touch row selected</source>
         <translation>Record goes to: no touch row selected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="194" />
+        <location filename="../../calib_gui/panels/robot.py" line="198" />
         <source>(no address): {0}</source>
         <translation>(no address): {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="233" />
+        <location filename="../../calib_gui/panels/robot.py" line="237" />
         <source>not connected: press Connect in the Robot dock first</source>
         <translation>not connected: press Connect in the Robot dock first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="273" />
+        <location filename="../../calib_gui/panels/robot.py" line="277" />
         <source>{0}: reading the controller</source>
         <translation>{0}: reading the controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="274" />
+        <location filename="../../calib_gui/panels/robot.py" line="278" />
         <source>No robot connected; type the touches, or choose a driver and Connect</source>
         <translation>No robot connected; type the touches, or choose a driver and Connect</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="275" />
+        <location filename="../../calib_gui/panels/robot.py" line="279" />
         <source>{0}: connecting</source>
         <translation>{0}: connecting</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="276" />
+        <location filename="../../calib_gui/panels/robot.py" line="280" />
         <source>{0}: no fresh reading for a while (controller silent?)</source>
         <translation>{0}: no fresh reading for a while (controller silent?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="283" />
+        <location filename="../../calib_gui/panels/robot.py" line="287" />
         <source>TCP {0}, {1}, {2} mm</source>
         <translation>TCP {0}, {1}, {2} mm</translation>
     </message>
@@ -2661,29 +2662,39 @@ e.g. tilt, then turn</translation>
         <translation>Simulated cell (training)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="45" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="46" />
         <source>&amp;Driver</source>
         <translation>&amp;Driver</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="48" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="49" />
         <source>Host name or IP address (options after '?', see docs/robot-connections.md), or a full URL such as kuka://10.0.0.5:7000</source>
         <translation>Host name or IP address (options after '?', see docs/robot-connections.md), or a full URL such as kuka://10.0.0.5:7000</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="50" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="51" />
         <source>&amp;Address</source>
         <translation>&amp;Address</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="53" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="54" />
         <source>The controller's external axes giving the positioner's joints, in axis order (e.g. E1, E2); empty: type the joint values</source>
         <translation>The controller's external axes giving the positioner's joints, in axis order (e.g. E1, E2); empty: type the joint values</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="55" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="56" />
         <source>&amp;External axes</source>
         <translation>&amp;External axes</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/robot_form.py" line="59" />
+        <source>The controller's external axis giving the track position of a robot on a track (e.g. E1 on a KUKA KL track, eax_a on an ABB IRBT); empty: type the track values</source>
+        <translation>The controller's external axis giving the track position of a robot on a track (e.g. E1 on a KUKA KL track, eax_a on an ABB IRBT); empty: type the track values</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/robot_form.py" line="61" />
+        <source>Track axis</source>
+        <translation>Track axis</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/robot_training.py" line="30" />
@@ -2742,58 +2753,68 @@ e.g. tilt, then turn</translation>
         <translation>⏸ {0}: no data</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="117" />
+        <location filename="../../calib_gui/session/recording.py" line="119" />
         <source>{0} / new row {1}</source>
         <extracomment>Auto-record waits this long after ALIGNED and records only if the laser still says ALIGNED (a jog that only crosses the beam records nothing). ... and only if the TCP moved this far (mm) since the last auto-recorded touch (one record per touch).</extracomment>
         <translation>{0} / new row {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="119" />
+        <location filename="../../calib_gui/session/recording.py" line="121" />
         <source> (slave)</source>
         <translation> (slave)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="119" />
+        <location filename="../../calib_gui/session/recording.py" line="121" />
         <source> (master)</source>
         <translation> (master)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="134" />
+        <location filename="../../calib_gui/session/recording.py" line="136" />
         <source>Record touch: no robot connected (Robot dock: choose a driver, Connect)</source>
         <translation>Record touch: no robot connected (Robot dock: choose a driver, Connect)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="137" />
+        <location filename="../../calib_gui/session/recording.py" line="139" />
         <source>Record touch: select the touch row to record into first</source>
         <translation>Record touch: select the touch row to record into first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="151" />
+        <location filename="../../calib_gui/session/recording.py" line="156" />
         <source>Record touch: {0}</source>
         <translation>Record touch: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="164" />
+        <location filename="../../calib_gui/session/recording.py" line="169" />
         <source>Record {0} from the controller</source>
         <translation>Record {0} from the controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="165" />
+        <location filename="../../calib_gui/session/recording.py" line="171" />
         <source>, joints {0}</source>
         <translation>, joints {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="166" />
+        <location filename="../../calib_gui/session/recording.py" line="172" />
         <source> (no external axes mapped: type the joint values)</source>
         <translation> (no external axes mapped: type the joint values)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="167" />
+        <location filename="../../calib_gui/session/recording.py" line="174" />
+        <source>, track {0}</source>
+        <translation>, track {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/recording.py" line="174" />
+        <source> (no track axis named: type the track value)</source>
+        <translation> (no track axis named: type the track value)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/recording.py" line="177" />
         <source>Recorded {0} from {1}</source>
         <translation>Recorded {0} from {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="168" />
+        <location filename="../../calib_gui/session/recording.py" line="178" />
         <source> - laser aligned</source>
         <translation> - laser aligned</translation>
     </message>
@@ -5757,24 +5778,45 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>{0}: Qt wrote no PDF (is the folder writable?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="69" />
+        <location filename="../../calib_gui/session/autosave.py" line="48" />
+        <source>no error</source>
+        <extracomment>Delay between the last edit and the recovery copy (ms). Sessions with more touches than this are written on a worker thread. Why a recovery slot's lock file could not be taken (``QLockFile.error()``), for the message.</extracomment>
+        <translation>no error</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="49" />
+        <source>another BaseCal window holds it</source>
+        <translation>another BaseCal window holds it</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="50" />
+        <source>no permission to create the lock file</source>
+        <translation>no permission to create the lock file</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="51" />
+        <source>unknown error</source>
+        <translation>unknown error</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="76" />
         <source>{0}: cannot open for writing ({1})</source>
-        <extracomment>Delay between the last edit and the recovery copy (ms). Sessions with more touches than this are written on a worker thread. Permissions of the recovery folder and of the files in it.</extracomment>
+        <extracomment>Permissions of the recovery folder and of the files in it.</extracomment>
         <translation>{0}: cannot open for writing ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="74" />
-        <location filename="../../calib_gui/session/autosave.py" line="77" />
+        <location filename="../../calib_gui/session/autosave.py" line="81" />
+        <location filename="../../calib_gui/session/autosave.py" line="84" />
         <source>{0}: cannot write ({1})</source>
         <translation>{0}: cannot write ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="100" />
+        <location filename="../../calib_gui/session/autosave.py" line="107" />
         <source>{0}: cannot lock recovery slot {1} ({2})</source>
         <translation>{0}: cannot lock recovery slot {1} ({2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="314" />
+        <location filename="../../calib_gui/session/autosave.py" line="322" />
         <source>Recovery copy could not be written: {0}</source>
         <translation>Recovery copy could not be written: {0}</translation>
     </message>

@@ -1580,7 +1580,7 @@ and guide the touches one by one</source>
         <location filename="../../calib_gui/session/document.py" line="107" />
         <location filename="../../calib_gui/session/document.py" line="112" />
         <location filename="../../calib_gui/session/document.py" line="118" />
-        <location filename="../../calib_gui/session/recording.py" line="162" />
+        <location filename="../../calib_gui/session/recording.py" line="167" />
         <source>row {0}</source>
         <translation>第 {0} 行</translation>
     </message>
@@ -2152,111 +2152,112 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="72" />
         <source>Add &amp;robot</source>
-        <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). One table per session track (``tracks[k]``), in :attr:`track_tabs`. Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
+        <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>添加机器人(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="80" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="75" />
         <source>Remove robot</source>
         <translation>删除机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="82" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="77" />
         <source>Add p&amp;air</source>
         <translation>添加机器人对(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="85" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="80" />
         <source>Remove pair</source>
         <translation>删除机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="88" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="83" />
         <source>Robots</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="94" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="89" />
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>直接输入或按 F2 重命名机器人；其机器人对和变位机随之更新</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="112" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="107" />
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares：对全部触碰点做刚体拟合（默认）；
 paper：圆 P1..P3 + 方向 P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="113" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="108" />
         <source>on a trac&amp;k</source>
         <translation>在导轨上(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="115" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="110" />
         <source>The slave rides a track (a linear 7th axis): each touch records the track value
 its pendant shows, and the fit finds the track's direction with the base</source>
         <translation>从机器人在导轨上（直线第 7 轴）：每个触点记录示教器显示的导轨位置，
 拟合同时求出导轨方向和基坐标</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="122" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="117" />
         <source>Mas&amp;ter</source>
         <translation>主机器人(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="123" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="118" />
         <source>S&amp;lave</source>
         <translation>从机器人(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="127" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="122" />
         <source>Met&amp;hod</source>
         <translation>方法(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="133" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="128" />
         <source>No robot pair yet. Add a second robot, then 'Add pair' (Ctrl+Shift+A).</source>
         <translation>还没有机器人对。请添加第二台机器人，然后“添加机器人对”（Ctrl+Shift+A）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="156" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="151" />
         <location filename="../../calib_gui/tabs/positioner.py" line="143" />
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="183" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="44" />
         <source>The robot on the track touches one fixed point with the track at several values;
 the fit finds the track's direction from them (with the pair touches that record a track value)</source>
+        <extracomment>One table per session track (``tracks[k]``), in :attr:`tabs`.</extracomment>
         <translation>导轨上的机器人在多个导轨位置触碰同一固定点；
 拟合由这些触碰点（以及记录了导轨位置的机器人对触碰点）求出导轨方向</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="188" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="49" />
         <source>Add track touch</source>
         <translation>添加导轨触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="190" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="51" />
         <source>Remove track touch</source>
         <translation>删除导轨触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="208" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="135" />
         <source>Track of {0}: touches of one fixed point at several track values</source>
         <translation>{0} 的导轨：在多个导轨位置触碰同一固定点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="454" />
+        <location filename="../../calib_gui/tabs/track_box.py" line="107" />
         <source>Track of {0}</source>
         <translation>{0} 的导轨</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="69" />
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="158" />
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="153" />
         <location filename="../../calib_gui/tabs/positioner.py" line="145" />
         <source>Diagnostics</source>
         <translation>诊断</translation>
@@ -2610,47 +2611,47 @@ e.g. tilt, then turn</source>
         <translation>激光传感器每次报告已对准时记录触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="183" />
+        <location filename="../../calib_gui/panels/robot.py" line="187" />
         <source>Record goes to: {0}</source>
         <translation>记录到：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="184" />
+        <location filename="../../calib_gui/panels/robot.py" line="188" />
         <source>Record goes to: no touch row selected</source>
         <translation>记录到：未选择触点行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="194" />
+        <location filename="../../calib_gui/panels/robot.py" line="198" />
         <source>(no address): {0}</source>
         <translation>（无地址）：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="233" />
+        <location filename="../../calib_gui/panels/robot.py" line="237" />
         <source>not connected: press Connect in the Robot dock first</source>
         <translation>未连接：请先在机器人面板中点击“连接”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="273" />
+        <location filename="../../calib_gui/panels/robot.py" line="277" />
         <source>{0}: reading the controller</source>
         <translation>{0}：正在读取控制器</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="274" />
+        <location filename="../../calib_gui/panels/robot.py" line="278" />
         <source>No robot connected; type the touches, or choose a driver and Connect</source>
         <translation>未连接机器人；请手动输入触点，或选择驱动后点击“连接”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="275" />
+        <location filename="../../calib_gui/panels/robot.py" line="279" />
         <source>{0}: connecting</source>
         <translation>{0}：正在连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="276" />
+        <location filename="../../calib_gui/panels/robot.py" line="280" />
         <source>{0}: no fresh reading for a while (controller silent?)</source>
         <translation>{0}：较长时间没有新读数（控制器无响应？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot.py" line="283" />
+        <location filename="../../calib_gui/panels/robot.py" line="287" />
         <source>TCP {0}, {1}, {2} mm</source>
         <translation>TCP {0}, {1}, {2} mm</translation>
     </message>
@@ -2661,29 +2662,39 @@ e.g. tilt, then turn</source>
         <translation>模拟工作站（训练）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="45" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="46" />
         <source>&amp;Driver</source>
         <translation>驱动(&amp;D)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="48" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="49" />
         <source>Host name or IP address (options after '?', see docs/robot-connections.md), or a full URL such as kuka://10.0.0.5:7000</source>
         <translation>主机名或 IP 地址（“?”后为选项，见 docs/robot-connections.md），或完整 URL，如 kuka://10.0.0.5:7000</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="50" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="51" />
         <source>&amp;Address</source>
         <translation>地址(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="53" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="54" />
         <source>The controller's external axes giving the positioner's joints, in axis order (e.g. E1, E2); empty: type the joint values</source>
         <translation>给出变位机关节值的控制器外部轴，按轴顺序（如 E1, E2）；留空：手动输入关节值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/robot_form.py" line="55" />
+        <location filename="../../calib_gui/panels/robot_form.py" line="56" />
         <source>&amp;External axes</source>
         <translation>外部轴(&amp;E)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/robot_form.py" line="59" />
+        <source>The controller's external axis giving the track position of a robot on a track (e.g. E1 on a KUKA KL track, eax_a on an ABB IRBT); empty: type the track values</source>
+        <translation>给出导轨上机器人导轨位置的控制器外部轴（例如 KUKA KL 导轨的 E1、ABB IRBT 的 eax_a）；留空：手动输入导轨位置</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/robot_form.py" line="61" />
+        <source>Track axis</source>
+        <translation>导轨轴</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/robot_training.py" line="30" />
@@ -2742,58 +2753,68 @@ e.g. tilt, then turn</source>
         <translation>⏸ {0}：无数据</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="117" />
+        <location filename="../../calib_gui/session/recording.py" line="119" />
         <source>{0} / new row {1}</source>
         <extracomment>Auto-record waits this long after ALIGNED and records only if the laser still says ALIGNED (a jog that only crosses the beam records nothing). ... and only if the TCP moved this far (mm) since the last auto-recorded touch (one record per touch).</extracomment>
         <translation>{0} / 新行 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="119" />
+        <location filename="../../calib_gui/session/recording.py" line="121" />
         <source> (slave)</source>
         <translation>（从机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="119" />
+        <location filename="../../calib_gui/session/recording.py" line="121" />
         <source> (master)</source>
         <translation>（主机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="134" />
+        <location filename="../../calib_gui/session/recording.py" line="136" />
         <source>Record touch: no robot connected (Robot dock: choose a driver, Connect)</source>
         <translation>记录触点：未连接机器人（机器人面板：选择驱动，点击“连接”）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="137" />
+        <location filename="../../calib_gui/session/recording.py" line="139" />
         <source>Record touch: select the touch row to record into first</source>
         <translation>记录触点：请先选择要记录到的触点行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="151" />
+        <location filename="../../calib_gui/session/recording.py" line="156" />
         <source>Record touch: {0}</source>
         <translation>记录触点：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="164" />
+        <location filename="../../calib_gui/session/recording.py" line="169" />
         <source>Record {0} from the controller</source>
         <translation>从控制器记录 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="165" />
+        <location filename="../../calib_gui/session/recording.py" line="171" />
         <source>, joints {0}</source>
         <translation>，关节 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="166" />
+        <location filename="../../calib_gui/session/recording.py" line="172" />
         <source> (no external axes mapped: type the joint values)</source>
         <translation>（未映射外部轴：请输入关节值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="167" />
+        <location filename="../../calib_gui/session/recording.py" line="174" />
+        <source>, track {0}</source>
+        <translation>，导轨 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/recording.py" line="174" />
+        <source> (no track axis named: type the track value)</source>
+        <translation>（未指定导轨轴：请输入导轨位置）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/recording.py" line="177" />
         <source>Recorded {0} from {1}</source>
         <translation>已从 {1} 记录 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/recording.py" line="168" />
+        <location filename="../../calib_gui/session/recording.py" line="178" />
         <source> - laser aligned</source>
         <translation> - 激光已对准</translation>
     </message>
@@ -5757,24 +5778,45 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>{0}：Qt 未写出 PDF（文件夹是否可写？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="69" />
+        <location filename="../../calib_gui/session/autosave.py" line="48" />
+        <source>no error</source>
+        <extracomment>Delay between the last edit and the recovery copy (ms). Sessions with more touches than this are written on a worker thread. Why a recovery slot's lock file could not be taken (``QLockFile.error()``), for the message.</extracomment>
+        <translation>没有错误</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="49" />
+        <source>another BaseCal window holds it</source>
+        <translation>另一个 BaseCal 窗口正在使用它</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="50" />
+        <source>no permission to create the lock file</source>
+        <translation>没有创建锁文件的权限</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="51" />
+        <source>unknown error</source>
+        <translation>未知错误</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/autosave.py" line="76" />
         <source>{0}: cannot open for writing ({1})</source>
-        <extracomment>Delay between the last edit and the recovery copy (ms). Sessions with more touches than this are written on a worker thread. Permissions of the recovery folder and of the files in it.</extracomment>
+        <extracomment>Permissions of the recovery folder and of the files in it.</extracomment>
         <translation>{0}：无法打开以写入（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="74" />
-        <location filename="../../calib_gui/session/autosave.py" line="77" />
+        <location filename="../../calib_gui/session/autosave.py" line="81" />
+        <location filename="../../calib_gui/session/autosave.py" line="84" />
         <source>{0}: cannot write ({1})</source>
         <translation>{0}：无法写入（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="100" />
+        <location filename="../../calib_gui/session/autosave.py" line="107" />
         <source>{0}: cannot lock recovery slot {1} ({2})</source>
         <translation>{0}：无法锁定恢复槽 {1}（{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/autosave.py" line="314" />
+        <location filename="../../calib_gui/session/autosave.py" line="322" />
         <source>Recovery copy could not be written: {0}</source>
         <translation>无法写入恢复副本：{0}</translation>
     </message>

@@ -28,7 +28,8 @@ CJK = re.compile(r"[\u4e00-\u9fff]")
 #: Addresses, URLs and file paths (shown as typed).
 ADDRESS = re.compile(r"\S+://\S*|docs/\S+|\S+\.md\b")
 #: Proper nouns, protocol words and units that are the same in every language.
-PROPER = {"BaseCal", "TCP", "mm", "LaserBuzz", "HELLO", "LEVEL", "BUZ", "URL", "IP", "F9"}
+PROPER = {"BaseCal", "TCP", "mm", "LaserBuzz", "HELLO", "LEVEL", "BUZ", "URL", "IP", "F9",
+          "KUKA", "KL", "ABB", "IRBT", "eax_a"}  # controller and track product names, an ABB axis name
 #: Names from the session and the simulated cell (user data, never translated).
 SESSION_NAMES = {"HBS150", "tilt", "turn"}
 

@@ -212,3 +212,59 @@ def test_record_into_a_track_touch_fills_its_x_y_z_and_moves_down(main_window, q
     w.ctl.undo_stack.undo()
     w.ctl.undo_stack.undo()
     assert w.ctl.session == load_session(SAMPLES / "track_positioner.yaml")
+
+
+def test_record_reads_the_track_value_from_the_named_track_axis(main_window, qtbot, factory, fakes, settings):
+    """With the track's external axis named in the dock, a Record into a track touch or a tracked slave's side takes
+    the track value from it (mm, into the session's unit); the name is remembered per driver."""
+    panel = RobotPanel(factory, settings)
+    w = main_window(SAMPLES / "track_positioner.yaml", robot=panel)
+    panel.choose_driver("kuka", "10.0.0.5")
+    panel.form.track_edit.setText(" E3 ")
+    panel.connect_robot()
+    fake = fakes[0]
+    fake.axes = {"E1": 30.0, "E2": -45.0, "E3": 1234.5}
+    connected(qtbot, panel, fake)
+    assert settings.value("robot/track/kuka") == "E3"
+    w.tabs.setCurrentWidget(w.robots_tab)
+    view = w.robots_tab.track_box.current_view()
+    m = view.point_model()
+    view.setFocus()
+    view.set_cell(0, m.column_of("xyz.0"))
+    w.record_action.trigger()
+    t = w.ctl.session.tracks[0].touches[0]
+    assert t.track == pytest.approx(1234.5) and t.xyz == pytest.approx([1000.0, 250.0, -5.0])
+    assert w.statusBar().currentMessage().endswith(", track E3")
+    pair_view = w.robots_tab.views[0]
+    pm = pair_view.point_model()
+    pair_view.setFocus()
+    pair_view.set_cell(0, pm.column_of("master.0"))
+    w.record_action.trigger()  # the master side: no track value
+    touch = w.ctl.session.pairs[0].touches[0]
+    assert touch.track == load_session(SAMPLES / "track_positioner.yaml").pairs[0].touches[0].track
+    fake.axes["E3"] = 1500.0
+    w.record_action.trigger()  # then the slave side, on the track
+    assert touch.track == pytest.approx(1500.0) and touch.slave == pytest.approx([1000.0, 250.0, -5.0])
+    fake.axes = {"E1": 30.0, "E2": -45.0}  # the named axis is missing: refused, naming it, nothing written
+    view.setFocus()
+    view.set_cell(1, m.column_of("xyz.0"))
+    before = w.ctl.undo_stack.count()
+    w.record_action.trigger()
+    assert "E3" in w.statusBar().currentMessage() and w.ctl.undo_stack.count() == before
+    panel.form.track_edit.setText("")  # no track axis: the track value stays to be typed
+    w.record_action.trigger()
+    second = w.ctl.session.tracks[0].touches[1]
+    assert second.track == load_session(SAMPLES / "track_positioner.yaml").tracks[0].touches[1].track
+    assert w.statusBar().currentMessage().endswith("(no track axis named: type the track value)")
+
+
+def test_the_track_axis_is_remembered_per_driver(settings, factory):
+    panel = RobotPanel(factory, settings)
+    panel.choose_driver("abb", "192.168.125.1")
+    panel.form.track_edit.setText("eax_a")
+    panel.form.remember()
+    panel.choose_driver("kuka")
+    assert panel.track_axis() == ""
+    panel.choose_driver("abb")
+    assert panel.track_axis() == "eax_a"
+    assert RobotPanel(factory, settings).track_axis() == "eax_a"  # a new dock restores the driver remembered last
