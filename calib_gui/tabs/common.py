@@ -1,9 +1,10 @@
 """What the tabs share: small widget helpers and the diagnostics side column (results + diagnostics panel)."""
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QAction, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QLabel,
@@ -50,6 +51,29 @@ def select_row(view: PointTableView, row: int, focus: bool) -> bool:
     if focus:
         view.setFocus()
     return True
+
+
+def table_tabs(tabs: QTabWidget, n: int, name: str, model: Callable[[int, PointTableView], Any],
+               resized: Callable[[], None], created: Callable[[PointTableView], None]) -> list[PointTableView]:
+    """Make ``tabs`` hold ``n`` touch tables again (the old ones deleted): table ``k`` is named ``f"{name}{k}"`` and
+    shows ``model(k, view)``; ``resized`` is called (on the next event-loop turn) when its columns change width,
+    ``created`` with each new table (the window wires it).  No ``currentChanged`` while they are made."""
+    tabs.blockSignals(True)
+    while tabs.count():
+        w = tabs.widget(0)
+        tabs.removeTab(0)
+        w.deleteLater()
+    views = []
+    for k in range(n):
+        view = PointTableView(tabs)
+        view.setObjectName(f"{name}{k}")
+        view.setModel(model(k, view))
+        tabs.addTab(view, "")
+        view.horizontalHeader().sectionResized.connect(lambda *_: QTimer.singleShot(0, resized))
+        views.append(view)
+        created(view)
+    tabs.blockSignals(False)
+    return views
 
 
 class DiagnosticsSide:

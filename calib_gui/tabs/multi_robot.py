@@ -39,7 +39,7 @@ from ..controller import SessionController
 from ..models.touch_tables import PairTableModel
 from ..panels.pair_results import PairResultsPanel, method_name
 from ..views.point_table import PointTableView
-from .common import DiagnosticsSide, button, enter_table, labelled, select_row
+from .common import DiagnosticsSide, button, enter_table, labelled, select_row, table_tabs
 from .track_box import TrackBox
 
 #: The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px).
@@ -385,21 +385,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
 
     def _build_pairs(self, n: int) -> None:
         self._pairs_shape = n
-        self.pair_tabs.blockSignals(True)
-        while self.pair_tabs.count():
-            w = self.pair_tabs.widget(0)
-            self.pair_tabs.removeTab(0)
-            w.deleteLater()
-        self.views = []
-        for q in range(n):
-            view = PointTableView(self.pair_tabs)
-            view.setObjectName(f"pairTable{q}")
-            view.setModel(PairTableModel(self.ctl, q, view))
-            self.pair_tabs.addTab(view, "")
-            view.horizontalHeader().sectionResized.connect(lambda *_: QTimer.singleShot(0, self._arrange))
-            self.views.append(view)
-            self.viewCreated.emit(view)
-        self.pair_tabs.blockSignals(False)
-
+        self.views = table_tabs(self.pair_tabs, n, "pairTable", lambda q, view: PairTableModel(self.ctl, q, view),
+                                self._arrange, self.viewCreated.emit)
 
 __all__ = ["MultiRobotTab"]

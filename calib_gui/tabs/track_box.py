@@ -14,7 +14,6 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QTimer
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QTabWidget, QVBoxLayout, QWidget
 
@@ -23,7 +22,7 @@ from calib_gui.tr import tr
 from ..controller import SessionController
 from ..models.touch_tables import TrackTableModel
 from ..views.point_table import PointTableView
-from .common import button, select_row
+from .common import button, select_row, table_tabs
 
 __all__ = ["TrackBox"]
 
@@ -112,21 +111,8 @@ class TrackBox(QGroupBox):
     def _build(self, n: int) -> None:
         """One table per track, as the tab does for the pairs."""
         self._shape = n
-        self.tabs.blockSignals(True)
-        while self.tabs.count():
-            w = self.tabs.widget(0)
-            self.tabs.removeTab(0)
-            w.deleteLater()
-        self.views = []
-        for k in range(n):
-            view = PointTableView(self.tabs)
-            view.setObjectName(f"trackTable{k}")
-            view.setModel(TrackTableModel(self.ctl, k, view))
-            self.tabs.addTab(view, "")
-            view.horizontalHeader().sectionResized.connect(lambda *_: QTimer.singleShot(0, self._resized))
-            self.views.append(view)
-            self._created(view)
-        self.tabs.blockSignals(False)
+        self.views = table_tabs(self.tabs, n, "trackTable", lambda k, view: TrackTableModel(self.ctl, k, view),
+                                self._resized, self._created)
 
     def _title(self, *_args: Any) -> None:
         tracks = self.ctl.session.tracks
