@@ -15,11 +15,7 @@ from core.controllers.fanuc import check_uframe, write_program
 from core.errors import SessionError
 from core.io.safe_read import read_limited
 from core.note import Note, os_reason
-
-
-def marked(text: str, *_: object) -> str:
-    """A fake translation: the English source in angle brackets, so each translated part shows."""
-    return "<" + text + ">"
+from tests.support.fake_translation import marked
 
 
 @pytest.fixture

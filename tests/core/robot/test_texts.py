@@ -12,22 +12,14 @@ from core.robot.kuka import kuka_pose_to_transform
 from core.robot.sim import SimCell
 from core.robot.ur import ur_pose_to_transform
 from core.robot.yaskawa import parse_answer
+from tests.support.fake_translation import marked, raised_note
 from tests.support.robot_emulators.kukavarproxy import KukaVarProxyEmulator
 
 from .conftest import state_is
 
 
-def marked(template: str) -> str:
-    """A fake translation: the template in angle brackets, so each translated part shows."""
-    return "<" + template + ">"
-
-
 def raised(call, *args, kind: type[BaseException] = ValueError) -> Note:
-    with pytest.raises(kind) as info:
-        call(*args)
-    (message,) = info.value.args
-    assert isinstance(message, Note)
-    return message
+    return raised_note(kind, call, *args)
 
 
 def test_note_of_keeps_a_lone_note_and_reads_anything_else_as_str():

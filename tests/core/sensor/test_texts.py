@@ -3,25 +3,12 @@ prints, and templates the GUI translates."""
 
 from __future__ import annotations
 
-import pytest
-
-from core.note import Note
 from core.sensor import LinkTimings, ProtocolError
 from core.sensor.protocol import encode_line, parse_board_line, parse_host_line
 from core.sensor.sim_physics import unit_vector
+from tests.support.fake_translation import marked, raised_note
 
-
-def marked(template: str) -> str:
-    """A fake translation: the template in angle brackets."""
-    return "<" + template + ">"
-
-
-def raised(kind: type[BaseException], call, *args) -> Note:
-    with pytest.raises(kind) as info:
-        call(*args)
-    (message,) = info.value.args
-    assert isinstance(message, Note)
-    return message
+raised = raised_note
 
 
 def test_protocol_errors_are_notes():

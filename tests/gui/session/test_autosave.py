@@ -200,9 +200,7 @@ def test_a_failing_recovery_copy_is_told_in_the_installed_language_and_names_the
                                                                                        monkeypatch):
     from calib_gui import core_text
     from calib_gui.session import autosave
-
-    def marked(text: str, *_: object) -> str:  # a fake translation: each translated text in angle brackets
-        return "<" + text + ">"
+    from tests.support.fake_translation import marked
 
     monkeypatch.setattr(autosave, "tr", marked)
     monkeypatch.setattr(core_text, "tr", marked)
