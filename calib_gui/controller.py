@@ -304,10 +304,14 @@ class SessionController(StructureEdits, SessionFiles, LaserAlignment, RobotRecor
             self.statusMessage.emit(tr("Cannot apply the suggestion: {0} is gone").format(s.label))
             return False
         values = getattr(rows[path.touch], s.field)
+        scalar = not isinstance(values, list)  # a track value: one number, no components
+        if scalar:
+            values = [values]
         if any(i >= len(values) or values[i] != t for i, t in zip(s.indices, s.typed)):
             self.statusMessage.emit(tr("{0} changed since the suggestion: not applied").format(s.label))
             return False
-        self.set_fields(ref, [(path.touch, f"{s.field}.{i}", float(v)) for i, v in zip(s.indices, s.suggested)],
+        self.set_fields(ref, [(path.touch, s.field if scalar else f"{s.field}.{i}", float(v))
+                              for i, v in zip(s.indices, s.suggested)],
                         tr("Did you mean: {0} ({1})").format(s.label, word(s.kind)))
         self.statusMessage.emit(tr("Applied: {0} (Undo takes it back)").format(shown(s.text)))
         return True

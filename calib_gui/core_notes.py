@@ -102,6 +102,10 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("too few redundant touches"),
         QT_TR_NOOP("too few redundant touches ({0} at dof {1})"),
     ),
+    "core/analysis/track_touches.py": (
+        QT_TR_NOOP("cannot be solved"),
+        QT_TR_NOOP("track of {0}"),
+    ),
     "core/analysis/typos.py": (
         QT_TR_NOOP("columns swapped"),
         QT_TR_NOOP("decimal point shifted"),
@@ -109,6 +113,7 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("one digit off"),
         QT_TR_NOOP("sign slip"),
         QT_TR_NOOP("slave"),
+        QT_TR_NOOP("track"),
         QT_TR_NOOP("two digits swapped"),
         QT_TR_NOOP("{0} (or {1})"),
         QT_TR_NOOP("{0} +- {1}"),

@@ -194,9 +194,11 @@ class TrackTableModel(PointTableModel):
                           label=_next_label(above.label, f"T{len(self.touches) + 1}"))
 
     def loo_text(self, loo: dict[str, Any]) -> str:
-        """Never asked: the diagnostics judge positioner and pair touches, not track touches (their residual cell
-        flags a residual over OUTLIER_SIGMAS touch sigmas instead)."""
-        return ""
+        """What leaving a touch out changes: the base at the far end of the track, the travel's direction
+        (a track fitted from its own touches is diagnosed; one fitted with a pair is judged with the pair)."""
+        s = self.ctl.session
+        return tr("moves the base at the track's far end {0:.2f} {1} and turns the travel {2:.4f} {3}").format(
+            loo["shift"], s.units.length, loo["direction"], s.units.angle)
 
     def residual(self, row: int) -> float | None:
         res = self.ctl.results

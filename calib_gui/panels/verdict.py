@@ -36,7 +36,7 @@ def suggestion_button_text(s: Any) -> str:
     """``Apply: B3 Z \u2192 40.221``: what the click types (what was typed, and the kind of slip, are in the
     verdict line above the button and in its tooltip; a short button fits the results column at 1280 px)."""
     names = {"xyz": "XYZ", "master": "XYZ", "slave": "XYZ"}.get(s.field)
-    comps = ", ".join((names[i] if names else f"J{i + 1}") for i in s.indices)
+    comps = tr("track") if s.field == "track" else ", ".join((names[i] if names else f"J{i + 1}") for i in s.indices)
     side = f" {word(s.field)}" if s.field in ("master", "slave") else ""
     new = ", ".join(typed_text(v) for v in s.suggested)
     return tr("Apply: {0}{1} {2} \u2192 {3}").format(s.label, side, comps, new)
@@ -108,7 +108,7 @@ class VerdictLabel(QLabel):
         v = bad[0]
         suspect = tr(": suspect {0}").format(", ".join(v.suspect_labels)) if v.suspect_labels else ""
         more = tr(" (+{0} more)").format(len(bad) - 1) if len(bad) > 1 else ""
-        self.setText(tr("\u2716 {0} {1}{2}{3}").format(v.name, word(v.state), suspect, more))
+        self.setText(tr("\u2716 {0} {1}{2}{3}").format(shown(v.name), word(v.state), suspect, more))
         self.setToolTip("\n".join(shown(x.message) for x in bad))
         self.setVisible(True)
 

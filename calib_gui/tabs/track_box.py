@@ -5,8 +5,9 @@ values (``tracks[k].touches``); the fit finds the track's direction from them
 (with the pair touches that record a track value).  :class:`TrackBox` holds one
 table per session track (a tab each, the bar hidden for one), with the same
 :class:`~calib_gui.views.point_table.PointTableView` and undoable editing as a
-pair table (:class:`~calib_gui.models.touch_tables.TrackTableModel`), and the
-buttons that add and remove a touch.  The tab decides which track is shown
+pair table (:class:`~calib_gui.models.touch_tables.TrackTableModel`), the
+buttons that add and remove a touch, and the verdict of a track fitted from its
+own touches (red with its "did you mean" buttons when a touch does not fit).  The tab decides which track is shown
 (the selected pair's slave, or the robot picked in the list).
 """
 from __future__ import annotations
@@ -21,6 +22,7 @@ from calib_gui.tr import tr
 
 from ..controller import SessionController
 from ..models.touch_tables import TrackTableModel
+from ..panels.verdict import VerdictBanner
 from ..views.point_table import PointTableView
 from .common import button, select_row, table_tabs
 
@@ -59,6 +61,9 @@ class TrackBox(QGroupBox):
         self.tabs.setDocumentMode(True)
         self.tabs.currentChanged.connect(self._title)
         lay.addWidget(self.tabs, 1)
+        self.verdict_banner = VerdictBanner(controller, lambda: f"tracks[{self.index}]" if self.index >= 0 else None, self)
+        self.tabs.currentChanged.connect(self.verdict_banner.refresh)
+        lay.addWidget(self.verdict_banner)
 
     @property
     def index(self) -> int:

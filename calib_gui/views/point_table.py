@@ -224,8 +224,9 @@ class PointTableView(QTableView):
         n = m.rowCount()
         half = SIZE_SAMPLE_ROWS // 2
         rows = range(n) if n <= SIZE_SAMPLE_ROWS else [*range(half), *range(n - half, n)]
-        # the item delegate's room around a text: the focus frame margin on each side, plus the grid line
-        pad = 2 * (self.style().pixelMetric(QStyle.PixelMetric.PM_FocusFrameHMargin, None, self) + 1) + 1
+        # the item delegate's room around a text: the focus frame margin on each side, plus the grid line, plus 2 px
+        # for the fractional advance the integer one rounds away (a 69 px "-1399.8027" was elided in 76 px)
+        pad = 2 * (self.style().pixelMetric(QStyle.PixelMetric.PM_FocusFrameHMargin, None, self) + 1) + 1 + 2
         for c, col in enumerate(m.columns):
             width = fm.horizontalAdvance(col.header) + 8
             if col.kind == "number":  # as wide as the widest value typed (a 4-digit coordinate before any is)

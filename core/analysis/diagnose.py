@@ -1,6 +1,7 @@
 """The entry point of the diagnostics: ``diagnose(session, results)`` -> :class:`Diagnostics`.
 
-It gathers, for every solved positioner and pair: per-touch statistics and
+It gathers, for every solved positioner, pair and track fitted from its own
+touches (:mod:`core.analysis.track_touches`): per-touch statistics and
 leave-one-out (:mod:`core.analysis.outliers`), the paper's solution tables
 (:mod:`core.analysis.solutions`), the chi-square consistency
 (:mod:`core.analysis.statistics`), geometry warnings
@@ -23,6 +24,7 @@ from core.analysis.nominal import nominal_checks
 from core.analysis.outliers import pair_touches, positioner_touches
 from core.analysis.solutions import AxisSolutions, LinkSolutions, solution_tables
 from core.analysis.statistics import Consistency, TouchDiagnostic, consistency, pair_used, positioner_consistency, rms_sigma
+from core.analysis.track_touches import own_track_fits, track_consistency, track_touches
 from core.analysis.typos import MARGIN_CHI2, Suggestion, suggestions_for
 from core.analysis.verdict import CalibrationVerdict, SessionVerdict, calibration_verdict, failed_verdict, session_verdict
 from core.calibration.pairs import point_sigma
@@ -72,7 +74,7 @@ class Diagnostics:
 
 
 def diagnose(session: Session, results: Any, working_point: Sequence[float] | None = None, loo: str = "refit") -> Diagnostics:
-    """Diagnostics of every solved positioner and pair of ``results``.
+    """Diagnostics of every solved positioner and pair of ``results``, and of every track fitted from its own touches.
 
     Parameters
     ----------
@@ -126,6 +128,9 @@ def diagnose(session: Session, results: Any, working_point: Sequence[float] | No
         checks += pair_checks(pair, fit, session)
         if wp is not None:
             wp_sigma[f"{fit.master}-{fit.slave}"] = point_sigma(fit.covariance, wp)
+    for k, track, fit_t in own_track_fits(session, results):
+        touches += track_touches(track, k, fit_t, session, loo)
+        cons.append(track_consistency(track, k, fit_t, session))
     touches, deletions, suggestions, verdicts = findings(session, results, touches, cons)
     nominal = nominal_checks(results)[0]
     return Diagnostics(tuple(touches), sols, links, tuple(cons), tuple(warns), tuple(checks),

@@ -50,9 +50,9 @@ from core.analysis.checks import feature_predictor
 from core.calibration import chi2 as chi2_dist
 from core.calibration.pairs import PairFit, calibrate_pair
 from core.calibration.positioner import PositionerFit, batch_jacobian, calibrate_positioner
-from core.calibration.track import refit_pair, slave_at_track_zero
+from core.calibration.track import fit_track, refit_pair, slave_at_track_zero
 from core.geometry.transforms import skew
-from core.model.session import Positioner, Session
+from core.model.session import Positioner, Session, Track
 from core.note import Note, join_notes
 
 Array = NDArray[np.float64]
@@ -82,7 +82,7 @@ class Suggestion:
 
     where: str  # session path of the touch
     label: str
-    field: str  # xyz | joints | master | slave
+    field: str  # xyz | joints | master | slave | track (one value: indices (0,))
     indices: tuple[int, ...]  # components of the field that change (two for a column swap)
     typed: tuple[float, ...]
     suggested: tuple[float, ...]
@@ -379,6 +379,69 @@ def _point_suggestion(where: str, label: str, field: str, prefix: str, typed: Ar
     return Suggestion(where, label, field, idx, ty, tuple(vals), pr, sg, kind, float(c2), _text(label, name, ty, pr, sg, kind))
 
 
+# -- tracks ------------------------------------------------------------------------------------
+
+
+def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggestion | None:
+    """The slip that explains touch ``i`` of track ``k`` (its X Y Z or its track value), or None.
+
+    The track's other touches predict the fixed point as read at track value ``q``: ``P - q d`` (their
+    own linear fit), with the variance ``[1, -q] M [1, -q]^T`` per coordinate (``M`` the inverse
+    normal matrix of that fit).  A corrected track value ``q'`` is judged against the prediction at ``q'``.
+    """
+    t = track.touches[i]
+    trial = copy.deepcopy(track)
+    trial.touches[i].enabled = False
+    fit, _, _ = fit_track(trial, session, f"tracks[{k}]")
+    if fit is None or fit.point is None:
+        return None
+    used = [j for j, r in enumerate(fit.residuals) if r is not None]
+    qs = np.array([trial.touches[j].track for j in used], float)
+    ws = 1.0 / np.array([session.sigma(trial.touches[j].alignment) for j in used])
+    M = np.linalg.inv((np.column_stack([np.ones_like(qs), -qs]) * ws[:, None]).T
+                      @ (np.column_stack([np.ones_like(qs), -qs]) * ws[:, None]))
+    sig = session.sigma(t.alignment)
+
+    def spread(q: float) -> float:  # variance of the typed point against the prediction at track value q
+        return float(np.array([1.0, -q]) @ M @ np.array([1.0, -q])) + sig**2
+
+    q, x = float(t.track), np.asarray(t.xyz, float)
+    pred = fit.point - q * fit.travel
+    Cinv = np.eye(3) / spread(q)
+    if float((x - pred) @ Cinv @ (x - pred)) <= EXPLAINED_CHI2:
+        return None
+
+    def e_xyz(idx: tuple[int, ...], vals: tuple[float, ...]) -> Array:
+        new = x.copy()
+        new[list(idx)] = vals
+        return new - pred
+
+    def e_track(_idx: tuple[int, ...], vals: tuple[float, ...]) -> Array:  # scaled so that e Cinv e is its own chi2
+        return (x - (fit.point - vals[0] * fit.travel)) * math.sqrt(spread(q) / spread(vals[0]))
+
+    sd = np.full(3, math.sqrt(spread(q)))
+    q_pred = float(fit.travel @ (fit.point - x)) / float(fit.travel @ fit.travel)
+    sd_q = math.sqrt(spread(q)) / fit.scale
+    track_cands = _unique([(kind, (0,), (v,)) for kind, v in slips(q)])
+    found = sorted([(c[0], "xyz", c) for c in _explaining(e_xyz, coordinate_slips(x), Cinv, x, sd)]
+                   + [(c[0], "track", c) for c in _explaining(e_track, track_cands, Cinv, np.array([q]), np.array([sd_q]))],
+                   key=lambda c: c[0])
+    ranked = _ranked(found)
+    if ranked is None:
+        return None
+    where, label = f"tracks[{k}].touches[{i}]", t.label or f"touch {i + 1}"
+
+    def make(c: tuple[float, str, Any]) -> Suggestion:
+        if c[1] == "xyz":
+            return _point_suggestion(where, label, "xyz", "", x, pred, sd, c[2])
+        c2, kind, _, vals = c[2]
+        return Suggestion(where, label, "track", (0,), (q,), tuple(vals), (q_pred,), (sd_q,), kind, float(c2),
+                          _text(label, Note("track"), (q,), (q_pred,), (sd_q,), kind))
+
+    best, others = ranked
+    return _with_alternatives(make(best), [make(o) for o in others])
+
+
 def suggestions_for(session: Session, results: Any, wheres: list[str]) -> list[Suggestion]:
     """Suggestions for the touches at session paths ``wheres`` (those the deletion diagnostics name)."""
     fits_p: dict[int, PositionerFit] = dict(results.positioners)
@@ -396,6 +459,11 @@ def suggestions_for(session: Session, results: Any, wheres: list[str]) -> list[S
             q = int(head[1])
             solved = next((f for f in results.pairs if f.index == q), None)
             s = pair_suggestion(session.pairs[q], q, int(parts[1].split("[")[1]), session, solved)
+            if s is not None:
+                out.append(s)
+        elif head[0] == "tracks" and len(parts) == 2:
+            k = int(head[1])
+            s = track_suggestion(session.tracks[k], k, int(parts[1].split("[")[1]), session)
             if s is not None:
                 out.append(s)
     return out

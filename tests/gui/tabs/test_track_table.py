@@ -93,23 +93,45 @@ def test_the_sample_track_table_shows_the_core_residuals(main_window):
 def test_a_track_fitted_alone_shows_the_least_squares_residuals_and_flags_the_outlier(main_window):
     s = synthetic_track_session(bad=3)
     w = main_window(session=copy.deepcopy(s))
+    w.ctl.wait_idle()
     assert w.ctl.results.track("R") is not None and w.ctl.results.track("R").source == "track touches"
     _tab, view, m = track_table(w)
     expected = lstsq_residuals(s.tracks[0].touches)
     assert [m.residual(r) for r in range(m.rowCount())] == pytest.approx(expected.tolist(), abs=1e-6)
-    assert shown_residuals(m) == [f"{r:.3f}" for r in expected]
-    flagged = {r for r in range(m.rowCount()) if expected[r] > 3.5 * 0.1}  # over 3.5 touch sigmas (laser, 0.1 mm)
-    assert 3 in flagged and len(flagged) < m.rowCount()
     c = m.column_of("residual")
+    assert [m.data(m.index(r, c), Qt.ItemDataRole.EditRole) for r in range(m.rowCount())] == [f"{r:.3f}" for r in expected]
+    # the diagnostics flag the touch whose removal makes the fit consistent, and say what leaving it out changes
     for r in range(m.rowCount()):
         cell = m.index(r, c)
-        if r in flagged:
+        if r == 3:
             assert m.data(cell) == f"{OUTLIER_MARK} {expected[r]:.3f}"
             assert m.data(cell, Qt.ItemDataRole.BackgroundRole).color() == OUTLIER_BG
             assert m.headerData(r, Qt.Orientation.Vertical).startswith(OUTLIER_MARK)
-            assert "Unusually large" in m.data(cell, Qt.ItemDataRole.ToolTipRole)
+            tip = m.data(cell, Qt.ItemDataRole.ToolTipRole)
+            assert "Outlier" in tip and "moves the base at the track's far end" in tip
         else:
             assert m.data(cell) == f"{expected[r]:.3f}" and m.data(cell, Qt.ItemDataRole.BackgroundRole) is None
+
+
+def test_a_mistyped_track_value_is_named_in_red_and_one_click_types_it_back(main_window, qtbot):
+    s = synthetic_track_session()
+    s.tracks[0].touches[2].track = 80.0  # 800 typed with the decimal point shifted
+    w = main_window(session=copy.deepcopy(s))
+    w.ctl.wait_idle()
+    tab, _view, _m = track_table(w)
+    assert w.verdict_label.isVisible() and w.verdict_label.text() == "\u2716 track of R inconsistent: suspect T3"
+    banner = tab.track_box.verdict_banner
+    assert banner.isVisible() and "T3 is the outlier" in banner.label.text()
+    assert "T3 track: typed 80, the other touches say 800" in banner.label.text()
+    (button,) = banner.buttons
+    assert button.text() == "Apply: T3 track \u2192 800"
+    button.click()
+    w.ctl.wait_idle()
+    assert w.ctl.session.tracks[0].touches[2].track == 800.0
+    assert not w.verdict_label.isVisible() and not banner.isVisible()
+    w.ctl.undo_stack.undo()
+    w.ctl.wait_idle()
+    assert w.ctl.session.tracks[0].touches[2].track == 80.0 and banner.isVisible()
 
 
 def test_typing_a_track_value_changes_the_session_and_the_fit_and_undo_restores(main_window, qtbot):
@@ -246,3 +268,12 @@ def test_two_tracks_get_a_tab_each_and_the_selection_picks_one(main_window, qtbo
     assert tab.track_box.title().startswith("Track of A")
     tab.robot_list.setCurrentRow(1)  # robot B, by the keyboard
     assert tab.track_box.index == 0 and tab.track_box.title().startswith("Track of B")
+
+
+def test_four_decimal_coordinates_are_not_elided(main_window):
+    """Values typed with 4 decimals (-1399.8027) are wider than the 4-digit minimum the columns start from."""
+    w = main_window(session=synthetic_track_session())
+    w.resize(1280, 800)
+    _tab, view, m = track_table(w)
+    assert max(len(m.number_text(r, m.column_of("xyz.1"))) for r in range(m.rowCount())) >= 10
+    assert_fits(view)
