@@ -26,13 +26,14 @@ import yaml
 from core.errors import SessionError
 from core.io.safe_read import read_limited
 from core.io.session_file import loads_session
+from core.model.paths import SessionPath
 from core.model.session import Session
 from core.note import Note
 
 #: At most this many values are read as missing before the file is refused after all.
 MAX_MARKS = 500
-_TOUCH_FIELD = re.compile(r"^(?P<touch>(?:positioners\[\d+\]\.axes\[\d+\]|pairs\[\d+\]|tracks\[\d+\])\.touches\[\d+\])\."
-                          r"(?P<field>joints|xyz|master|slave|track|alignment|enabled|label|feature)$")
+#: The fields of a touch whose bad value is read as missing.
+_TOUCH_FIELDS = frozenset({"joints", "xyz", "master", "slave", "track", "alignment", "enabled", "label", "feature"})
 _STEP = re.compile(r"([^.\[\]]+)|\[(\d+)\]")
 _DEFAULTS = {"alignment": "visual", "enabled": "true", "label": "''", "feature": "null", "track": "null"}
 
@@ -70,10 +71,19 @@ def _is_number(node: yaml.Node) -> bool:
     return value is None or (isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value))
 
 
+def _touch_field(where: str) -> tuple[str, str] | None:
+    """``(touch path, field)`` of a touch's field path (``pairs[0].touches[2].slave``), None for anything else."""
+    found = SessionPath.split(where)
+    if found is None or found[0].touch is None or not found[1].startswith("."):
+        return None
+    field = found[1][1:]
+    return (str(found[0]), field) if field in _TOUCH_FIELDS else None
+
+
 def _fix(text: str, exc: SessionError) -> tuple[str, list[CellMark]] | None:
     """The text with the value ``exc`` names read as missing, and its marks (None: not a touch value)."""
-    m = _TOUCH_FIELD.match(exc.field or "")
-    if m is None:
+    found = _touch_field(exc.field or "")
+    if found is None:
         return None
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
@@ -82,7 +92,7 @@ def _fix(text: str, exc: SessionError) -> tuple[str, list[CellMark]] | None:
     node = _node_at(root, exc.field) if root is not None else None
     if node is None:
         return None
-    touch, field = m.group("touch"), m.group("field")
+    touch, field = found
     line = node.start_mark.line + 1
     edits: list[tuple[int, int, str]] = []
     marks: list[CellMark] = []
