@@ -112,9 +112,12 @@ def track_touches(track: Track, k: int, fit: TrackFit, session: Session, loo: st
 
 
 def track_consistency(track: Track, k: int, fit: TrackFit, session: Session) -> Consistency:
-    """The chi-square test of ``track``'s own fit, named ``track of <robot>``."""
-    _, chi2, dof = _track_stats(track, k, fit, session)
-    sig = rms_sigma([session.sigma(track.touches[i].alignment) for i in _used(fit)])
+    """The chi-square test of ``track``'s own fit, named ``track of <robot>`` (its residuals, each over its sigma)."""
+    used = _used(fit)
+    sigmas = [session.sigma(track.touches[i].alignment) for i in used]
+    chi2 = float(sum((fit.residuals[i] / s) ** 2 for i, s in zip(used, sigmas)))
+    dof = 3 * len(used) - 6
+    sig = rms_sigma(sigmas)
     s = travel_sigma(fit.travel, fit.covariance)
     sigma = {"direction": s["direction"] / session.units.angle_to_rad, "scale": s["scale"]}
     return consistency(f"tracks[{k}]", Note("track of {0}", track.robot), chi2, dof, sig, sigma)

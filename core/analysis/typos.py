@@ -398,8 +398,8 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     used = [j for j, r in enumerate(fit.residuals) if r is not None]
     qs = np.array([trial.touches[j].track for j in used], float)
     ws = 1.0 / np.array([session.sigma(trial.touches[j].alignment) for j in used])
-    M = np.linalg.inv((np.column_stack([np.ones_like(qs), -qs]) * ws[:, None]).T
-                      @ (np.column_stack([np.ones_like(qs), -qs]) * ws[:, None]))
+    A = np.column_stack([np.ones_like(qs), -qs]) * ws[:, None]  # the weighted design of that fit
+    M = np.linalg.inv(A.T @ A)
     sig = session.sigma(t.alignment)
 
     def spread(q: float) -> float:  # variance of the typed point against the prediction at track value q
