@@ -90,9 +90,9 @@ class NominalGrid(QWidget):
         return self.results[key].palette().color(QPalette.ColorRole.Window)
 
     def _columns(self) -> list[list[QWidget]]:
-        """The widgets of each column of the wide arrangement, header first."""
+        """The widgets of each column of the wide arrangement, header first (the names' column has none)."""
         keys = [k for k, _ in self.quantities]
-        return [[QLabel()] + [self.names[k] for k in keys],
+        return [[self.names[k] for k in keys],
                 *[[self.headers[c]] + [w[k] for k in keys]
                   for c, w in enumerate((self.nominal_edits, self.tolerance_edits, self.deviations, self.results))]]
 

@@ -141,12 +141,12 @@ class RobotRecording:
         ref, row, field = target
         session = self.document.session
         aligned = self.alignment_panel is not None and bool(self.alignment_panel.is_aligned())
-        axes = panel.axes_map()
-        if ref.kind == "axis":
-            axes = axes[:len(session.positioners[ref.index].axes)]
         track = self._records_track(ref, field)
-        if ref.kind != "axis":  # a track value read with the TCP when the track's axis is named, else typed
-            axes = [panel.track_axis()] if track and panel.track_axis() else []
+        if ref.kind == "axis":
+            axes = panel.axes_map()[:len(session.positioners[ref.index].axes)]
+        else:  # a track value read with the TCP when the track's axis is named, else typed
+            track_axis = panel.track_axis() if track else ""
+            axes = [track_axis] if track_axis else []
         try:
             reading = panel.read_now()
             fields = record_touch(reading, axes,
