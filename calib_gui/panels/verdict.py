@@ -19,7 +19,7 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QMainWindow, QPushButton, QVB
 
 from calib_gui.core_text import shown, word
 from calib_gui.tr import tr
-from core.analysis.typos import typed_text
+from core.analysis.slips import typed_text
 
 __all__ = ["VerdictBanner", "VerdictLabel", "bad_verdicts", "suggestion_button_text", "verdict_status"]
 

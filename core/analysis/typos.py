@@ -4,23 +4,18 @@ Operators type six numbers per touch, and the commonest bad touch is one
 mistyped number.  For a touch the deletion diagnostics name
 (:mod:`core.analysis.deletion`), the fit WITHOUT it predicts where the touch
 should be, with the covariance of that prediction; each common slip of one
-typed value is tried:
-
-=============  ==========================================================
-``sign``       the sign typed wrong (``-40.221`` for ``40.221``)
-``swap``       two adjacent digits swapped (``1082.76`` for ``1028.76``)
-``digit``      one digit wrong (``1038.76`` for ``1028.76``: off by 10)
-``decimal``    the decimal point shifted (x10, x100, /10, /100)
-``columns``    two coordinates typed in each other's column (X and Y)
-=============  ==========================================================
-
-on the coordinates (positioner ``xyz``; pair ``master`` and ``slave``) and,
-for positioners, on the joint values.  A slip explains the discrepancy
-when the corrected touch is within 3 sigma of the prediction (its 3-D
-chi-square within the 3-sigma two-sided Gaussian equivalent) while the typed
-one is not; the best such slip (lowest chi-square) is the suggestion when it
-stands out (:data:`MARGIN_CHI2` better than any other): two corrections that
-explain the touch about equally well give no suggestion.
+typed value (:mod:`core.analysis.slips`: a sign, a decimal point, two digits
+swapped, one digit, two columns) is tried on the coordinates (positioner
+``xyz``; pair ``master`` and ``slave``; a track's own ``xyz``), on a
+positioner touch's joint values and on the typed ``track`` value (a track's
+own touch, or a pair touch taken with the slave on its track).  A slip
+explains the discrepancy when the corrected touch is within 3 sigma of the
+prediction (its 3-D chi-square within the 3-sigma two-sided Gaussian
+equivalent) while the typed one is not; the best such slip (lowest
+chi-square) is the suggestion, and the others within :data:`MARGIN_CHI2` of
+it are offered with it as alternatives (the master's and the slave's reading
+along parallel axes explain a touch equally well); more than
+:data:`MAX_ALTERNATIVES` of them give no suggestion.
 
 Nothing is changed: a :class:`Suggestion` says where, which field and
 components, what was typed and what to type instead.  Applying it (the
@@ -29,17 +24,17 @@ GUI's one-click fix, or a script) is::
     values = getattr(touch, s.field)          # touch = the session touch at s.where
     for i, v in zip(s.indices, s.suggested):  # s.indices: components of that field
         values[i] = v
+    # field "track" is one number: touch.track = s.suggested[0]
 
 ``s.where`` is the session path of the touch
 (``positioners[0].axes[0].touches[2]``, ``pairs[1].touches[3]``) and
 ``s.field`` one of ``xyz``, ``joints`` (positioners), ``master``, ``slave``
-(pairs).  ``s.text`` is the line shown to the operator.
+(pairs) or ``track``.  ``s.text`` is the line shown to the operator.
 """
 from __future__ import annotations
 
 import copy
 import math
-from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -47,6 +42,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.analysis.checks import feature_predictor
+from core.analysis.slips import coordinate_slips, place, slips, spacing, typed_text, unique_slips
 from core.calibration import chi2 as chi2_dist
 from core.calibration.pairs import PairFit, calibrate_pair
 from core.calibration.positioner import PositionerFit, batch_jacobian, calibrate_positioner
@@ -61,15 +57,15 @@ Array = NDArray[np.float64]
 EXPLAINED_CHI2 = float(chi2_dist.isf(2 * 0.0013498980316301035, 3))
 #: A suggestion must beat every other explaining slip by this much chi-square (a likelihood ratio of about 50).
 MARGIN_CHI2 = 8.0
-#: Digit and swap slips are tried only in decimal places worth at least this many sigma (see :func:`_explaining`).
+#: Digit slips are tried only in decimal places worth at least this many sigma, swaps only when they change the
+#: value by that much (see :func:`_explaining` and :func:`_spacing`).
 MIN_SPACING_SIGMA = 4.0
-#: A digit or swap slip names one touch among several candidates only in a decimal place worth this many sigma
+#: A digit slip names one touch among several candidates only in a decimal place worth this many sigma
 #: (a coarser place than MIN_SPACING_SIGMA: a touch wrong in another way is then seldom explained by chance).
 TELLING_SPACING_SIGMA = 20.0
-#: At most this many alternatives are offered with a suggestion (more: no suggestion).
-MAX_ALTERNATIVES = 2
-#: Slip kinds in the order preferred when two explain a touch equally well.
-KINDS = ("sign", "swap", "digit", "decimal", "columns")
+#: At most this many alternatives are offered with a suggestion (more: no suggestion).  Three: a swap and a tens
+#: digit can both explain a 9 mm slip, in the master's reading and in the slave's along a parallel axis.
+MAX_ALTERNATIVES = 3
 #: How each kind is said in a suggestion's text.
 KIND_TEXT = {"sign": Note("sign slip"), "swap": Note("two digits swapped"), "digit": Note("one digit off"),
              "decimal": Note("decimal point shifted"), "columns": Note("columns swapped")}
@@ -97,15 +93,16 @@ class Suggestion:
     def telling(self) -> bool:
         """Whether this slip is evidence enough to name its touch among several candidates.
 
-        A sign, a shifted decimal point or swapped columns is one candidate
-        value, which a touch wrong in another way (a bad contact, a wrong
-        pose) seldom meets; a digit or swap slip is one of many values a
-        place apart, so it tells only in a place worth
+        A sign, a shifted decimal point, swapped columns or two swapped
+        digits is one candidate value (a number has one swap per pair of
+        neighbouring digits), which a touch wrong in another way (a bad
+        contact, a wrong pose) seldom meets; a digit slip is one of ten
+        values a place apart, so it tells only in a place worth
         :data:`TELLING_SPACING_SIGMA` sigma or more.  With alternatives
         (the master's or the slave's reading, say), each must tell.
         """
-        if self.kind in ("digit", "swap") and not all(_place(v - t) >= TELLING_SPACING_SIGMA * sg
-                                                      for v, t, sg in zip(self.suggested, self.typed, self.sigma)):
+        if self.kind == "digit" and not all(place(v - t) >= TELLING_SPACING_SIGMA * sg
+                                            for v, t, sg in zip(self.suggested, self.typed, self.sigma)):
             return False
         return all(a.telling for a in self.alternatives)
 
@@ -114,58 +111,6 @@ class Suggestion:
                 "typed": list(self.typed), "suggested": list(self.suggested), "predicted": list(self.predicted),
                 "sigma": list(self.sigma), "kind": self.kind, "chi2": self.chi2, "text": self.text,
                 "alternatives": [a.to_dict() for a in self.alternatives]}
-
-
-# -- the slips of one typed value --------------------------------------------------------------
-
-
-def typed_text(v: float) -> str:
-    """The number as the operator most likely typed it: shortest round-trip form, no trailing ``.0``."""
-    text = repr(float(v))
-    if "e" in text or "n" in text:
-        return f"{v:.6f}".rstrip("0").rstrip(".")
-    return text[:-2] if text.endswith(".0") else text
-
-
-def slips(v: float) -> Iterator[tuple[str, float]]:
-    """(kind, value) of every single slip that turns some intended value into the typed ``v`` (and back)."""
-    text = typed_text(v)
-    sign = "-" if text.startswith("-") else ""
-    body = text.lstrip("-")
-    if v != 0:
-        yield "sign", -v
-    pos = [i for i, ch in enumerate(body) if ch.isdigit()]
-    for a, b in zip(pos, pos[1:]):
-        if body[a] != body[b]:
-            chars = list(body)
-            chars[a], chars[b] = chars[b], chars[a]
-            yield "swap", float(sign + "".join(chars))
-    for a in pos:
-        for d in "0123456789":
-            if d != body[a]:
-                yield "digit", float(sign + body[:a] + d + body[a + 1:])
-    for f in (10.0, 100.0, 0.1, 0.01):
-        yield "decimal", float(f"{v * f:.12g}")
-
-
-def _unique(cands: list[tuple[str, tuple[int, ...], tuple[float, ...]]]) -> list[tuple[str, tuple[int, ...], tuple[float, ...]]]:
-    seen: set[tuple[tuple[int, ...], tuple[float, ...]]] = set()
-    out = []
-    for kind, idx, vals in sorted(cands, key=lambda c: KINDS.index(c[0])):
-        key = (idx, vals)
-        if key not in seen:
-            seen.add(key)
-            out.append((kind, idx, vals))
-    return out
-
-
-def coordinate_slips(xyz: Array) -> list[tuple[str, tuple[int, ...], tuple[float, ...]]]:
-    """Every single-value slip and column swap of a typed point: (kind, indices, corrected values)."""
-    out = [(kind, (c,), (val,)) for c in range(3) for kind, val in slips(float(xyz[c]))]
-    for a, b in ((0, 1), (1, 2), (0, 2)):
-        if xyz[a] != xyz[b]:
-            out.append(("columns", (a, b), (float(xyz[b]), float(xyz[a]))))
-    return _unique(out)
 
 
 def _number_text(v: float, sigma: float) -> tuple[str, str]:
@@ -186,27 +131,22 @@ def _explaining(e_of: Any, cands: list[tuple[str, tuple[int, ...], tuple[float, 
     """Every candidate whose corrected touch is within EXPLAINED_CHI2 of the prediction, best first.
 
     With ``typed`` and ``sd`` (the typed components and the sigma of their
-    difference from the prediction), digit and swap slips in a decimal place
-    worth less than :data:`MIN_SPACING_SIGMA` sigma are not tried: their
-    candidates (one per digit value) are so close together that one always
-    explains a moderate error of any kind.
+    difference from the prediction), digit and swap slips whose
+    :func:`_spacing` is less than :data:`MIN_SPACING_SIGMA` sigma are not
+    tried: digit candidates (one per digit value) so close together that one
+    always explains a moderate error of any kind, or a swap that moves the
+    value less than the noise does.
     """
     out = []
     for kind, idx, vals in cands:
         e = e_of(idx, vals)
-        if sd is not None and kind in ("digit", "swap") and any(_place(v - typed[i]) < MIN_SPACING_SIGMA * sd[i] for i, v in zip(idx, vals)):
-            continue  # candidates one unit of this digit apart are denser than the noise: one of them always fits
+        if sd is not None and kind in ("digit", "swap") and any(spacing(kind, v - typed[i]) < MIN_SPACING_SIGMA * sd[i] for i, v in zip(idx, vals)):
+            continue  # too close to its neighbours or to the typed value: it would fit by chance
         c2 = float(e @ Cinv @ e)
         if c2 <= EXPLAINED_CHI2:
             out.append((c2, kind, idx, vals))
     out.sort(key=lambda c: c[0])
     return out
-
-
-def _place(change: float) -> float:
-    """The decimal place value of a change (3.0 -> 1, 20 -> 10, 0.09 -> 0.01)."""
-    a = abs(change)
-    return 0.0 if a == 0 else 10.0 ** math.floor(math.log10(a) + 1e-9)
 
 
 def _ranked(found: list[Any]) -> tuple[Any, list[Any]] | None:
@@ -284,7 +224,7 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
         make = [_point_suggestion(where, label, "xyz", "", xyz, pred, sd, c) for c in [best] + others]
         return _with_alternatives(make[0], make[1:])
     # a joint value slip: the touch is where the fit puts the feature at other joint values
-    joint_cands = _unique([(kind, (j,), (val,)) for j in fit.axis_indices for kind, val in slips(float(q[j]))])
+    joint_cands = unique_slips([(kind, (j,), (val,)) for j in fit.axis_indices for kind, val in slips(float(q[j]))])
 
     def e_joint(idx: tuple[int, ...], vals: tuple[float, ...]) -> Array:
         qq = q.copy()
@@ -351,9 +291,19 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
 
     sd_m = np.sqrt(np.maximum(np.diag(Cp) + sig**2, 0.0))
     sd_s = np.sqrt(np.maximum(np.diag(R.T @ Cp @ R) + sig**2, 0.0))
-    found = sorted([(c[0], "master", c) for c in _explaining(e_master, coordinate_slips(m), Cinv, m, sd_m)]
-                   + [(c[0], "slave", c) for c in _explaining(e_slave, coordinate_slips(s), Cinv, s, sd_s)], key=lambda c: c[0])
-    ranked = _ranked(found)
+    found = [(c[0], "master", c) for c in _explaining(e_master, coordinate_slips(m), Cinv, m, sd_m)]
+    found += [(c[0], "slave", c) for c in _explaining(e_slave, coordinate_slips(s), Cinv, s, sd_s)]
+    if fit.slave_track is not None and t.track is not None:  # the slave's typed track value
+        q, travel = float(t.track), R @ np.asarray(fit.slave_track, float)  # travel in the master's base per track unit
+        q_pred = q + float(travel @ e0) / float(travel @ travel)
+        sd_q = math.sqrt(float(travel @ C @ travel)) / float(travel @ travel)
+
+        def e_track(_idx: tuple[int, ...], vals: tuple[float, ...]) -> Array:
+            return e0 - (vals[0] - q) * travel
+
+        found += [(c[0], "track", c) for c in _explaining(e_track, unique_slips([(kind, (0,), (v,)) for kind, v in slips(q)]),
+                                                          Cinv, np.array([q]), np.array([sd_q]))]
+    ranked = _ranked(sorted(found, key=lambda c: c[0]))
     if ranked is None:
         return None
     pred_s = R.T @ (m - p) - shift
@@ -361,6 +311,8 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
     def make(c: tuple[float, str, Any]) -> Suggestion:
         if c[1] == "master":
             return _point_suggestion(where, label, "master", "master ", m, pred_m, sd_m, c[2])
+        if c[1] == "track":
+            return _track_value_suggestion(where, label, q, q_pred, sd_q, c[2])
         return _point_suggestion(where, label, "slave", "slave ", s, pred_s, sd_s, c[2])
 
     best, others = ranked
@@ -377,6 +329,13 @@ def _point_suggestion(where: str, label: str, field: str, prefix: str, typed: Ar
     pr = tuple(float(pred[c]) for c in idx)
     sg = tuple(float(sd[c]) for c in idx)
     return Suggestion(where, label, field, idx, ty, tuple(vals), pr, sg, kind, float(c2), _text(label, name, ty, pr, sg, kind))
+
+
+def _track_value_suggestion(where: str, label: str, q: float, q_pred: float, sd_q: float, cand: Any) -> Suggestion:
+    """The suggestion of a corrected track value (one number: field ``track``, index 0)."""
+    c2, kind, _, vals = cand
+    return Suggestion(where, label, "track", (0,), (q,), tuple(vals), (q_pred,), (sd_q,), kind, float(c2),
+                      _text(label, Note("track"), (q,), (q_pred,), (sd_q,), kind))
 
 
 # -- tracks ------------------------------------------------------------------------------------
@@ -422,7 +381,7 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     sd = np.full(3, math.sqrt(spread(q)))
     q_pred = float(fit.travel @ (fit.point - x)) / float(fit.travel @ fit.travel)
     sd_q = math.sqrt(spread(q)) / fit.scale
-    track_cands = _unique([(kind, (0,), (v,)) for kind, v in slips(q)])
+    track_cands = unique_slips([(kind, (0,), (v,)) for kind, v in slips(q)])
     found = sorted([(c[0], "xyz", c) for c in _explaining(e_xyz, coordinate_slips(x), Cinv, x, sd)]
                    + [(c[0], "track", c) for c in _explaining(e_track, track_cands, Cinv, np.array([q]), np.array([sd_q]))],
                    key=lambda c: c[0])
@@ -434,9 +393,7 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     def make(c: tuple[float, str, Any]) -> Suggestion:
         if c[1] == "xyz":
             return _point_suggestion(where, label, "xyz", "", x, pred, sd, c[2])
-        c2, kind, _, vals = c[2]
-        return Suggestion(where, label, "track", (0,), (q,), tuple(vals), (q_pred,), (sd_q,), kind, float(c2),
-                          _text(label, Note("track"), (q,), (q_pred,), (sd_q,), kind))
+        return _track_value_suggestion(where, label, q, q_pred, sd_q, c[2])
 
     best, others = ranked
     return _with_alternatives(make(best), [make(o) for o in others])

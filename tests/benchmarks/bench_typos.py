@@ -41,7 +41,7 @@ sys.path.insert(0, str(ROOT))
 
 import core  # noqa: E402
 from core.analysis.diagnostics import diagnose  # noqa: E402
-from core.analysis.typos import typed_text  # noqa: E402
+from core.analysis.slips import typed_text  # noqa: E402
 from core.calibration.pairs import point_sigma  # noqa: E402
 from tests.support.synthetic import spread_points  # noqa: E402
 from tests.support.synthetic_extra import dual_session, positioner_session  # noqa: E402

@@ -71,6 +71,22 @@ def test_a_tens_digit_slip_in_a_reading_taken_down_the_track_is_named_and_sugges
     assert sug.field == "slave" and sug.indices == (0,) and sug.suggested == pytest.approx((958.403,))
 
 
+@pytest.mark.parametrize(("typed", "kind"), [(100.0, "decimal"), (2000.0, "digit"), (-1000.0, "sign"), (10000.0, "decimal")])
+def test_a_slip_in_a_pair_touch_s_track_value_is_suggested_back(typed, kind):
+    """P2 was read at track 1000; its typed track value moves the slave's base along the fitted travel, and the
+    other touches say where along it P2 was taken (the test's truth: the value the sample file holds)."""
+    s = core.load_session(SAMPLE)
+    t = s.pairs[0].touches[1]
+    assert t.label == "P2" and t.track == 1000.0
+    t.track = typed
+    d = diagnose(s, core.solve(s))
+    assert [o.label for o in d.outliers] == ["P2"]
+    (sug,) = [x for x in d.suggestions if x.where == "pairs[0].touches[1]"]
+    assert (sug.field, sug.indices, sug.typed, sug.suggested, sug.kind) == ("track", (0,), (typed,), (1000.0,), kind)
+    assert sug.predicted[0] == pytest.approx(1000.0, abs=3 * sug.sigma[0]) and 0.1 < sug.sigma[0] < 2.0
+    assert sug.text.startswith(f"P2 track: typed {typed:g}, the other touches say ")
+
+
 def test_a_check_taken_down_the_track_is_predicted_at_its_track_value():
     s = core.load_session(SAMPLE)
     p3 = s.pairs[0].touches[2]

@@ -13,9 +13,10 @@ from scipy.stats import chi2
 import core
 from core.analysis.deletion import QUANTILE, BlockDeletion, TouchDeletion, resolved_by_slip
 from core.analysis.diagnostics import diagnose
+from core.analysis.slips import slips, typed_text
 from core.analysis.solutions import MAX_SOLUTIONS, solution_triples
 from core.analysis.statistics import chi2_z
-from core.analysis.typos import Suggestion, slips, typed_text
+from core.analysis.typos import Suggestion
 from core.calibration.positioner import AxisModel, KnownAngleModel, collect_observations, feature_links
 from core.calibration.robust_start import MAX_TRIPLES, candidate_triples
 from core.cli.main import EXIT_INCONSISTENT, EXIT_OK, run
@@ -205,6 +206,7 @@ def test_only_a_coarse_slip_tells_which_of_several_candidates_is_meant():
     assert _suggestion("digit", 23.4, 33.4, 0.2).telling  # place 10 mm = 50 sigma
     assert not _suggestion("digit", 23.4, 33.4, 0.6).telling  # 10 mm = 17 sigma
     assert _suggestion("sign", -23.4, 23.4, 5.0).telling  # one candidate value, whatever the sigma
+    assert _suggestion("swap", 582.757, 587.257, 0.5).telling  # one swap per pair of digits: no neighbours 1 mm apart
     assert _suggestion("sign", -23.4, 23.4, 0.2, (_suggestion("digit", 23.4, 33.4, 0.2),)).telling  # an alternative that tells
     assert not _suggestion("sign", -23.4, 23.4, 0.2, (_suggestion("digit", 23.4, 27.4, 0.2),)).telling  # one that does not
 
@@ -254,6 +256,9 @@ def test_slips_of_a_typed_value():
     assert ("swap", 1082.76) in got and ("swap", 1028.67) in got and ("swap", 1027.86) in got
     assert ("digit", 1038.76) in got and ("digit", 1128.76) in got
     assert ("decimal", 102.876) in got and ("decimal", 10287.6) in got
+    assert ("swap", 1098.297) in set(slips(198.297))  # keyed "0198.297": the leading zero vanished
+    assert ("swap", -50.3) in set(slips(-5.3)) and not any(v == 50.3 for _, v in slips(0.53))
+    assert ("digit", 780.925) in set(slips(80.925)) and ("digit", 80.925) in set(slips(780.925))  # "080.925": 7 keyed as 0
 
 
 def test_candidate_triples_stay_bounded_for_big_blocks():
@@ -277,6 +282,29 @@ def test_a_pair_with_a_typo_in_the_paper_pattern_is_named():
     d = diagnose(s, core.solve(s))
     assert [t.where for t in d.outliers] == ["pairs[0].touches[1]"]
     assert d.suggestions and d.suggestions[0].kind == "sign"
+
+
+def _units_and_tenths_swapped(v: float) -> float:
+    text = f"{v:.3f}"  # ...U.T..
+    return float(text[:-5] + text[-3] + "." + text[-5] + text[-2:])
+
+
+def test_a_units_and_tenths_swap_is_suggested_back_although_the_units_place_is_finer_than_the_noise():
+    """587.257 keyed as 582.757 moves the reading 4.5 mm: the units place (1 mm) is under 4 sigma of the
+    prediction at 0.3 mm per pendant, so digit slips there are not tried, but the swap has no neighbours."""
+    rng = np.random.default_rng(5)
+    s = dual_session(rng, 0.3, spread_points(6, rng))
+    for t in s.pairs[0].touches:
+        t.master = [round(float(v), 3) for v in t.master]
+        t.slave = [round(float(v), 3) for v in t.slave]
+    i, c, meant, typed = next((i, c, v, _units_and_tenths_swapped(v)) for i, t in enumerate(s.pairs[0].touches)
+                              for c, v in enumerate(t.master) if abs(_units_and_tenths_swapped(v) - v) > 4.4)
+    assert 4.4 < abs(typed - meant) < 8.2  # 0.9 x (units - tenths)
+    s.pairs[0].touches[i].master[c] = typed
+    d = diagnose(s, core.solve(s))
+    assert [t.where for t in d.outliers] == [f"pairs[0].touches[{i}]"]
+    sug = d.suggestions[0]
+    assert sug.kind == "swap" and (sug.field, sug.indices, sug.suggested) == ("master", (c,), (meant,))
 
 
 def test_a_typo_in_one_pair_of_a_network_is_named_as_that_touch_not_as_a_bad_pair():
