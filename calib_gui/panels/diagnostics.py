@@ -262,7 +262,8 @@ class DiagnosticsPanel(QWidget):
 
     def _show_touches(self, diag: Diagnostics) -> None:
         L, A = self.units
-        touches = [t for t in diag.touches if self._mine(t.where)]
+        # a pair's part includes its slave's track touches when they were fitted with it
+        touches = [t for t in diag.touches if self._mine(t.where) or diag.calibration_of(t.where) == self.prefix]
         t = self.touch_table
         t.setRowCount(len(touches))
         for r, d in enumerate(touches):

@@ -165,7 +165,7 @@ class DiagnosticsSide:
         panel.set_diagnostics(diag, prefix=prefix or "", session=self.ctl.session)
         n = 0
         if diag is not None and prefix is not None:
-            n = sum(1 for t in diag.touches if t.outlier and t.where.startswith(prefix + "."))
+            n = sum(1 for t in diag.touches_of(prefix) if t.outlier)
         i = self.side_tabs.indexOf(panel)
         self.side_tabs.setTabText(i, self._diag_title + (f" \u26a0 {n}" if n else ""))
         self.side_tabs.setTabToolTip(i, f"{n} outlier{'s' if n != 1 else ''} among the touches" if n else "")

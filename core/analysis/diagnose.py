@@ -49,10 +49,20 @@ class Diagnostics:
     suggestions: tuple[Suggestion, ...] = ()
     verdicts: tuple[CalibrationVerdict, ...] = ()
     verdict: SessionVerdict | None = None
+    joint_tracks: dict[str, str] = field(default_factory=dict)  # "tracks[k]" -> "pairs[q]" it was fitted with
 
     @property
     def outliers(self) -> list[TouchDiagnostic]:
         return [t for t in self.touches if t.outlier]
+
+    def calibration_of(self, where: str) -> str:
+        """The calibration (``positioners[0]``, ``pairs[1]``, ``tracks[0]``) the touch at ``where`` is judged in: a
+        track's touches are its pair's when the two were fitted together (see :func:`joint_track_owners`)."""
+        return calibration_of(where, self.joint_tracks)
+
+    def touches_of(self, calibration: str) -> list[TouchDiagnostic]:
+        """The touches judged in ``calibration`` (a pair's include its slave's track touches fitted with it)."""
+        return [t for t in self.touches if calibration_of(t.where, self.joint_tracks) == calibration]
 
     def most_influential(self, prefix: str = "") -> TouchDiagnostic | None:
         """The touch whose removal moves the results most (by ``loo['shift']``), among paths starting with ``prefix``."""
@@ -117,9 +127,11 @@ def diagnose(session: Session, results: Any, working_point: Sequence[float] | No
     wp_sigma: dict[str, float] = {}
     wp = None if working_point is None else np.asarray(working_point, float)
     ang = 1.0 / session.units.angle_to_rad
+    owner = joint_track_owners(session, results)
     for fit in results.pairs:
         pair = session.pairs[fit.index]
-        touches += pair_touches(pair, fit, session, loo)
+        # a track's own touches are judged with the one pair its travel was reported from (a slave in two tracked pairs)
+        touches += [t for t in pair_touches(pair, fit, session, loo) if calibration_of(t.where, owner) == f"pairs[{fit.index}]"]
         used = pair_used(pair)
         sig = rms_sigma([session.sigma(pair.touches[i].alignment) for i in used])
         cons.append(consistency(f"pairs[{fit.index}]", f"{fit.master}-{fit.slave}", fit.chi2, fit.dof, sig,
@@ -135,7 +147,24 @@ def diagnose(session: Session, results: Any, working_point: Sequence[float] | No
     nominal = nominal_checks(results)[0]
     return Diagnostics(tuple(touches), sols, links, tuple(cons), tuple(warns), tuple(checks),
                        None if wp is None else tuple(float(v) for v in wp), wp_sigma, time.perf_counter() - t0, loo,  # type: ignore[arg-type]
-                       tuple(deletions), tuple(suggestions), tuple(verdicts), session_verdict(verdicts, nominal))
+                       tuple(deletions), tuple(suggestions), tuple(verdicts), session_verdict(verdicts, nominal), owner)
+
+
+def joint_track_owners(session: Session, results: Any) -> dict[str, str]:
+    """``{"tracks[k]": "pairs[q]"}`` for every track fitted together with pair ``q`` (its pair touches record track
+    values): its own touches are judged with that pair's calibration."""
+    out = {}
+    for k, track in enumerate(session.tracks):
+        fit = results.track(track.robot)
+        if fit is not None and fit.pair is not None and fit.point is not None:
+            out[f"tracks[{k}]"] = f"pairs[{fit.pair}]"
+    return out
+
+
+def calibration_of(where: str, owners: dict[str, str]) -> str:
+    """The calibration a touch at session path ``where`` belongs to (``positioners[0]``, ``pairs[1]``, ``tracks[0]``)."""
+    top = where.split(".", 1)[0]
+    return owners.get(top, top)
 
 
 def _flagged(touches: list[TouchDiagnostic], block: BlockDeletion) -> list[TouchDiagnostic]:
@@ -166,8 +195,9 @@ def findings(session: Session, results: Any, touches: list[TouchDiagnostic], con
     deletions: list[BlockDeletion] = []
     suggestions: list[Suggestion] = []
     verdicts: list[CalibrationVerdict] = []
+    owner = joint_track_owners(session, results)
     for c in cons:
-        mine = [t for t in touches if t.where.startswith(c.where + ".")]
+        mine = [t for t in touches if calibration_of(t.where, owner) == c.where]
         block = block_deletion(c.where, c.name, c.chi2, c.dof, mine)
         sug = suggestions_for(session, results, [t.where for t in block.candidates])
         block = resolved_by_slip(block, {x.where: (x.chi2, x.telling) for x in sug}, MARGIN_CHI2)

@@ -31,7 +31,7 @@ from core.analysis.statistics import (
 from core.calibration import chi2 as chi2_dist
 from core.calibration.pairs import PairFit
 from core.calibration.positioner import DerivedLayout, PositionerFit, calibrate_positioner, derived_batch
-from core.calibration.track import refit_pair, slave_at_track_zero, track_pair_rows
+from core.calibration.track import calibrate_track_pair, refit_pair, slave_at_track_zero, track_pair_rows
 from core.geometry.fitting import fit_rigid
 from core.geometry.transforms import make_transform, rotation_about_line, rotation_angle, skew, unit
 from core.model.session import Positioner, Session
@@ -109,12 +109,15 @@ def _ml_chi2(fit: PositionerFit, chi2: float, dof: int) -> float:
     return min(chi2, 2 * float(sol.cost))
 
 
-def _ml_pair_chi2(trial: Any, session: Session, chi2: float, dof: int, tracked: bool = False) -> float:
+def _ml_pair_chi2(trial: Any, session: Session, chi2: float, dof: int, tracked: bool = False, index: int = 0) -> float:
     """As :func:`_ml_chi2` for a pair: the weighted Kabsch fit of all its touches is the unique minimum
-    (``tracked``: the slave rides a track, whose Gauss-Newton fit is taken as it is)."""
+    (``tracked``: the slave rides a track, pair ``index`` of ``session``: its Gauss-Newton fit of every touch)."""
     limit = chi2_limit(dof)
-    if limit is None or chi2 <= limit or trial.method == "paper" or tracked:
+    if limit is None or chi2 <= limit or trial.method == "paper":
         return chi2
+    if tracked:
+        full, _, _, _ = calibrate_track_pair(trial, session, f"pairs[{index}]", index, robust=False)
+        return chi2 if full is None else min(chi2, full.chi2)
     used = pair_used(trial)
     m = np.array([trial.touches[i].master for i in used], float)
     s = np.array([trial.touches[i].slave for i in used], float)
@@ -183,10 +186,12 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
 
 def _pair_stats(pair: Any, fit: PairFit, session: Session) -> tuple[list[TouchStat], float, int]:
     """Per-touch statistics of ``pair`` under ``fit``'s model: the rigid transform, or with the slave's track
-    (its travel and the track touches in the fit: every touch's leverage counts them)."""
+    (its travel and the track touches in the fit: every touch's leverage counts them, and the track's own
+    touches are judged here too, keyed ``(1, i)`` at ``tracks[k].touches[i]``)."""
     T = fit.transform
+    trk_used: list[int] = []
     if fit.slave_track is not None:
-        used, r, J = track_pair_rows(pair, fit, session)
+        used, trk_used, r, J = track_pair_rows(pair, fit, session)
     else:
         used = pair_used(pair)
     m = np.array([pair.touches[i].master for i in used], float).reshape(-1, 3)
@@ -205,24 +210,43 @@ def _pair_stats(pair: Any, fit: PairFit, session: Session) -> tuple[list[TouchSt
         r = ((x - m) * w[:, None]).ravel()
         chi2, dof = float(np.sum(r * r)), 3 * len(used) - 6
     cov = np.linalg.pinv(J.T @ J)
+    stats = touch_statistics(J, r, cov)
     out = []
-    for n, (i, (stat, rank, p, Sr, Ji)) in enumerate(zip(used, touch_statistics(J, r, cov))):
+    for n, (i, (stat, rank, p, Sr, Ji)) in enumerate(zip(used, stats)):
         # the one-step update moves the transform only (its first 6 parameters; a track's travel is not reported here)
         step = None if fit.method == "paper" else (cov @ Ji.T @ Sr)[:6]
         out.append(TouchStat((0, i), f"pairs[{fit.index}].touches[{i}]", pair.touches[i].label or f"touch {i + 1}",
                              float(np.linalg.norm(x[n] - m[n])), stat, rank, p, step, approximate=fit.method == "paper"))
+    if trk_used:
+        track = session.track_of(pair.slave)
+        k = session.tracks.index(track)
+        for n, (i, (stat, rank, p, Sr, Ji)) in enumerate(zip(trk_used, stats[len(used):]), start=len(used)):
+            t = track.touches[i]
+            out.append(TouchStat((1, i), f"tracks[{k}].touches[{i}]", t.label or f"touch {i + 1}",  # its rows are whitened
+                                 float(np.linalg.norm(r[3 * n:3 * n + 3])) * session.sigma(t.alignment), stat, rank, p,
+                                 (cov @ Ji.T @ Sr)[:6]))
     return out, chi2, dof
 
 
-def _refit_pair(pair: Any, fit: PairFit, session: Session, left_out: Sequence[tuple[int, int]]) -> tuple[PairFit | None, Any, str | None]:
-    """The pair refitted without ``left_out`` (with the model of ``fit``): (fit or None, the reduced pair, error)."""
+def _refit_pair(pair: Any, fit: PairFit, session: Session, left_out: Sequence[tuple[int, int]]
+                ) -> tuple[PairFit | None, Any, Session, str | None]:
+    """The pair refitted without ``left_out`` (with the model of ``fit``): (fit or None, the reduced pair, the
+    session it was fitted in, error).  Keys ``(0, i)`` are pair touches, ``(1, i)`` touches of the slave's track
+    (left out of a copy of the session)."""
     trial = copy.deepcopy(pair)
-    for _, i in left_out:
-        trial.touches[i].enabled = False
-    new, errors = refit_pair(trial, fit, session, f"pairs[{fit.index}]", fit.index)
+    in_session = session
+    for block, i in left_out:
+        if block == 0:
+            trial.touches[i].enabled = False
+            continue
+        if in_session is session:
+            in_session = copy.copy(session)
+            in_session.tracks = [copy.deepcopy(t) if t.robot == pair.slave else t for t in session.tracks]
+        in_session.track_of(pair.slave).touches[i].enabled = False  # type: ignore[union-attr]
+    new, errors = refit_pair(trial, fit, in_session, f"pairs[{fit.index}]", fit.index)
     if new is None:
-        return None, trial, (errors[0].message if errors else Note("cannot be solved"))
-    return new, trial, None
+        return None, trial, in_session, (errors[0].message if errors else Note("cannot be solved"))
+    return new, trial, in_session, None
 
 
 def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[TouchDiagnostic]:
@@ -230,8 +254,8 @@ def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[To
     stats, chi2, dof = _pair_stats(pair, fit, session)
 
     def refit(keys: list[tuple[int, int]]) -> tuple[list[TouchStat], float, int] | None:
-        new, trial, _ = _refit_pair(pair, fit, session, keys)
-        return None if new is None else _pair_stats(trial, new, session)
+        new, trial, in_session, _ = _refit_pair(pair, fit, session, keys)
+        return None if new is None else _pair_stats(trial, new, in_session)
 
     flagged, clean = snoop(stats, chi2, dof, refit)
     loo_out: dict[tuple[int, int], tuple[dict | None, str | None]] = {}
@@ -245,12 +269,12 @@ def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[To
             d = _pair_change(make_transform(R, xi[3:]) @ T, T, fit.centroid, ang)
             loo_out[st.key] = ({**d, **loo_fit_stats(max(chi2 - (st.chi2 or 0.0), 0.0), dof - st.dof), "exact": False}, None)
         elif loo in ("refit", "linear"):
-            new, trial, err = _refit_pair(pair, fit, session, [st.key])
+            new, trial, in_session, err = _refit_pair(pair, fit, session, [st.key])
             if new is None:
                 loo_out[st.key] = (None, err)
                 continue
-            _, c2, d2 = _pair_stats(trial, new, session)
-            c2 = _ml_pair_chi2(trial, session, c2, d2, new.slave_track is not None)
+            _, c2, d2 = _pair_stats(trial, new, in_session)
+            c2 = _ml_pair_chi2(trial, in_session, c2, d2, new.slave_track is not None, fit.index)
             loo_out[st.key] = ({**_pair_change(new.transform, T, fit.centroid, ang), **loo_fit_stats(c2, d2)}, None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 

@@ -187,7 +187,8 @@ def _homes(axes: list[Any], obs: list[Any], links: dict[str, int], fitted: list[
     return np.array(out)
 
 
-def _bounded_loss(e2: Array) -> float:
+def bounded_loss(e2: Array) -> float:
+    """The loss of squared normalised errors ``e2``, each capped at :data:`CAP_SIGMA` squared: one wild touch costs as much as one bad one."""
     return float(np.sum(np.minimum(e2, CAP_SIGMA**2)))
 
 
@@ -231,7 +232,7 @@ def robust_refit(chi2: float, model: Any, sol: Any, obs_by_block: dict[int, list
     if found is None:
         return None
     axes, doubt = found
-    best_loss = _bounded_loss(_errors(model, sol.x))
+    best_loss = bounded_loss(_errors(model, sol.x))
     if doubt and best_loss <= 0.5 * len(obs) * CAP_SIGMA**2:
         return None  # the bad touch cannot be singled out, and the ordinary fit is no wrong minimum: keep it
     cls = type(model)
@@ -251,7 +252,7 @@ def robust_refit(chi2: float, model: Any, sol: Any, obs_by_block: dict[int, list
         axes, feats = sub.unpack(fit.x)
         every = cls(axes, feats, obs, links, fitted)
         e2 = _errors(every, every.x0())
-        loss = _bounded_loss(e2)
+        loss = bounded_loss(e2)
         # the touches kept must agree within touch_sigma: when every touch is noisier than the session
         # says (a wrong touch_sigma, not a typo) no subset does, and the ordinary fit stays
         if loss < best_loss and not inconsistent(2 * float(fit.cost), sub.points.size - sub.n_params):
@@ -296,7 +297,7 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
     e2 = fit.residuals**2 / sigma2
     if n < 4 or not inconsistent(float(np.sum(e2)), 3 * n - 6):
         return fit, every
-    best_loss = _bounded_loss(e2)
+    best_loss = bounded_loss(e2)
     cands = []
     for trip in candidate_triples(np.arange(n, dtype=float)):
         idx = list(trip)
@@ -304,7 +305,7 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
             f3 = fit_rigid(slave[idx], master[idx])
         except CalibrationError:
             continue
-        cands.append((_bounded_loss(_rigid_e2(f3.transform, slave, master, sigma2)), f3))
+        cands.append((bounded_loss(_rigid_e2(f3.transform, slave, master, sigma2)), f3))
     if not cands:
         return fit, every
     _, start = min(cands, key=lambda c: c[0])
@@ -319,7 +320,7 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
         except CalibrationError:
             break
         e2 = _rigid_e2(sub.transform, slave, master, sigma2)
-        loss = _bounded_loss(e2)
+        loss = bounded_loss(e2)
         if loss < best_loss and not inconsistent(float(np.sum(e2[keep])), 3 * int(keep.sum()) - 6):
             T = sub.transform
             best, best_loss = (type(fit)(T, np.linalg.norm(slave @ T[:3, :3].T + T[:3, 3] - master, axis=1)), keep.copy()), loss

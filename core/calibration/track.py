@@ -29,6 +29,7 @@ from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
 from core.calibration.pairs import PairFit, calibrate_pair, usable_touches
+from core.calibration.robust_start import bounded_loss, inconsistent
 from core.errors import CalibrationError, Problem
 from core.geometry.covariance import point_sigma, rotation_sigma, trace_sigma
 from core.geometry.fitting import fit_rigid
@@ -144,12 +145,17 @@ def pair_uses_track(pair: Pair) -> bool:
     return any(t.track is not None for t in pair.touches)
 
 
-def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 0
+def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 0, robust: bool = True
                          ) -> tuple[PairFit | None, TrackFit | None, list[Problem], list[Problem]]:
     """Fit a pair whose slave rides a track: (pair fit at track zero, track fit, errors, warnings).
 
     Uses the pair touches (each with its track value; a missing value counts
-    as 0) and the slave's track touches if the session has them.
+    as 0) and the slave's track touches if the session has them.  When the
+    fit fails its chi-square test and ``robust`` (the default), the fit
+    without the one touch that explains it is reported
+    (:meth:`_Rows.robust`): a mistyped touch keeps its full residual instead
+    of dragging the base and the travel.  ``chi2`` and the residuals cover
+    every touch; the covariance those the fit keeps.
     """
     errors: list[Problem] = []
     warnings: list[Problem] = []
@@ -179,32 +185,22 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
         errors.append(Problem(where, Note("pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a "
                                           "'tracks' entry for robot '{1}'", pair.master, pair.slave)))
         return None, None, errors, warnings
-    # start: travel from the track touches (or 0), then a rigid fit of the corrected slave points
-    d = np.zeros(3)
-    P = np.zeros(3)
-    if has_point:
-        A = np.column_stack([np.ones(len(tk)), -tk]) * wk[:, None]
-        coef, *_ = np.linalg.lstsq(A, xk * wk[:, None], rcond=None)
-        P, d = coef[0], coef[1]
+    rows = _Rows(m, s, tq, ws, tk, xk, wk, has_point)
     try:
-        T = fit_rigid(s + tq[:, None] * d, m, weights=ws**2).transform
+        T, d, P = rows.solve()
     except CalibrationError as exc:
         errors.append(Problem(where, exc.message))
         return None, None, errors, warnings
     npar = 9 + (3 if has_point else 0)
-    for _ in range(50):
-        r, J = _residuals_jacobian(T, d, P, m, s, tq, ws, tk, xk, wk, has_point)
-        step, *_ = np.linalg.lstsq(J, -r, rcond=None)
-        T = make_transform(Rotation.from_rotvec(step[:3]).as_matrix(), step[3:6]) @ T
-        d = d + step[6:9]
-        if has_point:
-            P = P + step[9:12]
-        if np.max(np.abs(step)) < 1e-12:
-            break
-    r, J = _residuals_jacobian(T, d, P, m, s, tq, ws, tk, xk, wk, has_point)
-    N = J.T @ J
-    col = np.linalg.norm(J, axis=0)
-    sv = np.linalg.svd(J / np.where(col > 0, col, 1.0), compute_uv=False)
+    dof = 3 * len(used) + (3 * len(trk_used) if has_point else 0) - npar
+    keep = np.ones(len(used) + (len(trk_used) if has_point else 0), bool)
+    if robust:
+        T, d, P, keep = rows.robust(T, d, P, dof)  # one gross error must not drag the base or the travel
+    r, J = rows.residuals(T, d, P)
+    Jk = J[np.repeat(keep, 3)]  # the covariance is that of the touches the fit keeps
+    N = Jk.T @ Jk
+    col = np.linalg.norm(Jk, axis=0)
+    sv = np.linalg.svd(Jk / np.where(col > 0, col, 1.0), compute_uv=False)
     if np.min(col) == 0 or sv[-1] < 1e-8 * sv[0]:
         errors.append(Problem(where, Note("pair {0}-{1}: the touches do not determine the slave's base and its track", pair.master, pair.slave)))
         return None, None, errors, warnings
@@ -214,7 +210,6 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     res = dict(zip(used, np.linalg.norm(pred - m, axis=1).tolist()))
     centroid = m.mean(axis=0)
     c6 = cov[:6, :6]
-    dof = 3 * len(used) + 3 * len(trk_used) - npar
     fit = PairFit(pair.master, pair.slave, pair.method, T, tuple(res.get(i) for i in range(len(pair.touches))), centroid, c6,
                   chi2, dof, {"rotation": rotation_sigma(c6), "translation": point_sigma(c6, centroid)}, index, d)
     trk_res: tuple[float | None, ...] = ()
@@ -240,12 +235,14 @@ class TrackGain:
     pair_rows: int
 
 
-def track_pair_rows(pair: Pair, fit: PairFit, session: Session) -> tuple[list[int], NDArray[np.float64], NDArray[np.float64]]:
-    """(used touches, whitened residuals, Jacobian) of ``pair`` under the model of ``fit`` (fitted with its
-    slave's track by :func:`calibrate_track_pair`), at the fit's solution.
+def track_pair_rows(pair: Pair, fit: PairFit, session: Session
+                    ) -> tuple[list[int], list[int], NDArray[np.float64], NDArray[np.float64]]:
+    """(used pair touches, used track touches, whitened residuals, Jacobian) of ``pair`` under the model of
+    ``fit`` (fitted with its slave's track by :func:`calibrate_track_pair`), at the fit's solution.
 
-    Rows: 3 per used pair touch (in the master's base, in ``used`` order),
-    then 3 per used track touch; columns (omega, v, d[, P]).
+    Rows: 3 per used pair touch (in the master's base, in that order), then 3
+    per used touch of the slave's track (none when they do not fix its point);
+    columns (omega, v, d[, P]).
     """
     used, _ = usable_touches(pair, "")
     d0 = np.asarray(fit.slave_track, float)
@@ -263,15 +260,15 @@ def track_pair_rows(pair: Pair, fit: PairFit, session: Session) -> tuple[list[in
     if has_point:
         P = np.average(xk + tk[:, None] * d0, axis=0, weights=wk**2)  # the fixed point at the fitted travel
     else:
-        tk = np.zeros(0)
+        tk, trk_used = np.zeros(0), []
     r, J = _residuals_jacobian(fit.transform, d0, P, m, s, tq, ws, tk, xk, wk, has_point)
-    return used, r, J
+    return used, trk_used, r, J
 
 
 def track_pair_gain(fit: PairFit, session: Session) -> TrackGain:
     """The :class:`TrackGain` of a pair fitted with its slave's track (:func:`calibrate_track_pair`), at its solution."""
     pair = session.pairs[fit.index]
-    used, _, J = track_pair_rows(pair, fit, session)
+    used, _, _, J = track_pair_rows(pair, fit, session)
     return TrackGain(pair.slave, -np.linalg.pinv(J)[6:9], 3 * len(used))
 
 
@@ -348,6 +345,86 @@ def track_pair_draws(fit: PairFit, session: Session, n: int, rng: np.random.Gene
                 break
         Ts[b], ds[b] = T, d
     return Ts, ds, ok
+
+
+@dataclass(frozen=True)
+class _Rows:
+    """The readings of a tracked pair's fit: pair touches ``m``, ``s`` at track values ``tq`` (weights ``ws``), and
+    the track's own touches ``xk`` at ``tk`` (weights ``wk``; in the fit when ``has_point``)."""
+
+    m: NDArray[np.float64]
+    s: NDArray[np.float64]
+    tq: NDArray[np.float64]
+    ws: NDArray[np.float64]
+    tk: NDArray[np.float64]
+    xk: NDArray[np.float64]
+    wk: NDArray[np.float64]
+    has_point: bool
+
+    def without(self, j: int) -> _Rows:
+        """These rows without touch ``j`` (pair touches first, then track touches)."""
+        n = len(self.m)
+        if j < n:
+            k = np.arange(n) != j
+            return _Rows(self.m[k], self.s[k], self.tq[k], self.ws[k], self.tk, self.xk, self.wk, self.has_point)
+        k = np.arange(len(self.tk)) != j - n
+        return _Rows(self.m, self.s, self.tq, self.ws, self.tk[k], self.xk[k], self.wk[k], self.has_point)
+
+    def residuals(self, T: Transform, d: Vector3, P: Vector3) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        return _residuals_jacobian(T, d, P, self.m, self.s, self.tq, self.ws, self.tk, self.xk, self.wk, self.has_point)
+
+    def solve(self) -> tuple[Transform, Vector3, Vector3]:
+        """The maximum-likelihood (T, d, P): Gauss-Newton from the travel of the track touches (or 0) and a rigid fit
+        of the slave points moved by it.  Raises CalibrationError when the rigid start cannot be made."""
+        d, P = np.zeros(3), np.zeros(3)
+        if self.has_point:
+            A = np.column_stack([np.ones(len(self.tk)), -self.tk]) * self.wk[:, None]
+            coef, *_ = np.linalg.lstsq(A, self.xk * self.wk[:, None], rcond=None)
+            P, d = coef[0], coef[1]
+        T = fit_rigid(self.s + self.tq[:, None] * d, self.m, weights=self.ws**2).transform
+        for _ in range(50):
+            r, J = self.residuals(T, d, P)
+            step, *_ = np.linalg.lstsq(J, -r, rcond=None)
+            T = make_transform(Rotation.from_rotvec(step[:3]).as_matrix(), step[3:6]) @ T
+            d = d + step[6:9]
+            if self.has_point:
+                P = P + step[9:12]
+            if np.max(np.abs(step)) < 1e-12:
+                break
+        return T, d, P
+
+    def robust(self, T: Transform, d: Vector3, P: Vector3, dof: int) -> tuple[Transform, Vector3, Vector3, NDArray[np.bool_]]:
+        """(T, d, P, kept touches): the fit ``(T, d, P)`` and every touch when it is consistent; else the fit
+        without the one touch whose removal leaves the rest consistent with the lowest bounded loss over all
+        touches (:func:`core.calibration.robust_start.bounded_loss`), when that beats the full fit's.
+
+        One touch at most (a mistyped one among a pair's 4-12 and a track's 3-6): with two gross errors the
+        fit is kept and the diagnostics say "several bad touches".  The cost is one refit per touch.
+        """
+        n = len(self.m) + (len(self.tk) if self.has_point else 0)
+        every = np.ones(n, bool)
+        e2 = _touch_e2(self.residuals(T, d, P)[0])
+        if n < 5 or not inconsistent(float(e2.sum()), dof):
+            return T, d, P, every
+        best, best_loss = (T, d, P, every), bounded_loss(e2)
+        for j in range(n):
+            sub = self.without(j)
+            if len(sub.m) < 3 or (len(sub.tk) < 2 or np.ptp(sub.tk) < 1e-9 if self.has_point else np.ptp(sub.tq) < 1e-9):
+                continue  # the travel would not be determined
+            try:
+                Tj, dj, Pj = sub.solve()
+            except CalibrationError:
+                continue
+            e2j = _touch_e2(self.residuals(Tj, dj, Pj)[0])
+            loss = bounded_loss(e2j)
+            if loss < best_loss and not inconsistent(float(e2j.sum() - e2j[j]), dof - 3):
+                best, best_loss = (Tj, dj, Pj, np.arange(n) != j), loss
+        return best
+
+
+def _touch_e2(r: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Each touch's squared normalised error from whitened residuals (3 rows per touch)."""
+    return np.sum(r.reshape(-1, 3) ** 2, axis=1)
 
 
 def _residuals_jacobian(T, d, P, m, s, tq, ws, tk, xk, wk, has_point):

@@ -6,13 +6,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from scipy.optimize import least_squares
+from scipy.spatial.transform import Rotation
 
 import core
 from core.analysis.diagnose import diagnose
-from core.analysis.typos import slips
+from core.analysis.slips import slips
 from core.io.session_file import load_session
 from core.model.session import Session, Track
-from tests.support.synthetic_linear import track_touches
+from tests.support.synthetic_linear import B0_IN_A, track_touches
 
 SIGMA = 0.1  # laser touches
 SAMPLES = Path(__file__).resolve().parents[3] / "sample_sessions"
@@ -96,8 +98,57 @@ def test_a_mistyped_value_is_named_and_the_suggestion_types_it_back(kind, field)
     assert recovered >= (0.75 if (field, kind) == ("track", "digit") else 0.9) * tried
 
 
-def test_a_track_fitted_with_its_pair_is_judged_with_the_pair():
+def joint_chi2(session: Session, leave_out: int) -> float:
+    """chi2 of the pair A-B and B's track fitted together (``m = R (s + t d) + p`` and ``x = P - t d``), track touch
+    ``leave_out`` left out, by scipy's least_squares on those equations written out here."""
+    pair, track = session.pairs[0], session.tracks[0]
+    m = np.array([t.master for t in pair.touches], float)
+    sl = np.array([t.slave for t in pair.touches], float)
+    tq = np.array([t.track for t in pair.touches], float)
+    w_pair = 1.0 / (np.sqrt(2.0) * np.array([session.sigma(t.alignment) for t in pair.touches]))
+    keep = [t for i, t in enumerate(track.touches) if i != leave_out]
+    x = np.array([t.xyz for t in keep], float)
+    tk = np.array([t.track for t in keep], float)
+    w_trk = 1.0 / np.array([session.sigma(t.alignment) for t in keep])
+
+    def residuals(v: np.ndarray) -> np.ndarray:
+        R, p, d, P = Rotation.from_rotvec(v[:3]).as_matrix(), v[3:6], v[6:9], v[9:12]
+        return np.concatenate([(((sl + tq[:, None] * d) @ R.T + p - m) * w_pair[:, None]).ravel(),
+                               ((P - tk[:, None] * d - x) * w_trk[:, None]).ravel()])
+
+    d0 = (x[-1] - x[0]) / (tk[0] - tk[-1])
+    start = np.concatenate([Rotation.from_matrix(B0_IN_A[:3, :3]).as_rotvec(), B0_IN_A[:3, 3], d0, x[0] + tk[0] * d0])
+    sol = least_squares(residuals, start, method="lm", xtol=1e-14, ftol=1e-14, gtol=1e-14)
+    return float(np.sum(sol.fun**2))
+
+
+def test_a_track_fitted_with_its_pair_has_its_own_touches_judged_with_the_pair():
     s = load_session(SAMPLES / "track_positioner.yaml")  # the pair touches record track values: one joint fit
     d = diagnose(s, core.solve(s))
-    assert not any(t.where.startswith("tracks[") for t in d.touches)
-    assert not any(v.where.startswith("tracks[") for v in d.verdicts)
+    assert not any(v.where.startswith("tracks[") for v in d.verdicts)  # no calibration of its own
+    mine = {t.where: t for t in d.touches if t.where.startswith("tracks[0].")}
+    assert sorted(mine) == [f"tracks[0].touches[{i}]" for i in range(5)]
+    block = next(b for b in d.deletions if b.where == "pairs[0]")
+    assert {t.where for t in block.touches} >= set(mine) and block.finding == "consistent"
+    for i in range(5):
+        assert mine[f"tracks[0].touches[{i}]"].loo["chi2"] == pytest.approx(joint_chi2(s, i), rel=1e-6)
+
+
+@pytest.mark.parametrize(("i", "field", "slip"), [(2, 0, "sign"), (3, 1, "digit"), (1, "track", "decimal"), (4, 2, "swap")])
+def test_a_slip_in_a_track_touch_fitted_with_its_pair_is_named_as_that_touch_not_blamed_on_the_pair(i, field, slip):
+    """Before, the joint fit's chi-square rose and the pair's touches were named ("several bad touches")."""
+    s = load_session(SAMPLES / "track_positioner.yaml")
+    t = s.tracks[0].touches[i]
+    meant = t.track if field == "track" else t.xyz[field]
+    typed = next(v for k, v in slips(meant) if k == slip and abs(v - meant) > 5)
+    if field == "track":
+        t.track = typed
+    else:
+        t.xyz[field] = typed
+    d = diagnose(s, core.solve(s))
+    assert [o.where for o in d.outliers] == [f"tracks[0].touches[{i}]"]
+    (v,) = [v for v in d.verdicts if v.where == "pairs[0]"]
+    assert v.state == "inconsistent" and v.suspects == (f"tracks[0].touches[{i}]",)
+    (sug,) = [x for x in d.suggestions if x.where == f"tracks[0].touches[{i}]"]
+    restored = [sug, *sug.alternatives]
+    assert any(x.field == ("track" if field == "track" else "xyz") and x.suggested == (meant,) for x in restored)

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -25,6 +26,8 @@ from tests.support.synthetic_linear import (
     track_touches,
     two_on_one_track,
 )
+
+SAMPLES = Path(__file__).resolve().parents[3] / "sample_sessions"
 
 
 def _session(sigma: float = 0.0, with_track: bool = True, seed: int = 0) -> Session:
@@ -187,3 +190,49 @@ def test_report_has_the_track_and_linear_axis_numbers():
     s = stack_session(stage_truth(), np.random.default_rng(0), 0.02)
     r2 = core.solve(s)
     assert "scale (mm/mm, linear axes)" in build_report(s, r2).standalone_html()
+
+
+def _disabled(s: Session, where: str) -> Session:
+    import copy
+
+    out = copy.deepcopy(s)
+    kind, i = where.split(".")[0], int(where.rsplit("[", 1)[1].rstrip("]"))
+    (out.pairs[0] if kind.startswith("pairs") else out.tracks[0]).touches[i].enabled = False
+    return out
+
+
+@pytest.mark.parametrize(("where", "field", "typed"), [("pairs[0].touches[1]", "track", 100.0),
+                                                        ("pairs[0].touches[3]", "master.0", -1423.01),
+                                                        ("tracks[0].touches[2]", "xyz.0", -893.9),
+                                                        ("tracks[0].touches[1]", "track", 50.0)])
+def test_one_mistyped_touch_does_not_drag_a_tracked_pair(where, field, typed):
+    """The reported base and travel are those of the fit without the mistyped touch, which keeps its full residual
+    (before, a 1.8 m sign slip in a track touch's X moved every other track touch 357 mm off the fitted line)."""
+    s = load_session(SAMPLES / "track_positioner.yaml")
+    kind, i = where.split(".")[0], int(where.rsplit("[", 1)[1].rstrip("]"))
+    t = (s.pairs[0] if kind.startswith("pairs") else s.tracks[0]).touches[i]
+    if field == "track":
+        meant, t.track = t.track, typed
+    else:
+        attr, c = field.split(".")
+        meant = getattr(t, attr)[int(c)]
+        getattr(t, attr)[int(c)] = typed
+    bad, without = core.solve(s), core.solve(_disabled(s, where))
+    assert bad.ok and without.ok
+    fit, ref = bad.pairs[0], without.pairs[0]
+    assert fit.transform == pytest.approx(ref.transform, abs=1e-9)
+    assert bad.track("B").travel == pytest.approx(without.track("B").travel, abs=1e-12)
+    assert fit.covariance == pytest.approx(ref.covariance, rel=1e-9, abs=1e-15)
+    residual = (fit.residuals if kind.startswith("pairs") else bad.track("B").residuals)[i]
+    others = [r for j, r in enumerate(fit.residuals) if r is not None and not (kind.startswith("pairs") and j == i)]
+    assert max(others) < 2.0 and residual == pytest.approx(abs(meant - typed), rel=0.01)  # a track mm moves B 1.0005 mm
+    assert fit.chi2 > ref.chi2 + 1000  # the chi-square counts the mistyped touch: the verdict stays inconsistent
+
+
+def test_a_consistent_tracked_pair_is_the_plain_least_squares_fit():
+    from core.calibration.track import calibrate_track_pair
+
+    s = load_session(SAMPLES / "track_positioner.yaml")
+    robust, _, _, _ = calibrate_track_pair(s.pairs[0], s, "pairs[0]", 0)
+    plain, _, _, _ = calibrate_track_pair(s.pairs[0], s, "pairs[0]", 0, robust=False)
+    assert np.array_equal(robust.transform, plain.transform) and robust.chi2 == plain.chi2

@@ -95,3 +95,55 @@ def test_the_verdict_and_its_button_fit_the_results_column_at_1280(main_window, 
     assert scroll.horizontalScrollBar().maximum() == 0
     assert banner.buttons[0].width() >= banner.buttons[0].sizeHint().width()  # the whole text
     assert banner.label.width() <= scroll.viewport().width()
+
+
+def test_a_pair_touch_s_mistyped_track_value_is_named_and_typed_back_with_one_click(main_window):
+    """B rides a track; P2 was taken at track 1000 and typed 100: the pair's results name P2 in red and offer
+    the track value back (the sample file's value is the truth)."""
+    s = load_session(SAMPLES / "track_positioner.yaml")
+    clean = solve(load_session(SAMPLES / "track_positioner.yaml")).pairs[0].transform
+    assert s.pairs[0].touches[1].track == 1000.0
+    s.pairs[0].touches[1].track = 100.0
+    w = main_window(None, session=s)
+    w.ctl.wait_idle(30_000)
+    w.tabs.setCurrentWidget(w.robots_tab)
+    banner = w.robots_tab.results.verdict_banner
+    assert w.verdict_label.text() == "\u2716 A-B inconsistent: suspect P2"
+    assert banner.isVisibleTo(w) and "P2 track: typed 100, the other touches say 99" in banner.label.text()
+    (button,) = banner.buttons
+    assert button.text() == "Apply: P2 track \u2192 1000"
+    button.click()
+    w.ctl.wait_idle(30_000)
+    assert w.ctl.session.pairs[0].touches[1].track == 1000.0 and w.ctl.undo_stack.count() == 1
+    assert w.ctl.results.pairs[0].transform == pytest.approx(clean, abs=1e-9)
+    assert not w.verdict_label.isVisibleTo(w) and not banner.isVisibleTo(w)
+
+
+def test_a_slip_in_a_track_touch_fitted_with_its_pair_is_shown_with_the_pair(main_window):
+    """B's track is fitted with pair A-B (its pair touches record track values): T3's X typed with the wrong sign
+    is named under the pair's results and in its Diagnostics tab, and one click types it back."""
+    s = load_session(SAMPLES / "track_positioner.yaml")
+    clean = solve(load_session(SAMPLES / "track_positioner.yaml")).pairs[0].transform
+    t3 = s.tracks[0].touches[2]
+    assert t3.label == "T3" and t3.xyz[0] == 893.9
+    t3.xyz[0] = -893.9
+    w = main_window(None, session=s)
+    w.ctl.wait_idle(30_000)
+    tab = w.robots_tab
+    w.tabs.setCurrentWidget(tab)
+    assert w.verdict_label.text() == "\u2716 A-B inconsistent: suspect T3"
+    banner = tab.results.verdict_banner
+    assert banner.isVisibleTo(w) and "T3 is the outlier" in banner.label.text()
+    (button,) = banner.buttons
+    assert button.text() == "Apply: T3 X \u2192 893.9"
+    title = tab.side_tabs.tabText(tab.side_tabs.indexOf(tab.diagnostics))
+    assert title.endswith("\u26a0 1")  # the track touch counts among the pair's outliers
+    tab.side_tabs.setCurrentWidget(tab.diagnostics)  # a hidden panel fills its tables when shown
+    table = tab.diagnostics.touch_table
+    labels = [table.item(r, 1).text() for r in range(table.rowCount())]
+    assert "T3" in labels and "P1" in labels
+    button.click()
+    w.ctl.wait_idle(30_000)
+    assert w.ctl.session.tracks[0].touches[2].xyz[0] == 893.9
+    assert w.ctl.results.pairs[0].transform == pytest.approx(clean, abs=1e-9)
+    assert not w.verdict_label.isVisibleTo(w)
