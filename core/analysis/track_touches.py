@@ -6,7 +6,9 @@ statistics, outlier flags and leave-one-out are those of the positioner and pair
 fits (:mod:`core.analysis.statistics`), so the deletion diagnostics name a
 mistyped touch and the verdict of the track says "inconsistent" like any other
 calibration.  Being linear, the one-step leave-one-out update is the exact
-refit.  A track fitted together with a pair (its pair touches record track
+refit.  All of it is computed on the least-squares fit of every used touch,
+also when the reported fit (:func:`core.calibration.track.fit_track`, robust)
+left a mistyped touch out.  A track fitted together with a pair (its pair touches record track
 values) is judged with the pair and is not listed here.
 """
 from __future__ import annotations
@@ -76,7 +78,7 @@ def _refit(track: Track, k: int, session: Session, left_out: list[tuple[int, int
     trial = copy.deepcopy(track)
     for _, i in left_out:
         trial.touches[i].enabled = False
-    new, errors, _ = fit_track(trial, session, f"tracks[{k}]")
+    new, errors, _ = fit_track(trial, session, f"tracks[{k}]", robust=False)
     return new, trial, None if new is not None else (errors[0].message if errors else Note("cannot be solved"))
 
 
@@ -88,8 +90,16 @@ def _change(new: TrackFit, fit: TrackFit, span: float, ang: float) -> dict[str, 
             "scale": new.scale - fit.scale}
 
 
+def _least_squares(track: Track, k: int, fit: TrackFit, session: Session) -> TrackFit:
+    """The least-squares fit of every used touch: ``fit`` itself unless its robust fit left a touch out
+    (the statistics, the leave-one-out and the chi-square test are those of the least-squares fit, exactly)."""
+    ml, _, _ = fit_track(track, session, f"tracks[{k}]", robust=False)
+    return fit if ml is None else ml
+
+
 def track_touches(track: Track, k: int, fit: TrackFit, session: Session, loo: str) -> list[TouchDiagnostic]:
     """Diagnostics of each used touch of ``track`` (``loo``: "refit" and "linear" both refit, "none" skips it)."""
+    fit = _least_squares(track, k, fit, session)
     stats, chi2, dof = _track_stats(track, k, fit, session)
 
     def refit(keys: list[tuple[int, int]]) -> tuple[list[TouchStat], float, int] | None:
@@ -112,10 +122,12 @@ def track_touches(track: Track, k: int, fit: TrackFit, session: Session, loo: st
 
 
 def track_consistency(track: Track, k: int, fit: TrackFit, session: Session) -> Consistency:
-    """The chi-square test of ``track``'s own fit, named ``track of <robot>`` (its residuals, each over its sigma)."""
-    used = _used(fit)
+    """The chi-square test of ``track``'s own fit, named ``track of <robot>`` (the least-squares residuals of its
+    touches, each over its sigma; the sigma of the travel reported)."""
+    ml = _least_squares(track, k, fit, session)
+    used = _used(ml)
     sigmas = [session.sigma(track.touches[i].alignment) for i in used]
-    chi2 = float(sum((fit.residuals[i] / s) ** 2 for i, s in zip(used, sigmas)))
+    chi2 = float(sum((ml.residuals[i] / s) ** 2 for i, s in zip(used, sigmas)))
     dof = 3 * len(used) - 6
     sig = rms_sigma(sigmas)
     s = travel_sigma(fit.travel, fit.covariance)

@@ -351,7 +351,7 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     t = track.touches[i]
     trial = copy.deepcopy(track)
     trial.touches[i].enabled = False
-    fit, _, _ = fit_track(trial, session, f"tracks[{k}]")
+    fit, _, _ = fit_track(trial, session, f"tracks[{k}]", robust=False)
     if fit is None or fit.point is None:
         return None
     used = [j for j, r in enumerate(fit.residuals) if r is not None]

@@ -120,8 +120,14 @@ def _track_rows(track: Track, session: Session, where: str) -> tuple[list[int], 
     return used, warnings
 
 
-def fit_track(track: Track, session: Session, where: str) -> tuple[TrackFit | None, list[Problem], list[Problem]]:
-    """The travel of ``track`` from its touches of one fixed point; returns (fit or None, errors, warnings)."""
+def fit_track(track: Track, session: Session, where: str, robust: bool = True) -> tuple[TrackFit | None, list[Problem], list[Problem]]:
+    """The travel of ``track`` from its touches of one fixed point; returns (fit or None, errors, warnings).
+
+    A weighted linear least-squares fit of ``x_i = P - t_i d``; when it fails
+    its chi-square test and ``robust`` (the default), the fit without the one
+    touch whose removal leaves the rest consistent (:func:`_robust_line`): a
+    mistyped touch keeps its full residual instead of dragging the travel.
+    """
     used, warnings = _track_rows(track, session, where)
     if len(used) < MIN_TRACK_TOUCHES:
         return None, [Problem(where, Note("track of robot '{0}' needs at least {1} enabled touches, got {2}", track.robot, MIN_TRACK_TOUCHES, len(used)))], warnings
@@ -131,13 +137,44 @@ def fit_track(track: Track, session: Session, where: str) -> tuple[TrackFit | No
                                           "between touches", track.robot, q[0], session.units.length))], warnings
     x = np.array([track.touches[i].xyz for i in used], float)
     w = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in used])
-    A = np.column_stack([np.ones(len(q)), -q]) * w[:, None]
-    coef, *_ = np.linalg.lstsq(A, x * w[:, None], rcond=None)
-    P, d = coef[0], coef[1]
+    keep = _robust_line(q, x, w) if robust else np.ones(len(q), bool)
+    P, d = _line(q[keep], x[keep], w[keep])
     res = np.linalg.norm(x - (P - q[:, None] * d), axis=1)
+    A = np.column_stack([np.ones(int(keep.sum())), -q[keep]]) * w[keep, None]
     cov = np.linalg.inv(A.T @ A)[1, 1] * np.eye(3)
     values = dict(zip(used, res.tolist()))
     return TrackFit(track.robot, d, cov, tuple(values.get(i) for i in range(len(track.touches))), "track touches", P), [], warnings
+
+
+def _line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]) -> tuple[Vector3, Vector3]:
+    """(P, d) of the weighted least-squares line ``x_i = P - q_i d``."""
+    A = np.column_stack([np.ones(len(q)), -q]) * w[:, None]
+    coef, *_ = np.linalg.lstsq(A, x * w[:, None], rcond=None)
+    return coef[0], coef[1]
+
+
+def _robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """The touches a track's fit keeps: all when their line is consistent; else all but the one whose removal
+    leaves the rest consistent with the lowest bounded loss over all touches, when that beats the full fit's
+    (one refit per touch, as :meth:`_Rows.robust` for a tracked pair)."""
+    n = len(q)
+    every = np.ones(n, bool)
+
+    def e2(P: Vector3, d: Vector3) -> NDArray[np.float64]:
+        return np.sum(((x - (P - q[:, None] * d)) * w[:, None]) ** 2, axis=1)
+
+    full = e2(*_line(q, x, w))
+    if n < 4 or not inconsistent(float(full.sum()), 3 * n - 6):
+        return every
+    best, best_loss = every, bounded_loss(full)
+    for j in range(n):
+        k = np.arange(n) != j
+        if np.ptp(q[k]) < 1e-9:
+            continue
+        ej = e2(*_line(q[k], x[k], w[k]))
+        if bounded_loss(ej) < best_loss and not inconsistent(float(ej.sum() - ej[j]), 3 * (n - 1) - 6):
+            best, best_loss = k, bounded_loss(ej)
+    return best
 
 
 def pair_uses_track(pair: Pair) -> bool:

@@ -98,6 +98,26 @@ def test_a_mistyped_value_is_named_and_the_suggestion_types_it_back(kind, field)
     assert recovered >= (0.75 if (field, kind) == ("track", "digit") else 0.9) * tried
 
 
+@pytest.mark.parametrize("seed", range(5))
+def test_a_mistyped_track_touch_does_not_drag_the_travel(seed):
+    """The reported travel is that of the other touches; the mistyped one keeps its full residual and is named."""
+    s = track_session(seed)
+    t = s.tracks[0].touches[3]
+    meant = t.xyz[0]
+    t.xyz[0] = -meant  # a sign slip
+    fit = core.solve(s).track("B")
+    s_without = track_session(seed)
+    s_without.tracks[0].touches[3].enabled = False
+    ref = core.solve(s_without).track("B")
+    assert fit.travel == pytest.approx(ref.travel, abs=1e-12) and fit.point == pytest.approx(ref.point, abs=1e-9)
+    assert fit.covariance == pytest.approx(ref.covariance, rel=1e-12)
+    assert fit.residuals[3] == pytest.approx(2 * abs(meant), rel=1e-3)
+    assert max(r for i, r in enumerate(fit.residuals) if i != 3) < 0.5
+    d = diagnose(s, core.solve(s))
+    assert [o.where for o in d.outliers] == ["tracks[0].touches[3]"]
+    assert d.suggestions[0].kind == "sign" and d.suggestions[0].suggested == (meant,)
+
+
 def joint_chi2(session: Session, leave_out: int) -> float:
     """chi2 of the pair A-B and B's track fitted together (``m = R (s + t d) + p`` and ``x = P - t d``), track touch
     ``leave_out`` left out, by scipy's least_squares on those equations written out here."""

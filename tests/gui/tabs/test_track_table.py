@@ -52,11 +52,13 @@ def core_pair_track_residuals(session) -> tuple[float | None, ...]:
     return track.residuals
 
 
-def lstsq_residuals(touches: list[TrackTouch]) -> np.ndarray:
-    """|x_i - (P - t_i d)| of the least-squares P, d (equal weights): independent of the core's fit."""
+def lstsq_residuals(touches: list[TrackTouch], leave_out: int | None = None) -> np.ndarray:
+    """|x_i - (P - t_i d)| of every touch for the least-squares P, d (equal weights) of the touches but ``leave_out``:
+    independent of the core's fit."""
     t = np.array([k.track for k in touches], float)
     x = np.array([k.xyz for k in touches], float)
-    coef, *_ = np.linalg.lstsq(np.column_stack([np.ones(len(t)), -t]), x, rcond=None)
+    keep = np.arange(len(t)) != leave_out
+    coef, *_ = np.linalg.lstsq(np.column_stack([np.ones(len(t)), -t])[keep], x[keep], rcond=None)
     return np.linalg.norm(x - (coef[0] - t[:, None] * coef[1]), axis=1)
 
 
@@ -90,13 +92,15 @@ def test_the_sample_track_table_shows_the_core_residuals(main_window):
     assert [m.residual(r) for r in range(m.rowCount())] == pytest.approx(expected, abs=1e-9)
 
 
-def test_a_track_fitted_alone_shows_the_least_squares_residuals_and_flags_the_outlier(main_window):
+def test_a_track_fitted_alone_shows_the_residuals_of_the_fit_without_its_outlier_and_flags_it(main_window):
+    """T4 is 1 mm (10 sigma) off: the fit leaves it out (it does not drag the travel) and shows its full residual."""
     s = synthetic_track_session(bad=3)
     w = main_window(session=copy.deepcopy(s))
     w.ctl.wait_idle()
     assert w.ctl.results.track("R") is not None and w.ctl.results.track("R").source == "track touches"
     _tab, view, m = track_table(w)
-    expected = lstsq_residuals(s.tracks[0].touches)
+    expected = lstsq_residuals(s.tracks[0].touches, leave_out=3)
+    assert expected[3] > 0.9 and max(np.delete(expected, 3)) < 0.2
     assert [m.residual(r) for r in range(m.rowCount())] == pytest.approx(expected.tolist(), abs=1e-6)
     c = m.column_of("residual")
     assert [m.data(m.index(r, c), Qt.ItemDataRole.EditRole) for r in range(m.rowCount())] == [f"{r:.3f}" for r in expected]
