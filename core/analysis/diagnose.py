@@ -143,7 +143,7 @@ def diagnose(session: Session, results: Any, working_point: Sequence[float] | No
     for k, track, fit_t in own_track_fits(session, results):
         touches += track_touches(track, k, fit_t, session, loo)
         cons.append(track_consistency(track, k, fit_t, session))
-    touches, deletions, suggestions, verdicts = findings(session, results, touches, cons)
+    touches, deletions, suggestions, verdicts = findings(session, results, touches, cons, owner)
     nominal = nominal_checks(results)[0]
     return Diagnostics(tuple(touches), sols, links, tuple(cons), tuple(warns), tuple(checks),
                        None if wp is None else tuple(float(v) for v in wp), wp_sigma, time.perf_counter() - t0, loo,  # type: ignore[arg-type]
@@ -187,17 +187,17 @@ def _flagged(touches: list[TouchDiagnostic], block: BlockDeletion) -> list[Touch
     return out
 
 
-def findings(session: Session, results: Any, touches: list[TouchDiagnostic], cons: list[Consistency]
-             ) -> tuple[list[TouchDiagnostic], list[BlockDeletion], list[Suggestion], list[CalibrationVerdict]]:
-    """Deletion diagnostics, outlier flags, "did you mean" suggestions and the verdict of every calibration."""
+def findings(session: Session, results: Any, touches: list[TouchDiagnostic], cons: list[Consistency],
+             owners: dict[str, str]) -> tuple[list[TouchDiagnostic], list[BlockDeletion], list[Suggestion], list[CalibrationVerdict]]:
+    """Deletion diagnostics, outlier flags, "did you mean" suggestions and the verdict of every calibration
+    (``owners``: :func:`joint_track_owners`)."""
     nominal = nominal_checks(results)[0]
     out_t: list[TouchDiagnostic] = []
     deletions: list[BlockDeletion] = []
     suggestions: list[Suggestion] = []
     verdicts: list[CalibrationVerdict] = []
-    owner = joint_track_owners(session, results)
     for c in cons:
-        mine = [t for t in touches if calibration_of(t.where, owner) == c.where]
+        mine = [t for t in touches if calibration_of(t.where, owners) == c.where]
         block = block_deletion(c.where, c.name, c.chi2, c.dof, mine)
         sug = suggestions_for(session, results, [t.where for t in block.candidates])
         block = resolved_by_slip(block, {x.where: (x.chi2, x.telling) for x in sug}, MARGIN_CHI2)

@@ -8,8 +8,9 @@ mistyped touch and the verdict of the track says "inconsistent" like any other
 calibration.  Being linear, the one-step leave-one-out update is the exact
 refit.  All of it is computed on the least-squares fit of every used touch,
 also when the reported fit (:func:`core.calibration.track.fit_track`, robust)
-left a mistyped touch out.  A track fitted together with a pair (its pair touches record track
-values) is judged with the pair and is not listed here.
+left a mistyped touch out.  A track fitted together with a pair (its pair
+touches record track values) is judged with the pair
+(:func:`core.analysis.outliers.pair_touches`) and is not listed here.
 """
 from __future__ import annotations
 

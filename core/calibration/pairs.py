@@ -40,6 +40,7 @@ class PairFit(ResidualSummary):
     sigma: dict[str, float] = field(default_factory=dict)  # rotation (rad), translation (at centroid)
     index: int = 0  # position in session.pairs
     slave_track: NDArray[np.float64] | None = None  # slave on a track: travel per track unit in its base at track zero
+    track_point: NDArray[np.float64] | None = None  # the fixed point its track's own touches read (slave's base at zero)
 
     def point_sigma(self, point: NDArray[np.float64]) -> float:
         """RMS error (1-sigma, sqrt of trace) of a slave point mapped into the master base at ``point``."""

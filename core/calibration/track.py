@@ -21,6 +21,7 @@ every parallel line): only its direction and scale are reported.
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -154,26 +155,43 @@ def _line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]
 
 
 def _robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """The touches a track's fit keeps: all when their line is consistent; else all but the one whose removal
-    leaves the rest consistent with the lowest bounded loss over all touches, when that beats the full fit's
-    (one refit per touch, as :meth:`_Rows.robust` for a tracked pair)."""
+    """The touches a track's fit keeps: all when their line is consistent; else all but the one
+    :func:`_one_left_out` finds (one refit per touch, as :meth:`_Rows.robust` for a tracked pair)."""
     n = len(q)
-    every = np.ones(n, bool)
 
     def e2(P: Vector3, d: Vector3) -> NDArray[np.float64]:
         return np.sum(((x - (P - q[:, None] * d)) * w[:, None]) ** 2, axis=1)
 
-    full = e2(*_line(q, x, w))
-    if n < 4 or not inconsistent(float(full.sum()), 3 * n - 6):
-        return every
-    best, best_loss = every, bounded_loss(full)
-    for j in range(n):
+    def without(j: int) -> tuple[None, NDArray[np.float64]] | None:
         k = np.arange(n) != j
-        if np.ptp(q[k]) < 1e-9:
+        return None if np.ptp(q[k]) < 1e-9 else (None, e2(*_line(q[k], x[k], w[k])))
+
+    found = _one_left_out(e2(*_line(q, x, w)), 3 * n - 6, without) if n >= 4 else None
+    return np.arange(n) != (-1 if found is None else found[0])
+
+
+def _one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple[Any, NDArray[np.float64]] | None]
+                  ) -> tuple[int, Any] | None:
+    """The one touch that explains an inconsistent fit: ``(j, refit's solution)``, or None.
+
+    ``e2`` is every touch's squared normalised error in the fit of all, ``dof``
+    its degrees of freedom; ``refit(j)`` fits without touch ``j``: (solution,
+    every touch's squared normalised error under it), or None when the rest do
+    not determine it.  Of the refits whose kept touches are consistent, the one
+    with the lowest bounded loss over all touches
+    (:func:`core.calibration.robust_start.bounded_loss`) is taken when it beats
+    the full fit's; a consistent fit gives None.
+    """
+    if not inconsistent(float(e2.sum()), dof):
+        return None
+    best, best_loss = None, bounded_loss(e2)
+    for j in range(len(e2)):
+        got = refit(j)
+        if got is None:
             continue
-        ej = e2(*_line(q[k], x[k], w[k]))
-        if bounded_loss(ej) < best_loss and not inconsistent(float(ej.sum() - ej[j]), 3 * (n - 1) - 6):
-            best, best_loss = k, bounded_loss(ej)
+        loss = bounded_loss(got[1])
+        if loss < best_loss and not inconsistent(float(got[1].sum() - got[1][j]), dof - 3):
+            best, best_loss = (j, got[0]), loss
     return best
 
 
@@ -248,7 +266,8 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     centroid = m.mean(axis=0)
     c6 = cov[:6, :6]
     fit = PairFit(pair.master, pair.slave, pair.method, T, tuple(res.get(i) for i in range(len(pair.touches))), centroid, c6,
-                  chi2, dof, {"rotation": rotation_sigma(c6), "translation": point_sigma(c6, centroid)}, index, d)
+                  chi2, dof, {"rotation": rotation_sigma(c6), "translation": point_sigma(c6, centroid)}, index, d,
+                  P if has_point else None)
     trk_res: tuple[float | None, ...] = ()
     if track is not None and has_point:
         rv = dict(zip(trk_used, np.linalg.norm(xk - (P - tk[:, None] * d), axis=1).tolist()))
@@ -294,7 +313,9 @@ def track_pair_rows(pair: Pair, fit: PairFit, session: Session
     xk = np.array([track.touches[i].xyz for i in trk_used], float).reshape(-1, 3) if has_point else np.zeros((0, 3))
     wk = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in trk_used]) if has_point else np.zeros(0)
     P = np.zeros(3)
-    if has_point:
+    if has_point and fit.track_point is not None:
+        P = np.asarray(fit.track_point, float)
+    elif has_point:
         P = np.average(xk + tk[:, None] * d0, axis=0, weights=wk**2)  # the fixed point at the fitted travel
     else:
         tk, trk_used = np.zeros(0), []
@@ -413,11 +434,7 @@ class _Rows:
     def solve(self) -> tuple[Transform, Vector3, Vector3]:
         """The maximum-likelihood (T, d, P): Gauss-Newton from the travel of the track touches (or 0) and a rigid fit
         of the slave points moved by it.  Raises CalibrationError when the rigid start cannot be made."""
-        d, P = np.zeros(3), np.zeros(3)
-        if self.has_point:
-            A = np.column_stack([np.ones(len(self.tk)), -self.tk]) * self.wk[:, None]
-            coef, *_ = np.linalg.lstsq(A, self.xk * self.wk[:, None], rcond=None)
-            P, d = coef[0], coef[1]
+        P, d = _line(self.tk, self.xk, self.wk) if self.has_point else (np.zeros(3), np.zeros(3))
         T = fit_rigid(self.s + self.tq[:, None] * d, self.m, weights=self.ws**2).transform
         for _ in range(50):
             r, J = self.residuals(T, d, P)
@@ -432,31 +449,28 @@ class _Rows:
 
     def robust(self, T: Transform, d: Vector3, P: Vector3, dof: int) -> tuple[Transform, Vector3, Vector3, NDArray[np.bool_]]:
         """(T, d, P, kept touches): the fit ``(T, d, P)`` and every touch when it is consistent; else the fit
-        without the one touch whose removal leaves the rest consistent with the lowest bounded loss over all
-        touches (:func:`core.calibration.robust_start.bounded_loss`), when that beats the full fit's.
+        without the one touch :func:`_one_left_out` finds (pair touches first, then track touches).
 
         One touch at most (a mistyped one among a pair's 4-12 and a track's 3-6): with two gross errors the
         fit is kept and the diagnostics say "several bad touches".  The cost is one refit per touch.
         """
         n = len(self.m) + (len(self.tk) if self.has_point else 0)
-        every = np.ones(n, bool)
-        e2 = _touch_e2(self.residuals(T, d, P)[0])
-        if n < 5 or not inconsistent(float(e2.sum()), dof):
-            return T, d, P, every
-        best, best_loss = (T, d, P, every), bounded_loss(e2)
-        for j in range(n):
+
+        def without(j: int) -> tuple[tuple[Transform, Vector3, Vector3], NDArray[np.float64]] | None:
             sub = self.without(j)
             if len(sub.m) < 3 or (len(sub.tk) < 2 or np.ptp(sub.tk) < 1e-9 if self.has_point else np.ptp(sub.tq) < 1e-9):
-                continue  # the travel would not be determined
+                return None  # the travel would not be determined
             try:
-                Tj, dj, Pj = sub.solve()
+                sol = sub.solve()
             except CalibrationError:
-                continue
-            e2j = _touch_e2(self.residuals(Tj, dj, Pj)[0])
-            loss = bounded_loss(e2j)
-            if loss < best_loss and not inconsistent(float(e2j.sum() - e2j[j]), dof - 3):
-                best, best_loss = (Tj, dj, Pj, np.arange(n) != j), loss
-        return best
+                return None
+            return sol, _touch_e2(self.residuals(*sol)[0])
+
+        found = _one_left_out(_touch_e2(self.residuals(T, d, P)[0]), dof, without) if n >= 5 else None
+        if found is None:
+            return T, d, P, np.ones(n, bool)
+        j, (T, d, P) = found
+        return T, d, P, np.arange(n) != j
 
 
 def _touch_e2(r: NDArray[np.float64]) -> NDArray[np.float64]:

@@ -165,8 +165,11 @@ def test_a_slip_in_a_track_touch_fitted_with_its_pair_is_named_as_that_touch_not
         t.track = typed
     else:
         t.xyz[field] = typed
-    d = diagnose(s, core.solve(s))
+    r = core.solve(s)
+    d = diagnose(s, r)
     assert [o.where for o in d.outliers] == [f"tracks[0].touches[{i}]"]
+    shown = {t.where: t.residual for t in d.touches if t.where.startswith("tracks[0].")}  # as the track table shows them
+    assert shown == pytest.approx({f"tracks[0].touches[{j}]": v for j, v in enumerate(r.track("B").residuals)}, abs=1e-9)
     (v,) = [v for v in d.verdicts if v.where == "pairs[0]"]
     assert v.state == "inconsistent" and v.suspects == (f"tracks[0].touches[{i}]",)
     (sug,) = [x for x in d.suggestions if x.where == f"tracks[0].touches[{i}]"]
