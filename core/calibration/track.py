@@ -21,7 +21,6 @@ every parallel line): only its direction and scale are reported.
 """
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -30,11 +29,10 @@ from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
 from core.calibration.pairs import PairFit, calibrate_pair, usable_touches
-from core.calibration.robust_start import bounded_loss, inconsistent
+from core.calibration.track_rows import TrackedPairRows, line_fit, residuals_jacobian, robust_line
 from core.errors import CalibrationError, Problem
 from core.geometry.covariance import point_sigma, rotation_sigma, trace_sigma
-from core.geometry.fitting import fit_rigid
-from core.geometry.transforms import Transform, Vector3, make_transform, skew_many, unit
+from core.geometry.transforms import Transform, Vector3, make_transform, unit
 from core.model.session import Pair, Session, Track
 from core.note import Note
 
@@ -126,8 +124,9 @@ def fit_track(track: Track, session: Session, where: str, robust: bool = True) -
 
     A weighted linear least-squares fit of ``x_i = P - t_i d``; when it fails
     its chi-square test and ``robust`` (the default), the fit without the one
-    touch whose removal leaves the rest consistent (:func:`_robust_line`): a
-    mistyped touch keeps its full residual instead of dragging the travel.
+    touch whose removal leaves the rest consistent
+    (:func:`core.calibration.track_rows.robust_line`): a mistyped touch keeps
+    its full residual instead of dragging the travel.
     """
     used, warnings = _track_rows(track, session, where)
     if len(used) < MIN_TRACK_TOUCHES:
@@ -138,61 +137,13 @@ def fit_track(track: Track, session: Session, where: str, robust: bool = True) -
                                           "between touches", track.robot, q[0], session.units.length))], warnings
     x = np.array([track.touches[i].xyz for i in used], float)
     w = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in used])
-    keep = _robust_line(q, x, w) if robust else np.ones(len(q), bool)
-    P, d = _line(q[keep], x[keep], w[keep])
+    keep = robust_line(q, x, w) if robust else np.ones(len(q), bool)
+    P, d = line_fit(q[keep], x[keep], w[keep])
     res = np.linalg.norm(x - (P - q[:, None] * d), axis=1)
     A = np.column_stack([np.ones(int(keep.sum())), -q[keep]]) * w[keep, None]
     cov = np.linalg.inv(A.T @ A)[1, 1] * np.eye(3)
     values = dict(zip(used, res.tolist()))
     return TrackFit(track.robot, d, cov, tuple(values.get(i) for i in range(len(track.touches))), "track touches", P), [], warnings
-
-
-def _line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]) -> tuple[Vector3, Vector3]:
-    """(P, d) of the weighted least-squares line ``x_i = P - q_i d``."""
-    A = np.column_stack([np.ones(len(q)), -q]) * w[:, None]
-    coef, *_ = np.linalg.lstsq(A, x * w[:, None], rcond=None)
-    return coef[0], coef[1]
-
-
-def _robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """The touches a track's fit keeps: all when their line is consistent; else all but the one
-    :func:`_one_left_out` finds (one refit per touch, as :meth:`_Rows.robust` for a tracked pair)."""
-    n = len(q)
-
-    def e2(P: Vector3, d: Vector3) -> NDArray[np.float64]:
-        return np.sum(((x - (P - q[:, None] * d)) * w[:, None]) ** 2, axis=1)
-
-    def without(j: int) -> tuple[None, NDArray[np.float64]] | None:
-        k = np.arange(n) != j
-        return None if np.ptp(q[k]) < 1e-9 else (None, e2(*_line(q[k], x[k], w[k])))
-
-    found = _one_left_out(e2(*_line(q, x, w)), 3 * n - 6, without) if n >= 4 else None
-    return np.arange(n) != (-1 if found is None else found[0])
-
-
-def _one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple[Any, NDArray[np.float64]] | None]
-                  ) -> tuple[int, Any] | None:
-    """The one touch that explains an inconsistent fit: ``(j, refit's solution)``, or None.
-
-    ``e2`` is every touch's squared normalised error in the fit of all, ``dof``
-    its degrees of freedom; ``refit(j)`` fits without touch ``j``: (solution,
-    every touch's squared normalised error under it), or None when the rest do
-    not determine it.  Of the refits whose kept touches are consistent, the one
-    with the lowest bounded loss over all touches
-    (:func:`core.calibration.robust_start.bounded_loss`) is taken when it beats
-    the full fit's; a consistent fit gives None.
-    """
-    if not inconsistent(float(e2.sum()), dof):
-        return None
-    best, best_loss = None, bounded_loss(e2)
-    for j in range(len(e2)):
-        got = refit(j)
-        if got is None:
-            continue
-        loss = bounded_loss(got[1])
-        if loss < best_loss and not inconsistent(float(got[1].sum() - got[1][j]), dof - 3):
-            best, best_loss = (j, got[0]), loss
-    return best
 
 
 def pair_uses_track(pair: Pair) -> bool:
@@ -208,9 +159,10 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     as 0) and the slave's track touches if the session has them.  When the
     fit fails its chi-square test and ``robust`` (the default), the fit
     without the one touch that explains it is reported
-    (:meth:`_Rows.robust`): a mistyped touch keeps its full residual instead
-    of dragging the base and the travel.  ``chi2`` and the residuals cover
-    every touch; the covariance those the fit keeps.
+    (:meth:`core.calibration.track_rows.TrackedPairRows.robust`): a mistyped
+    touch keeps its full residual instead of dragging the base and the
+    travel.  ``chi2`` and the residuals cover every touch; the covariance
+    those the fit keeps.
     """
     errors: list[Problem] = []
     warnings: list[Problem] = []
@@ -240,7 +192,7 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
         errors.append(Problem(where, Note("pair {0}-{1}: the slave's track is not determined: touch at 2 or more track values, or add a "
                                           "'tracks' entry for robot '{1}'", pair.master, pair.slave)))
         return None, None, errors, warnings
-    rows = _Rows(m, s, tq, ws, tk, xk, wk, has_point)
+    rows = TrackedPairRows(m, s, tq, ws, tk, xk, wk, has_point)
     try:
         T, d, P = rows.solve()
     except CalibrationError as exc:
@@ -319,7 +271,7 @@ def track_pair_rows(pair: Pair, fit: PairFit, session: Session
         P = np.average(xk + tk[:, None] * d0, axis=0, weights=wk**2)  # the fixed point at the fitted travel
     else:
         tk, trk_used = np.zeros(0), []
-    r, J = _residuals_jacobian(fit.transform, d0, P, m, s, tq, ws, tk, xk, wk, has_point)
+    r, J = residuals_jacobian(fit.transform, d0, P, m, s, tq, ws, tk, xk, wk, has_point)
     return used, trk_used, r, J
 
 
@@ -392,7 +344,7 @@ def track_pair_draws(fit: PairFit, session: Session, n: int, rng: np.random.Gene
         xkb = (P0 - tk[:, None] * d0) + rng.standard_normal((len(tk), 3)) / wk[:, None] if has_point else np.zeros((0, 3))
         T, d, P = T0.copy(), d0.copy(), P0.copy()
         for _ in range(iterations):
-            r, J = _residuals_jacobian(T, d, P, mb, sb, tq, ws, tk, xkb, wk, has_point)
+            r, J = residuals_jacobian(T, d, P, mb, sb, tq, ws, tk, xkb, wk, has_point)
             step = np.linalg.lstsq(J, -r, rcond=None)[0]
             T = make_transform(Rotation.from_rotvec(step[:3]).as_matrix(), step[3:6]) @ T
             d = d + step[6:9]
@@ -403,106 +355,6 @@ def track_pair_draws(fit: PairFit, session: Session, n: int, rng: np.random.Gene
                 break
         Ts[b], ds[b] = T, d
     return Ts, ds, ok
-
-
-@dataclass(frozen=True)
-class _Rows:
-    """The readings of a tracked pair's fit: pair touches ``m``, ``s`` at track values ``tq`` (weights ``ws``), and
-    the track's own touches ``xk`` at ``tk`` (weights ``wk``; in the fit when ``has_point``)."""
-
-    m: NDArray[np.float64]
-    s: NDArray[np.float64]
-    tq: NDArray[np.float64]
-    ws: NDArray[np.float64]
-    tk: NDArray[np.float64]
-    xk: NDArray[np.float64]
-    wk: NDArray[np.float64]
-    has_point: bool
-
-    def without(self, j: int) -> _Rows:
-        """These rows without touch ``j`` (pair touches first, then track touches)."""
-        n = len(self.m)
-        if j < n:
-            k = np.arange(n) != j
-            return _Rows(self.m[k], self.s[k], self.tq[k], self.ws[k], self.tk, self.xk, self.wk, self.has_point)
-        k = np.arange(len(self.tk)) != j - n
-        return _Rows(self.m, self.s, self.tq, self.ws, self.tk[k], self.xk[k], self.wk[k], self.has_point)
-
-    def residuals(self, T: Transform, d: Vector3, P: Vector3) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        return _residuals_jacobian(T, d, P, self.m, self.s, self.tq, self.ws, self.tk, self.xk, self.wk, self.has_point)
-
-    def solve(self) -> tuple[Transform, Vector3, Vector3]:
-        """The maximum-likelihood (T, d, P): Gauss-Newton from the travel of the track touches (or 0) and a rigid fit
-        of the slave points moved by it.  Raises CalibrationError when the rigid start cannot be made."""
-        P, d = _line(self.tk, self.xk, self.wk) if self.has_point else (np.zeros(3), np.zeros(3))
-        T = fit_rigid(self.s + self.tq[:, None] * d, self.m, weights=self.ws**2).transform
-        for _ in range(50):
-            r, J = self.residuals(T, d, P)
-            step, *_ = np.linalg.lstsq(J, -r, rcond=None)
-            T = make_transform(Rotation.from_rotvec(step[:3]).as_matrix(), step[3:6]) @ T
-            d = d + step[6:9]
-            if self.has_point:
-                P = P + step[9:12]
-            if np.max(np.abs(step)) < 1e-12:
-                break
-        return T, d, P
-
-    def robust(self, T: Transform, d: Vector3, P: Vector3, dof: int) -> tuple[Transform, Vector3, Vector3, NDArray[np.bool_]]:
-        """(T, d, P, kept touches): the fit ``(T, d, P)`` and every touch when it is consistent; else the fit
-        without the one touch :func:`_one_left_out` finds (pair touches first, then track touches).
-
-        One touch at most (a mistyped one among a pair's 4-12 and a track's 3-6): with two gross errors the
-        fit is kept and the diagnostics say "several bad touches".  The cost is one refit per touch.
-        """
-        n = len(self.m) + (len(self.tk) if self.has_point else 0)
-
-        def without(j: int) -> tuple[tuple[Transform, Vector3, Vector3], NDArray[np.float64]] | None:
-            sub = self.without(j)
-            if len(sub.m) < 3 or (len(sub.tk) < 2 or np.ptp(sub.tk) < 1e-9 if self.has_point else np.ptp(sub.tq) < 1e-9):
-                return None  # the travel would not be determined
-            try:
-                sol = sub.solve()
-            except CalibrationError:
-                return None
-            return sol, _touch_e2(self.residuals(*sol)[0])
-
-        found = _one_left_out(_touch_e2(self.residuals(T, d, P)[0]), dof, without) if n >= 5 else None
-        if found is None:
-            return T, d, P, np.ones(n, bool)
-        j, (T, d, P) = found
-        return T, d, P, np.arange(n) != j
-
-
-def _touch_e2(r: NDArray[np.float64]) -> NDArray[np.float64]:
-    """Each touch's squared normalised error from whitened residuals (3 rows per touch)."""
-    return np.sum(r.reshape(-1, 3) ** 2, axis=1)
-
-
-def _residuals_jacobian(T, d, P, m, s, tq, ws, tk, xk, wk, has_point):
-    """Weighted residuals and Jacobian in (omega, v, d[, P]) at the current estimate.
-
-    Pair rows: ``y = T (s + t d)``, a left perturbation moves it by
-    ``omega x y + v`` (``dy/domega = -[y]x``), ``dy/dd = t R``.
-    Track rows: ``P - t d``.
-    """
-    R = T[:3, :3]
-    n = len(m)
-    y = (s + tq[:, None] * d) @ R.T + T[:3, 3]
-    npar = 12 if has_point else 9
-    Jp = np.zeros((n, 3, npar))
-    Jp[:, :, :3] = -skew_many(y)
-    Jp[:, :, 3:6] = np.eye(3)
-    Jp[:, :, 6:9] = tq[:, None, None] * R
-    rows = [((y - m) * ws[:, None]).ravel()]
-    jac = [(Jp * ws[:, None, None]).reshape(-1, npar)]
-    if has_point:
-        k = len(tk)
-        Jk = np.zeros((k, 3, npar))
-        Jk[:, :, 6:9] = -tk[:, None, None] * np.eye(3)
-        Jk[:, :, 9:12] = np.eye(3)
-        rows.append(((P - tk[:, None] * d - xk) * wk[:, None]).ravel())
-        jac.append((Jk * wk[:, None, None]).reshape(-1, npar))
-    return np.concatenate(rows), np.vstack(jac)
 
 
 def calibrate_tracks(session: Session) -> tuple[dict[str, TrackFit], list[Problem], list[Problem]]:

@@ -7,7 +7,9 @@ decimals, as a pendant shows them):
 
 * layouts: the paper's positioner protocol (4 touches per axis at 0.1 mm,
   tilt -30/0/30/60, turn 0/80/160/240 deg); a pair with the paper's 4 points
-  and a pair with 6 spread points (0.3 mm on each pendant);
+  and a pair with 6 spread points (0.3 mm on each pendant); a robot's track
+  from its own touches (one point at track 0/500/../2000 mm, 0.1 mm; a typo
+  in X Y Z or in the typed track value);
 * typos: ``sign`` (one coordinate's sign), ``swap`` (two adjacent distinct
   digits), ``digit`` (the tens or hundreds digit one off: 10 or 100 mm),
   ``offset`` (the whole point moved 4-8 mm in a random direction).
@@ -43,13 +45,15 @@ import core  # noqa: E402
 from core.analysis.diagnostics import diagnose  # noqa: E402
 from core.analysis.slips import typed_text  # noqa: E402
 from core.calibration.pairs import point_sigma  # noqa: E402
+from core.model.session import Session, Track  # noqa: E402
 from tests.support.synthetic import spread_points  # noqa: E402
+from tests.support.synthetic_linear import track_touches  # noqa: E402
 from tests.support.synthetic_extra import dual_session, positioner_session  # noqa: E402
 
 KINDS = ("sign", "swap", "digit", "offset")
 #: A typo is "gross" when it moves the reading by at least this many touch sigma (1 mm at 0.1 mm, 3 mm at 0.3 mm).
 GROSS = 10.0
-LAYOUTS = ("positioner 4+4", "pair 4 points", "pair 6 points")
+LAYOUTS = ("positioner 4+4", "pair 4 points", "pair 6 points", "track 5 touches")
 
 
 def make_clean(layout: str, rng: np.random.Generator):
@@ -57,8 +61,13 @@ def make_clean(layout: str, rng: np.random.Generator):
         s = positioner_session(rng, 0.1)
     elif layout == "pair 4 points":
         s = dual_session(rng, 0.3)
-    else:
+    elif layout == "pair 6 points":
         s = dual_session(rng, 0.3, spread_points(6, rng))
+    else:
+        s = Session(robots=["A", "B"], touch_sigma={"laser": 0.1, "visual": 0.3}, tracks=[Track("B", track_touches(rng, 0.1))])
+    for track in s.tracks:
+        for t in track.touches:
+            t.xyz = [round(float(v), 3) for v in t.xyz]
     for p in s.positioners:
         for a in p.axes:
             for t in a.touches:
@@ -78,11 +87,25 @@ def touch_slots(s) -> list[tuple[str, object, str]]:
             out += [(f"positioners[{p_i}].axes[{k}].touches[{i}]", (p_i, k, i), "xyz") for i in range(len(a.touches))]
     for q_i, q in enumerate(s.pairs):
         out += [(f"pairs[{q_i}].touches[{i}]", (q_i, i), f) for i in range(len(q.touches)) for f in ("master", "slave")]
+    for k, track in enumerate(s.tracks):
+        out += [(f"tracks[{k}].touches[{i}]", ("track", k, i), f) for i in range(len(track.touches)) for f in ("xyz", "track")]
     return out
 
 
 def get_touch(s, key):
+    if key[0] == "track":
+        return s.tracks[key[1]].touches[key[2]]
     return s.positioners[key[0]].axes[key[1]].touches[key[2]] if len(key) == 3 else s.pairs[key[0]].touches[key[1]]
+
+
+def values(t, field: str) -> list[float]:
+    """The typed numbers of a touch's field (a track value is one)."""
+    v = getattr(t, field)
+    return [v] if field == "track" else list(v)
+
+
+def set_values(t, field: str, vals: list[float]) -> None:
+    setattr(t, field, vals[0] if field == "track" else vals)
 
 
 def mistype(v: float, kind: str, rng: np.random.Generator) -> float | None:
@@ -123,22 +146,24 @@ def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
         where, key, field = slots[rng.integers(len(slots))]
         bad = copy.deepcopy(clean)
         t = get_touch(bad, key)
-        vals = list(getattr(t, field))
+        vals = values(t, field)
+        if kind == "offset" and field == "track":
+            continue  # an offset moves a point, not a track value
         if kind == "offset":
             u = rng.normal(size=3)
             vals = [round(float(v), 3) for v in np.asarray(vals) + rng.uniform(4, 8) * u / np.linalg.norm(u)]
             comp = None
         else:
-            comp = int(rng.integers(3))
+            comp = int(rng.integers(len(vals)))
             typed = mistype(vals[comp], kind, rng)
             if typed is None or abs(typed - vals[comp]) < 1e-9:
                 continue
             vals[comp] = typed
-        setattr(t, field, vals)
+        set_values(t, field, vals)
         break
     else:
         raise RuntimeError("no typo could be placed")
-    original = list(getattr(get_touch(clean, key), field))
+    original = values(get_touch(clean, key), field)
     size = float(np.linalg.norm(np.asarray(vals) - np.asarray(original)))
     sigma = clean.sigma(get_touch(clean, key).alignment)
     r = core.solve(bad)
@@ -163,6 +188,11 @@ def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
 
 def _compare(r, r_wo, r_clean) -> tuple[bool, bool]:
     """(reported fit differs from the fit without the touch by > 1 um / 1e-6 rad, fit without it within 3 sigma of the clean fit)."""
+    if r.tracks and not r.positioners and not r.pairs:
+        f, g, c = (x.track("B") for x in (r, r_wo, r_clean))
+        span = 2000.0  # the base at the track's far end, as the diagnostics report a track's change
+        dragged = np.linalg.norm(f.travel - g.travel) * span > 1e-3 or np.linalg.norm(f.point - g.point) > 1e-3
+        return dragged, bool(np.linalg.norm(g.travel - c.travel) <= 3 * np.sqrt(np.trace(g.covariance)))
     if r.positioners:
         f, g, c = r.positioners[0][1], r_wo.positioners[0][1], r_clean.positioners[0][1]
         dragged = any(np.linalg.norm(a.origin - b.origin) > 1e-3 or np.linalg.norm(a.direction - b.direction) > 1e-6 for a, b in zip(f.axes, g.axes))
