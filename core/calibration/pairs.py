@@ -41,6 +41,7 @@ class PairFit(ResidualSummary):
     index: int = 0  # position in session.pairs
     slave_track: NDArray[np.float64] | None = None  # slave on a track: travel per track unit in its base at track zero
     track_point: NDArray[np.float64] | None = None  # the fixed point its track's own touches read (slave's base at zero)
+    left_out: tuple[str, ...] = ()  # session paths of the touches its robust fit left out (their residuals still reported)
 
     def point_sigma(self, point: NDArray[np.float64]) -> float:
         """RMS error (1-sigma, sqrt of trace) of a slave point mapped into the master base at ``point``."""
@@ -109,6 +110,7 @@ def calibrate_pair(pair, session, where: str, index: int = 0) -> tuple[PairFit |
     sig = np.array([session.sigma(pair.touches[i].alignment) for i in used])
     sigma2 = 2 * sig**2
     labels = [pair.touches[i].label or f"touch {i + 1}" for i in used]
+    left_out: tuple[str, ...] = ()
     try:
         if pair.method == "paper":
             fit = fit_rigid_paper(s, m)
@@ -118,6 +120,7 @@ def calibrate_pair(pair, session, where: str, index: int = 0) -> tuple[PairFit |
         else:
             fit = fit_rigid(s, m, weights=1.0 / sigma2)
             fit, keep = robust_rigid(s, m, sigma2, fit)  # one gross error must not drag the frame
+            left_out = tuple(f"{where}.touches[{i}]" for i, k in zip(used, keep) if not k)
             cov = rigid_covariance(s[keep], fit.transform, sigma2[keep])
     except CalibrationError as exc:
         msg = exc.message.replace("the touches", f"touches {labels[0]}..{labels[-1]}").replace("the three touches", f"touches {', '.join(labels[:3])}")
@@ -128,4 +131,5 @@ def calibrate_pair(pair, session, where: str, index: int = 0) -> tuple[PairFit |
     chi2 = float(np.sum(fit.residuals**2 / sigma2))
     sigma = {"rotation": rotation_sigma(cov), "translation": point_sigma(cov, centroid)}
     return PairFit(pair.master, pair.slave, pair.method, fit.transform,
-                   tuple(res.get(i) for i in range(len(pair.touches))), centroid, cov, chi2, 3 * len(used) - 6, sigma, index), errors, warnings
+                   tuple(res.get(i) for i in range(len(pair.touches))), centroid, cov, chi2, 3 * len(used) - 6, sigma, index,
+                   left_out=left_out), errors, warnings

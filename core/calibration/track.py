@@ -219,13 +219,22 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     c6 = cov[:6, :6]
     fit = PairFit(pair.master, pair.slave, pair.method, T, tuple(res.get(i) for i in range(len(pair.touches))), centroid, c6,
                   chi2, dof, {"rotation": rotation_sigma(c6), "translation": point_sigma(c6, centroid)}, index, d,
-                  P if has_point else None)
+                  P if has_point else None, _left_out(keep, where, used, trk_used, track, session))
     trk_res: tuple[float | None, ...] = ()
     if track is not None and has_point:
         rv = dict(zip(trk_used, np.linalg.norm(xk - (P - tk[:, None] * d), axis=1).tolist()))
         trk_res = tuple(rv.get(i) for i in range(len(track.touches)))
     source = "pair touches" + (" and track touches" if has_point else "")
     return fit, TrackFit(pair.slave, d, cov[6:9, 6:9], trk_res, source, P if has_point else None, cov[:6, 6:9], index), errors, warnings
+
+
+def _left_out(keep: NDArray[np.bool_], where: str, used: list[int], trk_used: list[int], track: Track | None,
+              session: Session) -> tuple[str, ...]:
+    """Session paths of the touches the robust fit left out (``keep``: the pair's used touches, then the track's)."""
+    paths = [f"{where}.touches[{i}]" for i in used]
+    if track is not None:
+        paths += [f"tracks[{session.tracks.index(track)}].touches[{i}]" for i in trk_used]
+    return tuple(p for p, k in zip(paths, keep) if not k)
 
 
 @dataclass(frozen=True)
@@ -243,16 +252,19 @@ class TrackGain:
     pair_rows: int
 
 
-def track_pair_rows(pair: Pair, fit: PairFit, session: Session
+def track_pair_rows(pair: Pair, fit: PairFit, session: Session, kept_only: bool = False
                     ) -> tuple[list[int], list[int], NDArray[np.float64], NDArray[np.float64]]:
     """(used pair touches, used track touches, whitened residuals, Jacobian) of ``pair`` under the model of
     ``fit`` (fitted with its slave's track by :func:`calibrate_track_pair`), at the fit's solution.
 
     Rows: 3 per used pair touch (in the master's base, in that order), then 3
     per used touch of the slave's track (none when they do not fix its point);
-    columns (omega, v, d[, P]).
+    columns (omega, v, d[, P]).  ``kept_only``: without the touches the fit's
+    robust start left out (:attr:`PairFit.left_out`).
     """
     used, _ = usable_touches(pair, "")
+    if kept_only:
+        used = [i for i in used if f"pairs[{fit.index}].touches[{i}]" not in fit.left_out]
     d0 = np.asarray(fit.slave_track, float)
     m = np.array([pair.touches[i].master for i in used], float)
     s = np.array([pair.touches[i].slave for i in used], float)
@@ -260,6 +272,9 @@ def track_pair_rows(pair: Pair, fit: PairFit, session: Session
     ws = 1.0 / (np.sqrt(2.0) * np.array([session.sigma(pair.touches[i].alignment) for i in used]))
     track = session.track_of(pair.slave)
     trk_used = _track_rows(track, session, "")[0] if track is not None else []
+    if kept_only and track is not None:
+        k = session.tracks.index(track)
+        trk_used = [i for i in trk_used if f"tracks[{k}].touches[{i}]" not in fit.left_out]
     tk = np.array([track.touches[i].track for i in trk_used], float) if track else np.zeros(0)
     has_point = len(trk_used) >= 2 and np.ptp(tk) > 1e-9
     xk = np.array([track.touches[i].xyz for i in trk_used], float).reshape(-1, 3) if has_point else np.zeros((0, 3))
@@ -278,7 +293,7 @@ def track_pair_rows(pair: Pair, fit: PairFit, session: Session
 def track_pair_gain(fit: PairFit, session: Session) -> TrackGain:
     """The :class:`TrackGain` of a pair fitted with its slave's track (:func:`calibrate_track_pair`), at its solution."""
     pair = session.pairs[fit.index]
-    used, _, _, J = track_pair_rows(pair, fit, session)
+    used, _, _, J = track_pair_rows(pair, fit, session, kept_only=True)  # the rows of the network's tie
     return TrackGain(pair.slave, -np.linalg.pinv(J)[6:9], 3 * len(used))
 
 

@@ -47,8 +47,8 @@ from core.analysis.slips import typed_text  # noqa: E402
 from core.calibration.pairs import point_sigma  # noqa: E402
 from core.model.session import Session, Track  # noqa: E402
 from tests.support.synthetic import spread_points  # noqa: E402
-from tests.support.synthetic_linear import track_touches  # noqa: E402
 from tests.support.synthetic_extra import dual_session, positioner_session  # noqa: E402
+from tests.support.synthetic_linear import track_touches  # noqa: E402
 
 KINDS = ("sign", "swap", "digit", "offset")
 #: A typo is "gross" when it moves the reading by at least this many touch sigma (1 mm at 0.1 mm, 3 mm at 0.3 mm).

@@ -130,7 +130,8 @@ def build_network(session, positioners: Sequence, pairs: Sequence) -> Network:
     for q in pairs:
         links.append(Link(q.master, q.slave, q.transform, q.covariance, "pair", q.index))
         sp = session.pairs[q.index]
-        used = [i for i, t in enumerate(sp.touches) if t.enabled and t.is_complete()]
+        # the touches the pair's robust fit left out (a mistyped one) would drag the joint fit as they would the pair's
+        used = [i for i, t in enumerate(sp.touches) if t.enabled and t.is_complete() and f"pairs[{q.index}].touches[{i}]" not in q.left_out]
         m = np.array([sp.touches[i].master for i in used], dtype=float)
         s = np.array([sp.touches[i].slave for i in used], dtype=float)
         tq, gain = None, None

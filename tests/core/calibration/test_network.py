@@ -326,3 +326,29 @@ def test_network_document_names_the_frame_it_was_fitted_in_after_a_world_change(
     d = reexpress(r, "C").to_dict()
     assert d["world"] == "C" and d["network"]["fitted_in"] == "A"
     assert np.allclose(d["frames"]["C"], np.eye(4))
+
+
+CELL4 = Path(__file__).resolve().parents[3] / "sample_sessions" / "cell4_six_pairs.yaml"
+
+
+@pytest.mark.parametrize(("q", "i", "c"), [(1, 2, 1), (4, 0, 0), (0, 3, 2)])
+def test_one_mistyped_pair_touch_does_not_drag_the_cell(q, i, c):
+    """A sign slip in one pair touch: the joint fit over the raw touches uses the touches the pair's robust fit
+    kept, so every frame is the one of the cell without that touch (before, cell4_six_pairs' frames moved up to
+    460 mm for pairs[1].touches[2]'s Y)."""
+    s = load_session(CELL4)
+    clean = core.solve(load_session(CELL4))
+    assert all(not f.left_out for f in clean.pairs)  # a consistent pair keeps every touch
+    t = s.pairs[q].touches[i]
+    vals = list(t.master)
+    vals[c] = -vals[c]
+    t.master = vals
+    bad = core.solve(s)
+    without = load_session(CELL4)
+    without.pairs[q].touches[i].enabled = False
+    ref = core.solve(without)
+    assert next(f for f in bad.pairs if f.index == q).left_out == (f"pairs[{q}].touches[{i}]",)
+    for name, T in ref.frames.items():
+        assert bad.frames[name] == pytest.approx(T, abs=1e-9), name
+    res = next(p for p in bad.network.pairs if p.index == q)
+    assert res.residuals[i] is None  # not in the joint fit; the pair's own fit reports its residual

@@ -236,3 +236,21 @@ def test_a_consistent_tracked_pair_is_the_plain_least_squares_fit():
     robust, _, _, _ = calibrate_track_pair(s.pairs[0], s, "pairs[0]", 0)
     plain, _, _, _ = calibrate_track_pair(s.pairs[0], s, "pairs[0]", 0, robust=False)
     assert np.array_equal(robust.transform, plain.transform) and robust.chi2 == plain.chi2
+
+
+@pytest.mark.parametrize("where", ["pairs[0].touches[2]", "tracks[0].touches[2]"])
+def test_one_mistyped_touch_of_a_tracked_pair_does_not_drag_the_cell(where):
+    """Two robots on one track in a loop with a positioner: a sign slip in a pair touch or a track touch of A-B
+    leaves every frame and its covariance those of the cell without that touch (the joint fit takes the touches
+    the pair's robust fit kept, and the travel's gain from the same rows)."""
+    bad_s = two_on_one_track()
+    touch = (bad_s.pairs[0] if where.startswith("pairs") else bad_s.tracks[0]).touches[2]
+    if where.startswith("pairs"):
+        touch.master = [touch.master[0], -touch.master[1], touch.master[2]]
+    else:
+        touch.xyz = [-touch.xyz[0], touch.xyz[1], touch.xyz[2]]
+    bad, ref = core.solve(bad_s), core.solve(_disabled(bad_s, where))
+    assert bad.network is not None and bad.pairs[0].left_out == (where,)
+    for name, T in ref.frames.items():
+        assert bad.frames[name] == pytest.approx(T, abs=1e-9), name
+        assert bad.network.frame_cov(name) == pytest.approx(ref.network.frame_cov(name), rel=1e-9, abs=1e-15), name
