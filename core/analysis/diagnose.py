@@ -140,9 +140,9 @@ def diagnose(session: Session, results: Any, working_point: Sequence[float] | No
         checks += pair_checks(pair, fit, session)
         if wp is not None:
             wp_sigma[f"{fit.master}-{fit.slave}"] = point_sigma(fit.covariance, wp)
-    for k, track, fit_t in own_track_fits(session, results):
-        touches += track_touches(track, k, fit_t, session, loo)
-        cons.append(track_consistency(track, k, fit_t, session))
+    for k, track, fit_t, least_squares in own_track_fits(session, results):
+        touches += track_touches(track, k, least_squares, session, loo)
+        cons.append(track_consistency(track, k, fit_t, least_squares, session))
     touches, deletions, suggestions, verdicts = findings(session, results, touches, cons, owner)
     nominal = nominal_checks(results)[0]
     return Diagnostics(tuple(touches), sols, links, tuple(cons), tuple(warns), tuple(checks),

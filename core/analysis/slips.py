@@ -78,9 +78,14 @@ def unique_slips(cands: list[Candidate]) -> list[Candidate]:
     return out
 
 
+def value_slips(v: float, index: int = 0) -> list[Candidate]:
+    """Every slip of the one typed value ``v`` as a candidate correction of component ``index``."""
+    return [(kind, (index,), (val,)) for kind, val in slips(float(v))]
+
+
 def coordinate_slips(xyz: Array) -> list[Candidate]:
     """Every single-value slip and column swap of a typed point: (kind, indices, corrected values)."""
-    out = [(kind, (c,), (val,)) for c in range(3) for kind, val in slips(float(xyz[c]))]
+    out = [c for i in range(3) for c in value_slips(xyz[i], i)]
     for a, b in ((0, 1), (1, 2), (0, 2)):
         if xyz[a] != xyz[b]:
             out.append(("columns", (a, b), (float(xyz[b]), float(xyz[a]))))

@@ -39,13 +39,15 @@ __all__ = ["own_track_fits", "track_consistency", "track_touches"]
 Array = np.ndarray
 
 
-def own_track_fits(session: Session, results: Any) -> list[tuple[int, Track, TrackFit]]:
-    """``(k, track, fit)`` of every session track whose solved fit is its own touches' (not a pair's)."""
+def own_track_fits(session: Session, results: Any) -> list[tuple[int, Track, TrackFit, TrackFit]]:
+    """``(k, track, fit, least-squares fit)`` of every session track whose solved fit is its own touches' (not a
+    pair's): the reported fit, and the least-squares fit of every used touch the diagnostics judge
+    (:func:`_least_squares`)."""
     out = []
     for k, track in enumerate(session.tracks):
         fit = results.track(track.robot)
         if fit is not None and fit.source == "track touches" and fit.point is not None:
-            out.append((k, track, fit))
+            out.append((k, track, fit, _least_squares(track, k, fit, session)))
     return out
 
 
@@ -99,8 +101,8 @@ def _least_squares(track: Track, k: int, fit: TrackFit, session: Session) -> Tra
 
 
 def track_touches(track: Track, k: int, fit: TrackFit, session: Session, loo: str) -> list[TouchDiagnostic]:
-    """Diagnostics of each used touch of ``track`` (``loo``: "refit" and "linear" both refit, "none" skips it)."""
-    fit = _least_squares(track, k, fit, session)
+    """Diagnostics of each used touch of ``track`` under its least-squares ``fit`` (``loo``: "refit" and "linear" both
+    refit, "none" skips it)."""
     stats, chi2, dof = _track_stats(track, k, fit, session)
 
     def refit(keys: list[tuple[int, int]]) -> tuple[list[TouchStat], float, int] | None:
@@ -122,10 +124,9 @@ def track_touches(track: Track, k: int, fit: TrackFit, session: Session, loo: st
     return touch_diagnostics(stats, flagged, clean, loo_out)
 
 
-def track_consistency(track: Track, k: int, fit: TrackFit, session: Session) -> Consistency:
-    """The chi-square test of ``track``'s own fit, named ``track of <robot>`` (the least-squares residuals of its
-    touches, each over its sigma; the sigma of the travel reported)."""
-    ml = _least_squares(track, k, fit, session)
+def track_consistency(track: Track, k: int, fit: TrackFit, ml: TrackFit, session: Session) -> Consistency:
+    """The chi-square test of ``track``'s own fit, named ``track of <robot>``: the residuals of its least-squares fit
+    ``ml``, each over its sigma; the sigma of the travel reported (``fit``)."""
     used = _used(ml)
     sigmas = [session.sigma(track.touches[i].alignment) for i in used]
     chi2 = float(sum((ml.residuals[i] / s) ** 2 for i, s in zip(used, sigmas)))

@@ -42,7 +42,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.analysis.checks import feature_predictor
-from core.analysis.slips import coordinate_slips, place, slips, spacing, typed_text, unique_slips
+from core.analysis.slips import coordinate_slips, place, spacing, typed_text, unique_slips, value_slips
 from core.calibration import chi2 as chi2_dist
 from core.calibration.pairs import PairFit, calibrate_pair
 from core.calibration.positioner import PositionerFit, batch_jacobian, calibrate_positioner
@@ -58,7 +58,7 @@ EXPLAINED_CHI2 = float(chi2_dist.isf(2 * 0.0013498980316301035, 3))
 #: A suggestion must beat every other explaining slip by this much chi-square (a likelihood ratio of about 50).
 MARGIN_CHI2 = 8.0
 #: Digit slips are tried only in decimal places worth at least this many sigma, swaps only when they change the
-#: value by that much (see :func:`_explaining` and :func:`_spacing`).
+#: value by that much (see :func:`_explaining` and :func:`core.analysis.slips.spacing`).
 MIN_SPACING_SIGMA = 4.0
 #: A digit slip names one touch among several candidates only in a decimal place worth this many sigma
 #: (a coarser place than MIN_SPACING_SIGMA: a touch wrong in another way is then seldom explained by chance).
@@ -132,7 +132,7 @@ def _explaining(e_of: Any, cands: list[tuple[str, tuple[int, ...], tuple[float, 
 
     With ``typed`` and ``sd`` (the typed components and the sigma of their
     difference from the prediction), digit and swap slips whose
-    :func:`_spacing` is less than :data:`MIN_SPACING_SIGMA` sigma are not
+    :func:`core.analysis.slips.spacing` is less than :data:`MIN_SPACING_SIGMA` sigma are not
     tried: digit candidates (one per digit value) so close together that one
     always explains a moderate error of any kind, or a swap that moves the
     value less than the noise does.
@@ -224,7 +224,7 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
         make = [_point_suggestion(where, label, "xyz", "", xyz, pred, sd, c) for c in [best] + others]
         return _with_alternatives(make[0], make[1:])
     # a joint value slip: the touch is where the fit puts the feature at other joint values
-    joint_cands = unique_slips([(kind, (j,), (val,)) for j in fit.axis_indices for kind, val in slips(float(q[j]))])
+    joint_cands = unique_slips([c for j in fit.axis_indices for c in value_slips(q[j], j)])
 
     def e_joint(idx: tuple[int, ...], vals: tuple[float, ...]) -> Array:
         qq = q.copy()
@@ -301,8 +301,7 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
         def e_track(_idx: tuple[int, ...], vals: tuple[float, ...]) -> Array:
             return e0 - (vals[0] - q) * travel
 
-        found += [(c[0], "track", c) for c in _explaining(e_track, unique_slips([(kind, (0,), (v,)) for kind, v in slips(q)]),
-                                                          Cinv, np.array([q]), np.array([sd_q]))]
+        found += [(c[0], "track", c) for c in _explaining(e_track, unique_slips(value_slips(q)), Cinv, np.array([q]), np.array([sd_q]))]
     ranked = _ranked(sorted(found, key=lambda c: c[0]))
     if ranked is None:
         return None
@@ -381,7 +380,7 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     sd = np.full(3, math.sqrt(spread(q)))
     q_pred = float(fit.travel @ (fit.point - x)) / float(fit.travel @ fit.travel)
     sd_q = math.sqrt(spread(q)) / fit.scale
-    track_cands = unique_slips([(kind, (0,), (v,)) for kind, v in slips(q)])
+    track_cands = unique_slips(value_slips(q))
     found = sorted([(c[0], "xyz", c) for c in _explaining(e_xyz, coordinate_slips(x), Cinv, x, sd)]
                    + [(c[0], "track", c) for c in _explaining(e_track, track_cands, Cinv, np.array([q]), np.array([sd_q]))],
                    key=lambda c: c[0])

@@ -137,8 +137,7 @@ def fit_track(track: Track, session: Session, where: str, robust: bool = True) -
                                           "between touches", track.robot, q[0], session.units.length))], warnings
     x = np.array([track.touches[i].xyz for i in used], float)
     w = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in used])
-    keep = robust_line(q, x, w) if robust else np.ones(len(q), bool)
-    P, d = line_fit(q[keep], x[keep], w[keep])
+    P, d, keep = robust_line(q, x, w) if robust else (*line_fit(q, x, w), np.ones(len(q), bool))
     res = np.linalg.norm(x - (P - q[:, None] * d), axis=1)
     A = np.column_stack([np.ones(int(keep.sum())), -q[keep]]) * w[keep, None]
     cov = np.linalg.inv(A.T @ A)[1, 1] * np.eye(3)

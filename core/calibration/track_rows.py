@@ -37,20 +37,29 @@ def line_fit(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float
     return coef[0], coef[1]
 
 
-def robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]) -> NDArray[np.bool_]:
-    """The touches a track's fit keeps: all when their line is consistent; else all but the one
-    :func:`one_left_out` finds (one refit per touch, as :meth:`TrackedPairRows.robust` for a tracked pair)."""
+def robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]
+                ) -> tuple[Vector3, Vector3, NDArray[np.bool_]]:
+    """(P, d, kept touches) of a track's line: the least-squares line of all touches when it is consistent; else
+    that of all but the one :func:`one_left_out` finds (one refit per touch, as :meth:`TrackedPairRows.robust` for a
+    tracked pair)."""
     n = len(q)
 
     def e2(P: Vector3, d: Vector3) -> NDArray[np.float64]:
         return np.sum(((x - (P - q[:, None] * d)) * w[:, None]) ** 2, axis=1)
 
-    def without(j: int) -> tuple[None, NDArray[np.float64]] | None:
+    def without(j: int) -> tuple[tuple[Vector3, Vector3], NDArray[np.float64]] | None:
         k = np.arange(n) != j
-        return None if np.ptp(q[k]) < 1e-9 else (None, e2(*line_fit(q[k], x[k], w[k])))
+        if np.ptp(q[k]) < 1e-9:
+            return None
+        line = line_fit(q[k], x[k], w[k])
+        return line, e2(*line)
 
-    found = one_left_out(e2(*line_fit(q, x, w)), 3 * n - 6, without) if n >= 4 else None
-    return np.arange(n) != (-1 if found is None else found[0])
+    full = line_fit(q, x, w)
+    found = one_left_out(e2(*full), 3 * n - 6, without) if n >= 4 else None
+    if found is None:
+        return full[0], full[1], np.ones(n, bool)
+    j, (P, d) = found
+    return P, d, np.arange(n) != j
 
 
 def one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple[Any, NDArray[np.float64]] | None]
