@@ -222,12 +222,12 @@ class SessionController(StructureEdits, SessionFiles, LaserAlignment, RobotRecor
 
     def set_fields(self, ref: ListRef, changes: Sequence[tuple[int, str, Any]], text: str) -> None:
         """Set touch fields ``[(row, field, value)]`` as one undo step (see :func:`calib_gui.session.document.get_field`)."""
-        changes = list(changes) + self.visual_rule(ref, changes)
-        self.push(SetFieldsCommand(self._doc, ref, changes, text))
+        self.push(self.set_fields_command(ref, changes, text))
 
     def set_fields_command(self, ref: ListRef, changes: Sequence[tuple[int, str, Any]], text: str) -> QUndoCommand:
-        """The command :meth:`set_fields` would push (the visual rule applied), to be part of a :meth:`compound`."""
-        return SetFieldsCommand(self._doc, ref, list(changes) + self.visual_rule(ref, changes), text)
+        """The command :meth:`set_fields` would push (the visual and the typed rules applied), to be part of a
+        :meth:`compound`."""
+        return SetFieldsCommand(self._doc, ref, list(changes) + self.visual_rule(ref, changes) + self.typed_rule(ref, changes), text)
 
     def insert_touches(self, ref: ListRef, row: int, touches: Sequence[Any], text: str) -> None:
         self.push(InsertRowsCommand(self._doc, ref, row, touches, text))

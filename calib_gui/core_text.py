@@ -43,6 +43,10 @@ WORDS: dict[str, str] = {
     "visual": QT_TR_NOOP("visual"),
     "master": QT_TR_NOOP("master"),
     "slave": QT_TR_NOOP("slave"),
+    # the fields of a touch's provenance (core.model.provenance.FIELD_ORDER; master and slave above)
+    "xyz": QT_TR_NOOP("X Y Z"),
+    "joints": QT_TR_NOOP("joints"),
+    "track": QT_TR_NOOP("track value"),
     # the slip kinds of a "did you mean" suggestion (core.analysis.typos.KINDS)
     "sign": QT_TR_NOOP("sign"),
     "swap": QT_TR_NOOP("swap"),

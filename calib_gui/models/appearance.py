@@ -16,6 +16,7 @@ from PySide6.QtGui import QBrush
 
 from calib_gui.core_text import shown, word
 from calib_gui.tr import tr
+from core.model.provenance import FIELD_ORDER, read_fields, touch_fields
 
 from ..session.document import get_field
 from .cells import (
@@ -174,15 +175,25 @@ class CellAppearance:
         """The vertical header of a row: its number, the diagnostics' flag (visible when the residual
         column is scrolled away) and the recorded-from-the-controller mark; None for other roles."""
         mark = {"outlier": OUTLIER_MARK, "suspect": SUSPECT_MARK}.get(self.flag(section), "")
-        recorded = getattr(self.touches[section], "source", None) == "controller"
+        touch = self.touches[section]
+        recorded = getattr(touch, "source", None) is not None
         if role == Qt.ItemDataRole.DisplayRole:
             return (f"{mark} {section + 1}" if mark else str(section + 1)) + (f" {SOURCE_MARK}" if recorded else "")
-        if role == Qt.ItemDataRole.ToolTipRole and recorded and not mark:
-            return tr("Read from the robot controller (Record touch); typed values can still correct it")
-        if role == Qt.ItemDataRole.ToolTipRole and mark:
+        if role != Qt.ItemDataRole.ToolTipRole or not (recorded or mark):
+            return None
+        lines = []
+        if mark:
             d = self.diagnostic(section)
             if d is not None and d.normalised is not None:
                 z = d.normalised if d.outlier else d.normalised_clean
-                return tr("{0}: {1:.1f} sigma (normalised); see its residual").format(word(d.flag).capitalize(), z)
-            return tr("Unusually large residual; see its residual")
-        return None
+                lines.append(tr("{0}: {1:.1f} sigma (normalised); see its residual").format(word(d.flag).capitalize(), z))
+            else:
+                lines.append(tr("Unusually large residual; see its residual"))
+        if touch.source == "controller":
+            lines.append(tr("Read from the robot controller (Record touch); a value typed over a read one counts as typed"))
+        elif recorded:
+            read = read_fields(touch)
+            lines.append(tr("Read from the robot controller: {0}; typed: {1}").format(
+                ", ".join(word(f) for f in FIELD_ORDER if f in read),
+                ", ".join(word(f) for f in touch_fields(touch) if f not in read)))
+        return "\n".join(lines)

@@ -19,7 +19,8 @@ SUSPECT_BG = QColor("#ffd8a8")
 #: Marks in the residual cell (never colour alone).
 OUTLIER_MARK = "\u26a0"
 SUSPECT_MARK = "?"
-#: ``data(index, SOURCE_ROLE)``: ``"controller"`` (recorded from the robot) or ``"typed"``; the mark beside its row number.
+#: ``data(index, SOURCE_ROLE)``: ``"controller"`` (recorded from the robot), ``"typed"`` or the fields read
+#: (``"controller: master"``: :func:`core.model.provenance.source_text`); the mark beside its row number.
 SOURCE_ROLE = Qt.ItemDataRole.UserRole + 7
 SOURCE_MARK = "\u2699"
 DISABLED_FG = QColor("#8a8a8a")

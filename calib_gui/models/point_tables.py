@@ -37,6 +37,7 @@ from PySide6.QtWidgets import QWidget
 
 from calib_gui.core_text import word
 from calib_gui.tr import tr
+from core.model.provenance import source_text
 from core.model.session import PairTouch, Touch
 
 from ..controller import SessionController
@@ -169,7 +170,7 @@ class PointTableModel(CellEditing, CellAppearance, PasteMixin, QAbstractTableMod
         touch = touches[row]
         col = self.columns[index.column()]
         if role == SOURCE_ROLE:
-            return getattr(touch, "source", None) or "typed"
+            return source_text(touch)
         if role == _DISPLAY or role == _EDIT:
             if col.kind == "enabled":
                 return None

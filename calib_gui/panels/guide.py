@@ -9,8 +9,8 @@ says, in large type:
 * the joint values to drive the positioner to (the moving axis first);
 * the feature to touch;
 * how the touch is expected to be recorded: typed from the pendant,
-  laser-confirmed (``alignment: laser``), or read from the controller (a
-  ``source`` field of the touch, e.g. from a robot connection);
+  laser-confirmed (``alignment: laser``), or read from the controller (the
+  touch's ``source``: :mod:`core.model.provenance`);
 * what is still missing for a result: each axis needs
   :data:`MIN_TOUCHES` complete, enabled touches at :data:`MIN_TOUCHES`
   different joint values (the fit's own requirement,
@@ -29,7 +29,9 @@ from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWidget
 
+from calib_gui.core_text import word
 from calib_gui.tr import tr
+from core.model.provenance import FIELD_ORDER, read_fields, touch_fields
 from core.model.session import Positioner, Touch
 
 #: Complete, enabled touches at different joint values an axis needs before it can be fitted.
@@ -60,9 +62,11 @@ def _num(v: Any) -> str:
 
 def recording_text(touch: Touch) -> str:
     """How this touch is expected to be recorded."""
-    source = str(touch.extra.get("source", "")).strip()
-    if source:
-        return tr("Record: read from the controller ({0})").format(source)
+    read = read_fields(touch)
+    if read:
+        text = tr("Record: read from the controller ({0})").format(", ".join(word(f) for f in FIELD_ORDER if f in read))
+        typed = [word(f) for f in touch_fields(touch) if f not in read]
+        return text + (tr("; type the {0}").format(", ".join(typed)) if typed else "")
     if touch.alignment == "laser":
         return tr("Record: laser-confirmed \u2014 align on the laser, then type or read X Y Z")
     return tr("Record: type X Y Z from the pendant (visual alignment)")

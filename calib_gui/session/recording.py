@@ -14,7 +14,9 @@ controller's mm to the session unit), the positioner's joints from the mapped
 external axes (deg to the session unit), a track touch's (or a tracked slave's)
 track value from the track's external axis when one is named (mm to the session
 unit), ``alignment``/``aligned_at`` (laser only when the laser reports ALIGNED
-now) and ``source: controller`` (a track touch's too: its X Y Z came from the controller).  Then the
+now) and ``source``: the fields read (:mod:`core.model.provenance`; ``controller`` when every value was read:
+the joints only when every positioner axis is mapped, a track value only when the track's axis is named).  A value
+typed over a read one makes its field typed again (:meth:`RobotRecording.typed_rule`, applied to every edit).  Then the
 target moves on: the next row; after the last row of an axis, the first empty
 row of a later axis of the same positioner, else a new row at the end.  On a
 pair, the master side first, then the slave side of the same row (the same point,
@@ -23,6 +25,7 @@ read on the other robot's controller).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -30,6 +33,7 @@ from PySide6.QtCore import QTimer
 
 from calib_gui.core_text import error_text
 from calib_gui.tr import tr
+from core.model.provenance import field_of, source_after
 from core.model.session import PairTouch, Touch, TrackTouch
 from core.robot import RobotError, record_touch
 
@@ -159,7 +163,7 @@ class RobotRecording:
                 np.linalg.norm(np.asarray(fields["xyz"]) - self._last_auto_xyz) < AUTO_MIN_MOVE_MM:
             return False  # still the touch recorded last: wait for the next one
         self._last_auto_xyz = np.asarray(fields["xyz"]) if auto else None
-        changes = self._record_changes(ref, field, fields, aligned, track)
+        changes = self._record_changes(ref, row, field, fields, aligned, track)
         rows = self.document.touches(ref)
         parts: list[QUndoCommand] = []
         if row == len(rows):
@@ -187,19 +191,43 @@ class RobotRecording:
         session = self.document.session
         return ref.kind == "pair" and field.startswith("slave") and session.slave_rides_track(session.pairs[ref.index])
 
-    def _record_changes(self, ref: ListRef, field: str, fields: dict[str, Any], aligned: bool,
+    def _record_changes(self, ref: ListRef, row: int, field: str, fields: dict[str, Any], aligned: bool,
                         track: bool) -> list[tuple[str, Any]]:
-        units = self.document.session.units
+        session = self.document.session
+        units = session.units
         side = "xyz" if ref.kind in ("axis", "track") else ("slave" if field.startswith("slave") else "master")
         changes: list[tuple[str, Any]] = [(f"{side}.{i}", float(v) / units.length_to_mm) for i, v in enumerate(fields["xyz"])]
+        read = {side}
         if ref.kind == "axis":
             per_deg = math.pi / 180.0 / units.angle_to_rad  # exactly 1.0 for a session in deg
             changes += [(f"joints.{j}", float(v) * per_deg) for j, v in enumerate(fields["joints"])]
+            if len(fields["joints"]) >= len(session.positioners[ref.index].axes):  # every joint mapped: none typed
+                read.add("joints")
         elif track and fields["joints"]:  # the track value, mm as the controller reports it
             changes.append(("track", float(fields["joints"][0]) / units.length_to_mm))
+            read.add("track")
         changes += [("alignment", fields["alignment"]), ("aligned_at", fields["aligned_at"] if aligned else None)]
-        changes.append(("source", "controller"))
+        rows = self.document.touches(ref)
+        touch = rows[row] if row < len(rows) else self._blank(ref)
+        changes.append(("source", source_after(touch, read=read)))
         return changes
+
+    def typed_rule(self, ref: ListRef, changes: Sequence[tuple[int, str, Any]]) -> list[tuple[int, str, Any]]:
+        """A value typed over one read from the controller makes its field typed again: the extra ``source`` changes
+        that say so (none for a record, which sets ``source`` itself; see :mod:`core.model.provenance`)."""
+        touches = self.document.touches(ref)
+        typed: dict[int, set[str]] = {}
+        for r, name, _ in changes:
+            if field_of(name):
+                typed.setdefault(r, set()).add(field_of(name))
+        explicit = {r for r, name, _ in changes if name == "source"}
+        extra = []
+        for r in sorted(set(typed) - explicit):
+            if r < len(touches) and touches[r].source is not None:
+                after = source_after(touches[r], typed=typed[r])
+                if after != touches[r].source:
+                    extra.append((r, "source", after))
+        return extra
 
     def _blank(self, ref: ListRef) -> Touch | PairTouch | TrackTouch:
         if ref.kind == "axis":

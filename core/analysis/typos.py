@@ -30,6 +30,11 @@ GUI's one-click fix, or a script) is::
 (``positioners[0].axes[0].touches[2]``, ``pairs[1].touches[3]``) and
 ``s.field`` one of ``xyz``, ``joints`` (positioners), ``master``, ``slave``
 (pairs) or ``track``.  ``s.text`` is the line shown to the operator.
+
+Values read from the robot controller (a touch's ``source``: :mod:`core.model.provenance`)
+hold no typing slip: no slip is tried on them, so a touch whose values were all read gets
+no suggestion, and a pair touch whose master reading was read is corrected, if at all, in
+its slave reading.
 """
 from __future__ import annotations
 
@@ -49,6 +54,7 @@ from core.calibration.pairs import PairFit, calibrate_pair
 from core.calibration.positioner import PositionerFit, batch_jacobian, calibrate_positioner
 from core.calibration.track import fit_track, refit_pair, slave_at_track_zero
 from core.geometry.transforms import skew
+from core.model.provenance import read_fields
 from core.model.session import Positioner, Session, Track
 from core.note import Note, join_notes
 
@@ -190,6 +196,9 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
     """
     k, i = key
     t = pos.axes[k].touches[i]
+    read = read_fields(t)  # values read from the controller hold no typing slip
+    if {"xyz", "joints"} <= read:
+        return None
     where = f"positioners[{p_index}].axes[{k}].touches[{i}]"
     trial = copy.deepcopy(pos)
     trial.axes[k].touches[i].enabled = False
@@ -218,7 +227,7 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
         new[list(idx)] = vals
         return new - pred
 
-    found = _explaining(e_xyz, coordinate_slips(xyz), Cinv, xyz, np.sqrt(np.diag(Cp) + sig**2))
+    found = [] if "xyz" in read else _explaining(e_xyz, coordinate_slips(xyz), Cinv, xyz, np.sqrt(np.diag(Cp) + sig**2))
     ranked = _ranked(found)
     if ranked is not None:
         best, others = ranked
@@ -232,7 +241,7 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
         qq[list(idx)] = vals
         return xyz - feature_predictor(fit, feat, None, qq * to_rad)(x[None])[0]
 
-    if found:  # a coordinate slip explains it, but not uniquely: a joint slip would only add to the doubt
+    if found or "joints" in read:  # a coordinate slip explains it, but not uniquely: a joint slip would only add to the doubt
         return None
     ranked = _ranked(_explaining(e_joint, joint_cands, Cinv))
     if ranked is None or ranked[1]:
@@ -254,6 +263,8 @@ def pair_suggestion(pair: Any, q_index: int, i: int, session: Session, solved: P
     slave's track when it has one).
     """
     t = pair.touches[i]
+    if {"master", "slave"} <= read_fields(t) and (t.track is None or "track" in read_fields(t)):
+        return None  # every value read from the controllers: no typing slip
     trial = copy.deepcopy(pair)
     trial.touches[i].enabled = False
     if solved is not None:
@@ -292,9 +303,10 @@ def _pair_slip(fit: PairFit, t: Any, where: str, label: str, sig: float) -> Sugg
 
     sd_m = np.sqrt(np.maximum(np.diag(Cp) + sig**2, 0.0))
     sd_s = np.sqrt(np.maximum(np.diag(R.T @ Cp @ R) + sig**2, 0.0))
-    found = [(c[0], "master", c) for c in _explaining(e_master, coordinate_slips(m), Cinv, m, sd_m)]
-    found += [(c[0], "slave", c) for c in _explaining(e_slave, coordinate_slips(s), Cinv, s, sd_s)]
-    if fit.slave_track is not None and t.track is not None:  # the slave's typed track value
+    read = read_fields(t)  # values read from the controllers hold no typing slip
+    found = [] if "master" in read else [(c[0], "master", c) for c in _explaining(e_master, coordinate_slips(m), Cinv, m, sd_m)]
+    found += [] if "slave" in read else [(c[0], "slave", c) for c in _explaining(e_slave, coordinate_slips(s), Cinv, s, sd_s)]
+    if fit.slave_track is not None and t.track is not None and "track" not in read:  # the slave's typed track value
         q, travel = float(t.track), R @ np.asarray(fit.slave_track, float)  # travel in the master's base per track unit
         q_pred = q + float(travel @ e0) / float(travel @ travel)
         sd_q = math.sqrt(float(travel @ C @ travel)) / float(travel @ travel)
@@ -349,6 +361,9 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     normal matrix of that fit).  A corrected track value ``q'`` is judged against the prediction at ``q'``.
     """
     t = track.touches[i]
+    read = read_fields(t)  # values read from the controller hold no typing slip
+    if {"xyz", "track"} <= read:
+        return None
     trial = copy.deepcopy(track)
     trial.touches[i].enabled = False
     fit, _, _ = fit_track(trial, session, f"tracks[{k}]", robust=False)
@@ -381,8 +396,8 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     sd = np.full(3, math.sqrt(spread(q)))
     q_pred = float(fit.travel @ (fit.point - x)) / float(fit.travel @ fit.travel)
     sd_q = math.sqrt(spread(q)) / fit.scale
-    track_cands = unique_slips(value_slips(q))
-    found = sorted([(c[0], "xyz", c) for c in _explaining(e_xyz, coordinate_slips(x), Cinv, x, sd)]
+    track_cands = [] if "track" in read else unique_slips(value_slips(q))
+    found = sorted(([] if "xyz" in read else [(c[0], "xyz", c) for c in _explaining(e_xyz, coordinate_slips(x), Cinv, x, sd)])
                    + [(c[0], "track", c) for c in _explaining(e_track, track_cands, Cinv, np.array([q]), np.array([sd_q]))],
                    key=lambda c: c[0])
     ranked = _ranked(found)

@@ -19,6 +19,7 @@ from core.geometry.poses import _SIZES as ROTATION_SIZES
 from core.io.dense_touches import DenseTouches
 from core.io.session_writer import FORMAT, VERSION
 from core.model.paths import parent_field
+from core.model.provenance import Source, normal_source, touch_fields
 from core.model.session import (
     ALIGNMENTS,
     ANGLE_UNITS,
@@ -253,8 +254,16 @@ class NodeReader(NodeChecks):
             touch.enabled = self.boolean(f["enabled"][1], f"{path}.enabled")
         if "aligned_at" in f:
             touch.aligned_at = self.text(f["aligned_at"][1], f"{path}.aligned_at")
-        if "source" in f and hasattr(touch, "source"):  # "typed" is the default, kept as None
-            touch.source = {"typed": None}.get(v := self.choice(f["source"][1], f"{path}.source", TOUCH_SOURCES), v)
+        if "source" in f and hasattr(touch, "source"):
+            touch.source = self.source(f["source"][1], f"{path}.source", touch)
+
+    def source(self, node: yaml.Node, path: str, touch: Touch | PairTouch | TrackTouch) -> Source:
+        """``controller``, ``typed`` (the default, kept as None) or a list of the fields read (core.model.provenance)."""
+        if not isinstance(node, yaml.SequenceNode):
+            return {"typed": None}.get(v := self.choice(node, path, TOUCH_SOURCES), v)
+        allowed = ("master", "slave", "track") if isinstance(touch, PairTouch) else touch_fields(touch)
+        read = {self.choice(n, f"{path}[{i}]", allowed) for i, n in enumerate(self.sequence(node, path))}
+        return normal_source(touch, read, read)
 
     def pair_touch(self, node: yaml.Node, path: str) -> PairTouch:
         f = self.mapping(node, path)

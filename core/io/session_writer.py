@@ -76,7 +76,8 @@ def _touch_dict(t: Touch | PairTouch | TrackTouch) -> _Flow:
         d["alignment"] = t.alignment
     if t.aligned_at:
         d["aligned_at"] = t.aligned_at
-    d.update({"source": t.source} if getattr(t, "source", None) else {})
+    source = getattr(t, "source", None)  # "controller", or the fields read (core.model.provenance)
+    d.update({"source": source if isinstance(source, str) else _FlowList(source)} if source else {})
     if not t.enabled:
         d["enabled"] = False
     d.update(copy.deepcopy(t.extra))

@@ -21,7 +21,8 @@ from core.note import Note
 LENGTH_UNITS = {"mm": 1.0, "m": 1000.0}  # factor to mm
 ANGLE_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}  # factor to rad
 ALIGNMENTS = ("laser", "visual")
-#: Where a touch's values came from: ``source: controller`` in the file; absent (None) = typed.
+#: Where a touch's values came from: ``source: controller`` in the file; absent (None) = typed; or the list of
+#: the fields read from the controller (:mod:`core.model.provenance`).
 TOUCH_SOURCES = ("controller", "typed")
 POSITIONER_FITS = ("known_angles", "circle")
 PAIR_METHODS = ("least_squares", "paper")
@@ -74,7 +75,7 @@ class Touch:
     enabled: bool = True
     feature: str | None = None
     aligned_at: str | None = None  # ISO time the laser reported alignment
-    source: str | None = None  # "controller": read from the robot controller; None: typed
+    source: str | tuple[str, ...] | None = None  # "controller": read from the robot controller; None: typed (core.model.provenance)
     extra: dict[str, Any] = field(default_factory=dict)
 
     def is_complete(self) -> bool:
@@ -129,7 +130,7 @@ class PairTouch:
     enabled: bool = True
     alignment: str = "visual"
     aligned_at: str | None = None
-    source: str | None = None  # "controller": read from the robot controller; None: typed
+    source: str | tuple[str, ...] | None = None  # "controller": both readings from the controllers; None: typed (core.model.provenance)
     extra: dict[str, Any] = field(default_factory=dict)
     track: Number = None  # the slave's track value (length unit) when the slave rides a track
 
@@ -147,7 +148,7 @@ class TrackTouch:
     enabled: bool = True
     alignment: str = "visual"
     aligned_at: str | None = None
-    source: str | None = None  # "controller": its X Y Z (and its track value, where the track axis is named) read from the controller
+    source: str | tuple[str, ...] | None = None  # "controller": its X Y Z and track value read from the controller (core.model.provenance)
     extra: dict[str, Any] = field(default_factory=dict)
 
     def is_complete(self) -> bool:

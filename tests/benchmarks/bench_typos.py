@@ -10,7 +10,10 @@ decimals, as a pendant shows them):
   (tilt -30..90 and turn 0..280 deg, evenly spaced); a pair with the paper's 4 points
   and a pair with 6 spread points (0.3 mm on each pendant); a robot's track
   from its own touches (one point at track 0/500/../2000 mm, 0.1 mm; a typo
-  in X Y Z or in the typed track value);
+  in X Y Z or in the typed track value); and the two pairs again with the
+  master's readings read from its controller (``source: [master]``: one robot
+  connected to BaseCal, the other's pendant typed), so every typo is in the
+  slave's readings;
 * typos: ``sign`` (one coordinate's sign), ``swap`` (two adjacent distinct
   digits), ``digit`` (the tens or hundreds digit one off: 10 or 100 mm),
   ``offset`` (the whole point moved 4-8 mm in a random direction).
@@ -31,7 +34,8 @@ first suggestion; "or alt": among the alternatives offered with it), and
 how often it suggests only something else ("false sugg": for offsets, where
 no single value explains the touch, every suggestion is false).
 Then ``M`` clean sessions per layout: how often any outlier is flagged (the
-false-alarm rate; the test is at the 0.999 chi-square quantile per fit).
+false-alarm rate; the test is at the 0.999 chi-square quantile per fit; a
+reading's source does not enter it, so the "master read" layouts are left out).
 """
 from __future__ import annotations
 
@@ -50,6 +54,7 @@ import core  # noqa: E402
 from core.analysis.diagnostics import diagnose  # noqa: E402
 from core.analysis.slips import typed_text  # noqa: E402
 from core.calibration.pairs import point_sigma  # noqa: E402
+from core.model.provenance import read_fields  # noqa: E402
 from core.model.session import Session, Track  # noqa: E402
 from tests.support.synthetic import spread_points  # noqa: E402
 from tests.support.synthetic_extra import dual_session, positioner_session  # noqa: E402
@@ -58,7 +63,10 @@ from tests.support.synthetic_linear import track_touches  # noqa: E402
 KINDS = ("sign", "swap", "digit", "offset")
 #: A typo is "gross" when it moves the reading by at least this many touch sigma (1 mm at 0.1 mm, 3 mm at 0.3 mm).
 GROSS = 10.0
-LAYOUTS = ("positioner 4+4", "pair 4 points", "pair 6 points", "track 5 touches", "positioner 5+5")
+LAYOUTS = ("positioner 4+4", "pair 4 points", "pair 6 points", "track 5 touches", "positioner 5+5",
+           "pair 4, master read", "pair 6, master read")
+#: The layouts whose master readings come from the controller (no typo there, and none is suggested there).
+MASTER_READ = ("pair 4, master read", "pair 6, master read")
 #: The fifth touch per axis of "positioner 5+5": tilt -30..90, turn 0..280 deg (4 touches leave a slip along the axis
 #: at one touch looking like one at another: any 3 of 4 points on a circle lie in a plane).
 FIVE_TILT, FIVE_TURN = (-30.0, 0.0, 30.0, 60.0, 90.0), (0.0, 70.0, 140.0, 210.0, 280.0)
@@ -69,9 +77,9 @@ def make_clean(layout: str, rng: np.random.Generator):
         s = positioner_session(rng, 0.1)
     elif layout == "positioner 5+5":
         s = positioner_session(rng, 0.1, FIVE_TILT, FIVE_TURN)
-    elif layout == "pair 4 points":
+    elif layout in ("pair 4 points", "pair 4, master read"):
         s = dual_session(rng, 0.3)
-    elif layout == "pair 6 points":
+    elif layout in ("pair 6 points", "pair 6, master read"):
         s = dual_session(rng, 0.3, spread_points(6, rng))
     else:
         s = Session(robots=["A", "B"], touch_sigma={"laser": 0.1, "visual": 0.3}, tracks=[Track("B", track_touches(rng, 0.1))])
@@ -86,6 +94,7 @@ def make_clean(layout: str, rng: np.random.Generator):
         for t in q.touches:
             t.master = [round(float(v), 3) for v in t.master]
             t.slave = [round(float(v), 3) for v in t.slave]
+            t.source = ("master",) if layout in MASTER_READ else None
     return s
 
 
@@ -96,7 +105,8 @@ def touch_slots(s) -> list[tuple[str, object, str]]:
         for k, a in enumerate(p.axes):
             out += [(f"positioners[{p_i}].axes[{k}].touches[{i}]", (p_i, k, i), "xyz") for i in range(len(a.touches))]
     for q_i, q in enumerate(s.pairs):
-        out += [(f"pairs[{q_i}].touches[{i}]", (q_i, i), f) for i in range(len(q.touches)) for f in ("master", "slave")]
+        out += [(f"pairs[{q_i}].touches[{i}]", (q_i, i), f) for i, t in enumerate(q.touches) for f in ("master", "slave")
+                if f not in read_fields(t)]  # a value read from the controller is not mistyped
     for k, track in enumerate(s.tracks):
         out += [(f"tracks[{k}].touches[{i}]", ("track", k, i), f) for i in range(len(track.touches)) for f in ("xyz", "track")]
     return out
@@ -243,9 +253,9 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
     print("all: every seeded typo; gross: those moving the reading by >= 10 touch sigma (the rest hide in the noise)")
-    print(f"{'layout':<16} {'typo':<7} {'n':>4} {'named':>6} {'gross':>6} {'named':>6} {'one of':>6} {'wrong':>6} {'undet':>6} "
+    print(f"{'layout':<19} {'typo':<7} {'n':>4} {'named':>6} {'gross':>6} {'named':>6} {'one of':>6} {'wrong':>6} {'undet':>6} "
           f"{'same fit':>8} {'<=3sig':>6} {'recov':>6} {'recov':>6} {'false':>6}")
-    print(f"{'':<16} {'':<7} {'':>4} {'all':>6} {'n':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'named':>8} {'gross':>6} "
+    print(f"{'':<19} {'':<7} {'':>4} {'all':>6} {'n':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'named':>8} {'gross':>6} "
           f"{'gross':>6} {'or alt':>6} {'sugg':>6}")
     for li, layout in enumerate(LAYOUTS):
         for ki, kind in enumerate(KINDS):
@@ -262,12 +272,12 @@ def main(argv: list[str] | None = None) -> int:
             rec = pct(gross, "recovered") if kind != "offset" else "-"
             rec_any = pct(gross, "recovered_any") if kind != "offset" else "-"
             false = f"{100 * sum(r['suggested'] and not r['recovered_any'] for r in rows) / n:.1f}%"
-            print(f"{layout:<16} {kind:<7} {n:>4} {pct(rows, 'named'):>6} {len(gross):>6} {pct(gross, 'named'):>6} {pct(gross, 'one_of'):>6} "
+            print(f"{layout:<19} {kind:<7} {n:>4} {pct(rows, 'named'):>6} {len(gross):>6} {pct(gross, 'named'):>6} {pct(gross, 'one_of'):>6} "
                   f"{pct(gross, 'wrong'):>6} {pct(gross, 'undetected'):>6} {pct(named, 'not_dragged'):>8} {pct(gross, 'within'):>6} {rec:>6} {rec_any:>6} {false:>6}")
     print(f"\nclean sessions ({args.clean} per layout): outlier flags / inconsistent verdicts (expected about 0.1% each)")
-    for li, layout in enumerate(LAYOUTS):
+    for li, layout in enumerate(x for x in LAYOUTS if x not in MASTER_READ):
         f, i = clean_alarms(layout, args.clean, np.random.default_rng([args.seed, 99, li]))
-        print(f"  {layout:<16} {f:>4} flagged ({100 * f / args.clean:.2f}%), {i:>4} inconsistent ({100 * i / args.clean:.2f}%)")
+        print(f"  {layout:<19} {f:>4} flagged ({100 * f / args.clean:.2f}%), {i:>4} inconsistent ({100 * i / args.clean:.2f}%)")
     print(f"\n{time.perf_counter() - t0:.0f} s")
     return 0
 

@@ -381,6 +381,68 @@ def test_a_units_and_tenths_swap_is_suggested_back_although_the_units_place_is_f
     assert sug.kind == "swap" and (sug.field, sug.indices, sug.suggested) == ("master", (c,), (meant,))
 
 
+# -- values read from the controller hold no typing slip ----------------------------------------
+
+
+def test_a_slip_is_not_suggested_in_a_reading_taken_from_the_controller():
+    """The slave's X of P3 typed 10 mm high (1446.595 -> 1456.595).  The slave's base is turned 178 deg about
+    the master's Z, so a 10 mm slip in the master's X explains P3 as well: the master's is suggested first,
+    the slave's as an alternative.  With the master's reading marked as read from the controller, only the
+    slave's is tried, and it is the value meant."""
+    def session():
+        rng = np.random.default_rng(11)
+        s = dual_session(rng, 0.3, spread_points(6, rng))
+        for t in s.pairs[0].touches:
+            t.master = [round(float(v), 3) for v in t.master]
+            t.slave = [round(float(v), 3) for v in t.slave]
+        return s
+
+    s = session()
+    t = s.pairs[0].touches[2]
+    assert t.slave[0] == 1446.595
+    t.slave[0] = 1456.595
+    d = diagnose(s, core.solve(s))
+    assert [o.label for o in d.outliers] == ["P3"]
+    (sug,) = d.suggestions
+    assert (sug.field, sug.indices) == ("master", (0,)) and [(a.field, a.suggested) for a in sug.alternatives] == [("slave", (1446.595,))]
+    t.source = ("master",)
+    d = diagnose(s, core.solve(s))
+    (sug,) = d.suggestions
+    assert (sug.field, sug.indices, sug.suggested, sug.alternatives) == ("slave", (0,), (1446.595,), ())
+    assert sug.text.startswith("P3 slave X: typed 1456.595, the other touches say ")
+    t.source = "controller"  # both readings from the controllers: nothing was typed, P3 is still named
+    d = diagnose(s, core.solve(s))
+    assert [o.label for o in d.outliers] == ["P3"] and not d.suggestions
+
+
+def test_a_slip_along_the_turn_axis_is_named_when_the_other_touches_were_read_from_the_controller():
+    """H4's Z typed 10 mm low (17.012 -> 7.012), along the turn axis: any 3 of the 4 touches fit, and a tens
+    digit of H1's Z would explain the rest as well, so the four are named together.  With H1..H3 read from the
+    controller, no slip explains them and H4's does: H4 is named, and its correction gives the clean fit."""
+    def session():
+        s = positioner_session(np.random.default_rng(3), 0.1)
+        for ax in s.positioners[0].axes:
+            for t in ax.touches:
+                t.xyz = [round(float(v), 3) for v in t.xyz]
+        return s
+
+    s = session()
+    touches = s.positioners[0].axes[1].touches
+    assert touches[3].xyz[2] == 17.012
+    touches[3].xyz[2] = 7.012
+    block = diagnose(s, core.solve(s)).deletions[0]
+    assert block.finding == "ambiguous" and {c.label for c in block.candidates} == {"H1", "H2", "H3", "H4"}
+    for t in touches[:3]:
+        t.source = "controller"
+    d = diagnose(s, core.solve(s))
+    assert d.deletions[0].finding == "outlier" and [o.label for o in d.outliers] == ["H4"]
+    (sug,) = d.suggestions
+    assert (sug.label, sug.kind, sug.suggested) == ("H4", "digit", (17.012,))
+    touches[3].xyz[2] = sug.suggested[0]
+    a, b = core.solve(s).positioners[0][1], core.solve(session()).positioners[0][1]
+    assert np.allclose([x.origin for x in a.axes], [x.origin for x in b.axes], atol=1e-9)
+
+
 def test_a_typo_in_one_pair_of_a_network_is_named_as_that_touch_not_as_a_bad_pair():
     s = core.load_session(SAMPLES / "cell4_six_pairs.yaml")
     t = s.pairs[1].touches[2]

@@ -45,3 +45,32 @@ def test_unknown_source_names_line_and_field():
     bad = FILE.replace("source: typed", "source: pendant")
     with pytest.raises(SessionError, match=r"<session>:12: positioners\[0\]\.axes\[0\]\.touches\[2\]\.source.*expected one of controller, typed, got 'pendant'"):
         loads_session(bad)
+
+
+LISTS = FILE.replace("xyz: [1, 2, 3], source: controller}", "xyz: [1, 2, 3], source: [xyz]}").replace(
+    "slave: [2, 1, 1]}", "slave: [2, 1, 1], source: [slave]}").replace(
+    "xyz: [1, 2, 5], source: typed}", "xyz: [1, 2, 5], source: [joints, xyz]}")
+
+
+def test_the_fields_read_are_listed_when_not_all_were_and_controller_when_all_were():
+    s = loads_session(LISTS)
+    assert [t.source for t in s.positioners[0].axes[0].touches] == [("xyz",), None, "controller"]
+    assert [t.source for t in s.pairs[0].touches] == ["controller", ("slave",)]
+    text = dumps_session(s)
+    assert "xyz: [1, 2, 3], source: [xyz]}" in text and "slave: [2, 1, 1], source: [slave]}" in text
+    assert text.count("source: controller") == 2  # [joints, xyz] is every field of a positioner touch
+    assert [t.source for t in loads_session(text).positioners[0].axes[0].touches] == [("xyz",), None, "controller"]
+
+
+def test_a_field_a_touch_does_not_have_names_line_and_field():
+    bad = FILE.replace("source: controller}", "source: [xyz, master]}", 1)
+    with pytest.raises(SessionError, match=r"<session>:10: positioners\[0\]\.axes\[0\]\.touches\[0\]\.source\[1\].*"
+                                           r"expected one of xyz, joints, got 'master'"):
+        loads_session(bad)
+
+
+def test_a_pair_touch_lists_master_slave_or_track():
+    bad = FILE.replace("slave: [2, 1, 1]}", "slave: [2, 1, 1], source: [xyz]}")
+    with pytest.raises(SessionError, match=r"<session>:18: pairs\[0\]\.touches\[1\]\.source\[0\].*expected one of "
+                                           r"master, slave, track, got 'xyz'"):
+        loads_session(bad)

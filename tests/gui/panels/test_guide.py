@@ -68,8 +68,10 @@ def test_step_text_and_what_is_missing():
         t.xyz[2] = 1.0
         t.joints[0] = 0.0  # all at one tilt value: they count once
     assert missing_text(paper).startswith("For a result: tilt needs 2 more touches")
-    t = Touch([0, 0], [None] * 3, extra={"source": "robot A (sim://cell)"})
-    assert recording_text(t) == "Record: read from the controller (robot A (sim://cell))"
+    t = Touch([0, 0], [None] * 3, source="controller")
+    assert recording_text(t) == "Record: read from the controller (X Y Z, joints)"
+    t.source = ("xyz",)  # the positioner's axes not mapped to the controller's external axes
+    assert recording_text(t) == "Record: read from the controller (X Y Z); type the joints"
     assert recording_text(Touch([0, 0], [None] * 3)) == "Record: type X Y Z from the pendant (visual alignment)"
 
 

@@ -146,10 +146,15 @@ def test_record_fills_the_row_converts_units_and_moves_on(main_window, qtbot, fa
     assert w.ctl.undo_stack.count() == 1 and view.currentIndex().row() == 3  # on to the next row
     assert m.data(m.index(2, 0), SOURCE_ROLE) == "controller" and m.data(m.index(1, 0), SOURCE_ROLE) == "typed"
     assert m.headerData(2, Qt.Orientation.Vertical).endswith(SOURCE_MARK)
-    # typed corrections still work on a recorded row, and undo too
+    # typed corrections still work on a recorded row, and make what they change typed; undo takes both back
     m.setData(m.index(2, m.column_of("xyz.0")), "1.5")
-    assert t.xyz[0] == 1.5
+    assert t.xyz[0] == 1.5 and t.source == ("joints",)
+    assert m.data(m.index(2, 0), SOURCE_ROLE) == "controller: joints"
+    assert m.headerData(2, Qt.Orientation.Vertical).endswith(SOURCE_MARK)
+    assert m.headerData(2, Qt.Orientation.Vertical, Qt.ItemDataRole.ToolTipRole).endswith(
+        "\nRead from the robot controller: joints; typed: X Y Z")  # after its flag: the reading is far off
     w.ctl.undo_stack.undo()
+    assert t.source == "controller"
     w.ctl.undo_stack.undo()
     assert (t.xyz, t.joints, t.source) == (before.xyz, before.joints, None)
     # a controller problem is a status line, nothing changes
@@ -177,11 +182,11 @@ def test_record_after_the_last_row_appends_and_pairs_fill_master_then_slave(main
     view.set_cell(n - 1, m.column_of("master.0"))
     w.record_action.trigger()
     t = w.ctl.session.pairs[0].touches[n - 1]
-    assert t.master == pytest.approx([1000.0, 250.0, -5.0]) and t.source == "controller"
+    assert t.master == pytest.approx([1000.0, 250.0, -5.0]) and t.source == ("master",)  # the slave still typed
     assert panel.target_label.text().endswith("(slave)")
     fake.xyz = (10.0, 20.0, 30.0)
     w.record_action.trigger()
-    assert t.slave == pytest.approx([10.0, 20.0, 30.0])
+    assert t.slave == pytest.approx([10.0, 20.0, 30.0]) and t.source == "controller"
     assert "new row" in panel.target_label.text() and "(master)" in panel.target_label.text()
     w.record_action.trigger()  # a new row, one undo step
     assert len(w.ctl.session.pairs[0].touches) == n + 1
@@ -206,13 +211,14 @@ def test_record_into_a_track_touch_fills_its_x_y_z_and_moves_down(main_window, q
     assert panel.target_label.text().endswith("track of B / T5")
     w.record_action.trigger()
     t = w.ctl.session.tracks[0].touches[n - 1]
-    assert t.xyz == pytest.approx([1000.0, 250.0, -5.0]) and t.track == 2000 and t.source == "controller"
-    assert m.data(m.index(n - 1, 0), SOURCE_ROLE) == "controller" and m.data(m.index(0, 0), SOURCE_ROLE) == "typed"
+    # no track axis named: the track value stays the typed one, and the mark says so
+    assert t.xyz == pytest.approx([1000.0, 250.0, -5.0]) and t.track == 2000 and t.source == ("xyz",)
+    assert m.data(m.index(n - 1, 0), SOURCE_ROLE) == "controller: xyz" and m.data(m.index(0, 0), SOURCE_ROLE) == "typed"
     assert m.headerData(n - 1, Qt.Orientation.Vertical).endswith(SOURCE_MARK)
     saved = tmp_path / "recorded.yaml"
     save_session(w.ctl.session, saved)  # the mark is kept in the file
-    assert load_session(saved).tracks[0].touches[n - 1].source == "controller"
-    assert "source: controller" in saved.read_text()
+    assert load_session(saved).tracks[0].touches[n - 1].source == ("xyz",)
+    assert "source: [xyz]" in saved.read_text()
     assert "new row 6" in panel.target_label.text()
     w.record_action.trigger()  # after the last touch: a new row, its track value still to type
     new = w.ctl.session.tracks[0].touches[n]
@@ -241,7 +247,7 @@ def test_record_reads_the_track_value_from_the_named_track_axis(main_window, qtb
     view.set_cell(0, m.column_of("xyz.0"))
     w.record_action.trigger()
     t = w.ctl.session.tracks[0].touches[0]
-    assert t.track == pytest.approx(1234.5) and t.xyz == pytest.approx([1000.0, 250.0, -5.0])
+    assert t.track == pytest.approx(1234.5) and t.xyz == pytest.approx([1000.0, 250.0, -5.0]) and t.source == "controller"
     assert w.statusBar().currentMessage().endswith(", track E3")
     pair_view = w.robots_tab.views[0]
     pm = pair_view.point_model()
@@ -250,9 +256,13 @@ def test_record_reads_the_track_value_from_the_named_track_axis(main_window, qtb
     w.record_action.trigger()  # the master side: no track value
     touch = w.ctl.session.pairs[0].touches[0]
     assert touch.track == load_session(SAMPLES / "track_positioner.yaml").pairs[0].touches[0].track
+    assert touch.source == ("master",)
     fake.axes["E3"] = 1500.0
     w.record_action.trigger()  # then the slave side, on the track
     assert touch.track == pytest.approx(1500.0) and touch.slave == pytest.approx([1000.0, 250.0, -5.0])
+    assert touch.source == "controller"
+    pm.setData(pm.index(0, pm.column_of("track")), "1499")  # the track value typed over: typed again
+    assert touch.source == ("master", "slave")
     fake.axes = {"E1": 30.0, "E2": -45.0}  # the named axis is missing: refused, naming it, nothing written
     view.setFocus()
     view.set_cell(1, m.column_of("xyz.0"))
@@ -263,6 +273,7 @@ def test_record_reads_the_track_value_from_the_named_track_axis(main_window, qtb
     w.record_action.trigger()
     second = w.ctl.session.tracks[0].touches[1]
     assert second.track == load_session(SAMPLES / "track_positioner.yaml").tracks[0].touches[1].track
+    assert second.source == ("xyz",)
     assert w.statusBar().currentMessage().endswith("(no track axis named: type the track value)")
 
 
