@@ -20,6 +20,13 @@ remaining touches is tested against its :data:`QUANTILE` quantile:
   the outlier (:func:`resolved_by_chi2`): the others pass the test, but
   only just, as a point moved 6 mm mostly within the plane of 4 pair
   points leaves the rest fitting loosely without any other point;
+* none does, but exactly one touch's removal leaves the rest as the robust
+  fit keeps touches (:func:`core.calibration.robust_start.kept_consistent`:
+  within the 1 - 1e-6 quantile, the touch gross even against the rest's own
+  scatter): it is the outlier, and the rest is still inconsistent, just over
+  the test (by chance in 1 of 1000 sessions, or a second, smaller error): a
+  780 mm sign slip among 6 pair points whose other 5 gave chi2 29.1 on 9
+  dof, against 27.9, was "no single touch explains it";
 * none does: more than one touch is bad (the iterative data snooping of
   :func:`core.analysis.statistics.snoop` then names the worst ones).
 
@@ -42,6 +49,7 @@ from typing import Any
 
 from core.analysis.statistics import TouchDiagnostic
 from core.calibration import chi2 as chi2_dist
+from core.calibration.robust_start import kept_consistent
 from core.note import Note, join_notes
 
 #: A fit is consistent when its chi-square is within this quantile (false-alarm rate 1 - QUANTILE per fit).
@@ -109,12 +117,25 @@ class BlockDeletion:
         return tuple(t for t in self.touches if t.consistent)
 
     @property
+    def gross(self) -> TouchDeletion | None:
+        """When no touch's removal makes an inconsistent fit consistent: the only touch whose removal leaves the
+        rest as the robust fit keeps touches (:func:`core.calibration.robust_start.kept_consistent`: just over the
+        test, with the touch gross against the rest's own scatter), else None."""
+        if self.consistent is not False or self.candidates:
+            return None
+        near = [t for t in self.touches if t.checked and kept_consistent(t.chi2, t.dof, self.chi2 - t.chi2)]  # type: ignore[arg-type,operator]
+        return near[0] if len(near) == 1 else None
+
+    @property
     def outlier(self) -> TouchDeletion | None:
         """THE outlier: the only touch whose removal makes the rest consistent, or among several
-        the only one a typing slip explains, or the one without which the rest fit clearly best."""
+        the only one a typing slip explains, or the one without which the rest fit clearly best;
+        with none, the :attr:`gross` one."""
         c = self.candidates
         if len(c) == 1:
             return c[0]
+        if not c:
+            return self.gross
         return next((t for t in c if t.where in (self.slip, self.best)), None)
 
     @property
@@ -157,6 +178,10 @@ class BlockDeletion:
                 others = join_notes([c.label for c in others], " or ")
                 return Note("{0}: {1} is the outlier: a typing slip explains it (without {2} the rest would fit too, but no slip "
                             "explains them as well)", head, t.label, others)
+            if not t.consistent:
+                return Note("{0}: {1} is the outlier, but without it the rest is still inconsistent (chi2 {2:.1f} / {3} dof, "
+                            "limit {4:.1f}): another touch may be off too, or touch_sigma is too small", head, t.label, t.chi2, t.dof,
+                            t.limit)
             return Note("{0}: {1} is the outlier (without it chi2 {2:.1f} / {3} dof)", head, t.label, t.chi2, t.dof)
         if f == "ambiguous":
             return Note("{0}: {1}: touch one of them again", head, join_notes([t.label for t in self.candidates], " or "))

@@ -199,7 +199,7 @@ def findings(session: Session, results: Any, touches: list[TouchDiagnostic], con
     for c in cons:
         mine = [t for t in touches if calibration_of(t.where, owners) == c.where]
         block = block_deletion(c.where, c.name, c.chi2, c.dof, mine)
-        sug = suggestions_for(session, results, [t.where for t in block.candidates])
+        sug = suggestions_for(session, results, [t.where for t in block.candidates or block.suspects])
         block = resolved_by_chi2(resolved_by_slip(block, {x.where: (x.chi2, x.telling) for x in sug}, MARGIN_CHI2))
         sug = [x for x in sug if x.where in {t.where for t in block.suspects}]
         deletions.append(block)

@@ -55,6 +55,12 @@ Array = NDArray[np.float64]
 
 #: The ordinary fit is re-examined when its chi-square exceeds this quantile.
 QUANTILE = 0.999
+#: The touches a robust fit keeps agree when they pass the QUANTILE test, or (:func:`kept_consistent`) this looser
+#: one while every touch left out is gross even against their own scatter: a gross error is then left out when the
+#: rest are only just over the test by chance (1 in 1000 sessions: a sign slip of 780 mm had dragged a pair's fit
+#: whose other 5 points gave chi2 29.1 on 9 dof against 27.9), while touches all noisier than touch_sigma says
+#: (chi2 several times its dof) keep the ordinary fit.
+KEPT_QUANTILE = 1 - 1e-6
 #: A touch's contribution to a candidate's loss is capped at this many sigma (squared).
 CAP_SIGMA = 5.0
 #: At most this many triples are scored per axis.
@@ -204,6 +210,26 @@ def inconsistent(chi2: float, dof: int, quantile: float = QUANTILE) -> bool:
     return dof >= 1 and chi2 > chi2_dist.ppf(quantile, dof)
 
 
+def kept_consistent(chi2: float, dof: int, drop: float, left_out: int = 1) -> bool:
+    """Whether touches kept with chi-square ``chi2`` on ``dof`` agree well enough to leave out ``left_out``
+    touches, whose leaving out lowered the chi-square of the fit by ``drop``.
+
+    They do when they pass the :data:`QUANTILE` test; or when they pass the :data:`KEPT_QUANTILE` one and the
+    drop per touch left out is still beyond the :data:`KEPT_QUANTILE` cut of one touch (3 dof) with
+    touch_sigma scaled up to as much as the kept touches allow (their chi-square over its ``1 - QUANTILE``
+    quantile: a scale from a few degrees of freedom is itself uncertain): a gross error among touches just
+    over the test by chance, not one of many touches all noisier than touch_sigma says.  The drop, not the
+    touch's own residual, measures it: a touch a 3-touch circle predicts poorly has a large residual without
+    being far off.
+    """
+    if not inconsistent(chi2, dof):
+        return True
+    if inconsistent(chi2, dof, KEPT_QUANTILE) or dof < 1 or left_out < 1:
+        return False
+    scale = chi2 / chi2_dist.ppf(1.0 - QUANTILE, dof)  # touch_sigma^2 could be this many times larger
+    return bool(drop / left_out / scale > chi2_dist.ppf(KEPT_QUANTILE, 3))
+
+
 def _homes(axes: list[Any], obs: list[Any], links: dict[str, int], fitted: list[int], feature: str) -> Array:
     """Each touch of ``feature`` turned back to home by the axes ``axes`` at its joint values, shape (n, 3)."""
     out = []
@@ -250,7 +276,7 @@ def robust_refit(chi2: float, model: Any, sol: Any, obs_by_block: dict[int, list
         (:func:`ambiguous`, and the refined starts leave out different
         touches as well) and the ordinary fit agrees with at least half
         of the touches (it is no wrong minimum), when no subset of the touches is itself
-        consistent (every touch noisier than ``touch_sigma`` says), or when the
+        consistent (:func:`kept_consistent`: every touch noisier than ``touch_sigma`` says), or when the
         ordinary fit agrees with more touches.  Else the maximum-likelihood fit (same model class, same
         features) of the touches within :data:`QUANTILE` of the fit itself,
         found by alternating fit and selection from the best-supported
@@ -269,7 +295,7 @@ def robust_refit(chi2: float, model: Any, sol: Any, obs_by_block: dict[int, list
     # the best-supported start, then its rivals: a slip along the axis of one of 4 touches can make a circle
     # through the bad touch as well supported as the right one, and only the refined fits tell them apart
     starts = [axes] + [robust_axes(obs_by_block, fitted, axis_model, {j: i})[0] for j, i in others]  # type: ignore[index]
-    fits = [f for f in (_refine(model, start, obs_by_block, links, ordinary) for start in starts) if f is not None]
+    fits = [f for f in (_refine(model, start, obs_by_block, links, ordinary, chi2) for start in starts) if f is not None]
     if not fits:
         return None
     best = min(fits, key=lambda f: f[2])
@@ -301,9 +327,10 @@ def first_cut(e2: Array, most: int) -> NDArray[np.bool_]:
 
 
 def _refine(model: Any, axes: list[Any], obs_by_block: dict[int, list[Any]], links: dict[str, int],
-            best_loss: float) -> tuple[Any, Any, float] | None:
+            best_loss: float, chi2_all: float) -> tuple[Any, Any, float] | None:
     """(model, solution, bounded loss) of the touches that agree, refined from the axis lines ``axes``,
-    when its bounded loss over all touches is below ``best_loss`` and the touches kept are consistent; else None.
+    when its bounded loss over all touches is below ``best_loss`` and the touches kept are consistent
+    (:func:`kept_consistent`, against ``chi2_all``, the ordinary fit's chi-square); else None.
 
     The model's ``obs`` are the touches kept."""
     obs, fitted = list(model.obs), list(model.fitted)
@@ -328,7 +355,8 @@ def _refine(model: Any, axes: list[Any], obs_by_block: dict[int, list[Any]], lin
         loss = bounded_loss(e2)
         # the touches kept must agree within touch_sigma: when every touch is noisier than the session
         # says (a wrong touch_sigma, not a typo) no subset does, and the ordinary fit stays
-        if loss < best_loss and not inconsistent(2 * float(fit.cost), sub.points.size - sub.n_params):
+        kept = 2 * float(fit.cost)
+        if loss < best_loss and kept_consistent(kept, sub.points.size - sub.n_params, chi2_all - kept, len(obs) - len(use)):
             best = (sub, fit, loss)
             best_loss = loss
         new_keep = e2 <= cut
@@ -366,7 +394,7 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
         (within :data:`MARGIN`): then none can be singled out and the
         ordinary fit stays.  The result is kept when it leaves out at most
         :data:`MAX_LEFT_OUT` of the points (at least one), the kept points are
-        consistent, and its bounded loss beats the ordinary fit's; its
+        consistent (:func:`kept_consistent`), and its bounded loss beats the ordinary fit's; its
         ``residuals`` cover every point (the left-out ones keep their full
         residual).
     """
@@ -389,7 +417,8 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
         return fit, every
     cands.sort(key=lambda c: c[0])
     # the best-supported frame, then its rivals (as robust_refit's circles)
-    fits = [f for f in (_refine_rigid(slave, master, sigma2, fit, cands[i][1], best_loss) for i in [0] + rivals(cands))
+    chi2_all = float(np.sum(fit.residuals**2 / sigma2))
+    fits = [f for f in (_refine_rigid(slave, master, sigma2, fit, cands[i][1], best_loss, chi2_all) for i in [0] + rivals(cands))
             if f is not None]
     if not fits:
         return fit, every
@@ -399,9 +428,11 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
     return best[0], best[1]
 
 
-def _refine_rigid(slave: Array, master: Array, sigma2: Array, fit: Any, e2: Array, best_loss: float) -> tuple[Any, Array, float] | None:
+def _refine_rigid(slave: Array, master: Array, sigma2: Array, fit: Any, e2: Array, best_loss: float,
+                  chi2_all: float) -> tuple[Any, Array, float] | None:
     """(fit, keep, bounded loss) of the points that agree with a start whose errors are ``e2``, when its bounded loss
-    is below ``best_loss`` and the points kept are consistent; else None (see :func:`robust_rigid`)."""
+    is below ``best_loss`` and the points kept are consistent (:func:`kept_consistent`); else None (see
+    :func:`robust_rigid`)."""
     n = len(slave)
     most = max(1, int(MAX_LEFT_OUT * n))
     keep = first_cut(e2, most)
@@ -416,7 +447,8 @@ def _refine_rigid(slave: Array, master: Array, sigma2: Array, fit: Any, e2: Arra
             break
         e2 = _rigid_e2(sub.transform, slave, master, sigma2)
         loss = bounded_loss(e2)
-        if loss < best_loss and not inconsistent(float(np.sum(e2[keep])), 3 * int(keep.sum()) - 6):
+        kept = float(np.sum(e2[keep]))
+        if loss < best_loss and kept_consistent(kept, 3 * int(keep.sum()) - 6, chi2_all - kept, n - int(keep.sum())):
             T = sub.transform
             best = (type(fit)(T, np.linalg.norm(slave @ T[:3, :3].T + T[:3, 3] - master, axis=1)), keep.copy(), loss)
             best_loss = loss

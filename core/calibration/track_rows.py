@@ -22,7 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
-from core.calibration.robust_start import bounded_loss, inconsistent
+from core.calibration.robust_start import bounded_loss, inconsistent, kept_consistent
 from core.errors import CalibrationError
 from core.geometry.fitting import fit_rigid
 from core.geometry.transforms import Transform, Vector3, make_transform, skew_many
@@ -69,7 +69,8 @@ def one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple
     ``e2`` is every touch's squared normalised error in the fit of all, ``dof``
     its degrees of freedom; ``refit(j)`` fits without touch ``j``: (solution,
     every touch's squared normalised error under it), or None when the rest do
-    not determine it.  Of the refits whose kept touches are consistent, the one
+    not determine it.  Of the refits whose kept touches are consistent
+    (:func:`~core.calibration.robust_start.kept_consistent`), the one
     with the lowest bounded loss over all touches
     (:func:`core.calibration.robust_start.bounded_loss`) is taken when it beats
     the full fit's; a consistent fit gives None.
@@ -82,7 +83,8 @@ def one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple
         if got is None:
             continue
         loss = bounded_loss(got[1])
-        if loss < best_loss and not inconsistent(float(got[1].sum() - got[1][j]), dof - 3):
+        kept = float(got[1].sum() - got[1][j])
+        if loss < best_loss and kept_consistent(kept, dof - 3, float(e2.sum()) - kept):
             best, best_loss = (j, got[0]), loss
     return best
 

@@ -381,6 +381,46 @@ def test_a_units_and_tenths_swap_is_suggested_back_although_the_units_place_is_f
     assert sug.kind == "swap" and (sug.field, sug.indices, sug.suggested) == ("master", (c,), (meant,))
 
 
+def test_a_gross_slip_is_left_out_and_named_when_the_rest_is_only_just_over_the_test():
+    """P2's slave Y typed with the wrong sign (270 mm off) while the other 5 points' noise puts their own
+    fit just over its 0.999 test (1 session in 1000 by chance): the robust fit still leaves P2 out (the rest must
+    agree within the 1 - 1e-6 quantile, not 0.999), the diagnostics name P2 and say the rest is still
+    inconsistent, and the sign is suggested back.  Before, the fit kept P2 and "no single touch" explained it."""
+    rng = np.random.default_rng(4)
+    s = dual_session(rng, 0.3, spread_points(6, rng))
+    Ti = np.linalg.inv(ROBOT_B_IN_A)
+    rest = [t for i, t in enumerate(s.pairs[0].touches) if i != 1]
+
+    def without_p2() -> float:
+        w = copy.deepcopy(s)
+        w.pairs[0].touches[1].enabled = False
+        return core.solve(w).pairs[0].chi2
+
+    k = np.sqrt(33.0 / without_p2())  # scale the others' noise: their chi2 goes as its square
+    for t in rest:
+        m_true = np.asarray(t.master)  # each point's true master position is where the master read it, less noise
+        s_true = (Ti @ np.append(m_true, 1.0))[:3]
+        t.slave = list(s_true + k * (np.asarray(t.slave) - s_true))
+    c2, dof = without_p2(), 9
+    assert chi2.ppf(QUANTILE, dof) < c2 < chi2.ppf(1 - 1e-6, dof)  # just over the test
+    p2 = s.pairs[0].touches[1]
+    meant = p2.slave[1]
+    p2.slave[1] = -meant
+    assert abs(2 * meant) > 250
+    r = core.solve(s)
+    assert r.pairs[0].left_out == ("pairs[0].touches[1]",)
+    w = copy.deepcopy(s)
+    w.pairs[0].touches[1].enabled = False
+    assert np.allclose(r.pairs[0].transform, core.solve(w).pairs[0].transform, atol=1e-9)  # not dragged
+    d = diagnose(s, r)
+    block = d.deletions[0]
+    assert block.finding == "outlier" and block.outlier.label == "P2" and not block.candidates
+    assert "P2 is the outlier, but without it the rest is still inconsistent (chi2 " in block.message()
+    assert [o.label for o in d.outliers] == ["P2"] and d.verdict.state == "inconsistent"
+    (sug,) = d.suggestions
+    assert (sug.field, sug.kind, sug.suggested) == ("slave", "sign", (meant,))
+
+
 # -- values read from the controller hold no typing slip ----------------------------------------
 
 
