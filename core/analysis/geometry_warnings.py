@@ -1,16 +1,18 @@
-"""Weak touch geometry (short arc, small radius, close joint values, collinear pair points, pair points where a
-slip hides), with the gain of a fix.
+"""Weak touch geometry (short arc, small radius, close joint values, a positioner axis whose touches cannot name a
+slip, collinear pair points, pair points where a slip hides), with the gain of a fix.
 
 The predicted sigma of each suggestion is that of the known-angle fit of a
 modified noise-free copy of the session (:mod:`core.analysis.planning`), taken
-from the fit's Jacobian at the fitted geometry (:func:`linearised_prediction`).
+from the fit's Jacobian at the fitted geometry
+(:func:`core.analysis.plan_information.linearised_prediction`), and so is the
+slip a positioner axis' touches can name
+(:meth:`core.analysis.plan_information.PlanInformation.named_slip`).
 A pair's hidden slip (:func:`hidden_slip`) is measured on its noise-free
 points, by rigid refits.
 """
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -18,10 +20,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from core.analysis.deletion import chi2_limit
+from core.analysis.plan_information import PlanInformation, linearised_prediction
 from core.analysis.planning import (
-    DEG,
-    LINEAR,
-    ROTARY,
     Block,
     PairPlan,
     PositionerLayout,
@@ -31,13 +31,10 @@ from core.analysis.planning import (
 )
 from core.analysis.statistics import pair_used, rms_sigma
 from core.calibration.pairs import PairFit
-from core.calibration.positioner import PositionerFit, check_block, feature_links
-from core.calibration.positioner_model import AxisModel, KnownAngleModel, Observation
-from core.calibration.positioner_uncertainty import propagate
+from core.calibration.positioner import PositionerFit
 from core.calibration.track import pair_readings, slave_at_track_zero
 from core.errors import CalibrationError
 from core.geometry.fitting import fit_rigid
-from core.geometry.transforms import unit
 from core.model.session import Positioner, Session
 from core.note import Note, join_notes
 
@@ -56,13 +53,17 @@ TARGET_TRAVEL_MM = 500.0
 HIDDEN_SLIP_MM = 10.0
 #: ... tried at the points whose readings a rigid motion absorbs most of, at most this many (each costs some 20 refits).
 WEAKEST_POINTS = 4
+#: A positioner axis is warned when its touches cannot name a slip this large (mm) in one typed coordinate ...
+NAMED_SLIP_MM = 10.0
+#: ... for blocks of at most this many touches (each costs a pass over the plan's touches).
+NAMED_SLIP_TOUCHES = 12
 
 
 @dataclass(frozen=True)
 class GeometryWarning:
     """A weak touch geometry, what to do about it, and what it would gain."""
 
-    code: str  # short_arc | small_radius | close_joint_values | short_travel | collinear_points | hidden_slip
+    code: str  # short_arc | small_radius | close_joint_values | short_travel | unnamed_slip | collinear_points | hidden_slip
     where: str
     message: str
     quantity: str  # the sigma that the suggestion improves
@@ -206,109 +207,58 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
                 Note("axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the "
                      "origin sigma across the axis goes from {4} to {5} {6}", a.name, ang(u), ang(v), ang(target), _fmt(current), _fmt(pred), L),
                 "origin_across", current, pred))
+        unnamed = unnamed_slip_warning(pos, k, j, where, blocks[j], current_plan(), session, ang, sigma_mm)
+        if unnamed is not None:
+            out.append(unnamed)
     return out
 
 
-def linearised_prediction(layout: PositionerLayout, blocks: Sequence[Block], sigma: float) -> tuple[dict[str, float], ...]:
-    """Predicted 1-sigma (mm, deg) of each axis of ``layout`` touched as ``blocks``, with touch sigma ``sigma`` (mm).
+def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Block, info: PlanInformation | None,
+                         session: Session, ang: Any, sigma_mm: float) -> GeometryWarning | None:
+    """An axis whose touches cannot name a slip of :data:`NAMED_SLIP_MM` (a tens digit) in one typed coordinate
+    (:meth:`PlanInformation.named_slip`), with the joint value of a further touch that would, or None.
 
-    What :func:`core.analysis.planning.predict_blocks` predicts (the known-angle fit of the
-    noise-free touches those blocks give on ``layout``) without running the fit: noise-free
-    touches are fitted by the layout itself, so the fit's covariance is ``pinv(J^T J)`` (``J``
-    the weighted Jacobian of :class:`~core.calibration.positioner_model.KnownAngleModel`)
-    at the layout's parameters, propagated to the axes as the fit does.  One Jacobian instead
-    of a start estimate and Levenberg-Marquardt iterations, so linear in the touches; the
-    same values to the convergence tolerance of that fit.  The blocks are checked as the fit
-    checks them (``CalibrationError`` when they cannot determine an axis).
+    The paper's 4 touches per axis are the case: along the axis they are checked only by the plane of
+    their circle, so any 3 of them fit and a slip there in one reads as one in another (found, not named).
+    Blocks of more than :data:`NAMED_SLIP_TOUCHES` touches are not examined (the cost grows with the
+    block's touches times the plan's).
     """
-    return PlanInformation(layout, blocks, sigma).predict()
-
-
-class PlanInformation:
-    """The noise-free touches of a plan on a layout as the known-angle fit sees them, for predictions
-    (:func:`linearised_prediction`) of that plan and of plans one touch away from it.
-
-    ``J^T J`` is a sum over the touches of their own three rows' ``J_i^T J_i``, so a plan
-    with a touch added or moved has that of this plan plus or minus those of the touches
-    changed: a prediction of it costs no pass over the touches.
-    """
-
-    def __init__(self, layout: PositionerLayout, blocks: Sequence[Block], sigma: float) -> None:
-        self.layout, self.blocks, self.sigma = layout, blocks, sigma
-        K = len(blocks)
-        self.by_block = {j: self._observations(j, block) for j, block in enumerate(blocks)}
-        for j in range(K):
-            self._check(j, self.by_block[j])
-        obs = [o for j in range(K) for o in self.by_block[j]]
-        self.links = feature_links(obs, K)
-        axes0 = [AxisModel(np.asarray(layout.points[j], dtype=np.float64), unit(layout.directions[j]),
-                           LINEAR if layout.linear(j) else ROTARY, layout.scales[j] if j < len(layout.scales) else 1.0)
-                 for j in range(K)]
-        self.model = KnownAngleModel(axes0, {f: np.asarray(layout.features[f][1], dtype=np.float64) for f in self.links}, obs,
-                                     self.links, list(range(K)))
-        self.x = self.model.x0()
-        J = self.model.jacobian(self.x)
-        self.information = J.T @ J
-        self.first = [self.by_block[j][0].feature for j in range(K)]
-        self.joints = np.array([o.joints for o in obs]).reshape(len(obs), K)  # of every touch, model units
-        self.start = [int(v) for v in np.cumsum([0] + [len(b) for b in blocks])]  # block j's first row in ``joints``
-
-    def _observations(self, j: int, block: Block) -> list[Observation]:
-        """Block ``j``'s touches (joint values as in a block, feature) as noise-free observations on the layout."""
-        K = len(self.blocks)
-        to_model = np.array([1.0 if self.layout.linear(k) else DEG for k in range(K)])
-        q = np.array([b[0] for b in block], dtype=np.float64).reshape(len(block), K) * to_model
-        feats = [f for _, f in block]
-        points = np.empty((len(block), 3))
-        for f in dict.fromkeys(feats):  # one batch per feature
-            rows = np.flatnonzero(np.array(feats) == f)
-            points[rows] = self.layout.locate_many(f, q[rows])
-        return [Observation(j, i, qi, p, self.sigma, f) for i, (qi, p, f) in enumerate(zip(q, points, feats))]
-
-    def _check(self, j: int, obs: list[Observation]) -> None:
-        name, linear = self.layout.axis_names[j], self.layout.linear(j)
-        check_block(name, obs, j, name, 1.0 if linear else 1.0 / DEG, "mm" if linear else "deg", linear=linear)
-
-    def predict(self, block: int | None = None, add: Block = (), remove: int | None = None) -> tuple[dict[str, float], ...]:
-        """Per axis, the predicted 1-sigma (mm, deg) of the plan, or of the plan with touches ``add``
-        (as in a block) added to block ``block`` and its touch ``remove`` (an index in it) left out."""
-        info = self.information
-        if block is not None:
-            added = self._observations(block, list(add))
-            if remove is not None:  # adding touches cannot make a block unsolvable, leaving one out can
-                self._check(block, [o for i, o in enumerate(self.by_block[block]) if i != remove] + added)
-            if not self._same_links(block, added, remove):  # the touches change the model: predict the plan anew
-                bl = [list(b) for b in self.blocks]
-                bl[block] = [t for i, t in enumerate(bl[block]) if i != remove] + list(add)
-                return linearised_prediction(self.layout, bl, self.sigma)
-            if added:
-                R = self._rows(added)
-                info = info + R.T @ R
-            if remove is not None:
-                R = self._rows([self.by_block[block][remove]])
-                info = info - R.T @ R
-        cov = np.linalg.pinv(info, rcond=1e-12)
-        per_axis, _, _ = propagate(self.model, self.x, cov, self.first)
-        return tuple({k: (v / DEG if k == "direction" else v) for k, v in a.items()} for a in per_axis)
-
-    def _rows(self, obs: list[Observation]) -> np.ndarray:
-        """The rows (3 per touch) of the plan's weighted Jacobian that touches ``obs`` would have."""
-        return KnownAngleModel(self.model.axes0, self.model.features0, obs, self.links, self.model.fitted).jacobian(self.x)
-
-    def _same_links(self, block: int, added: list[Observation], remove: int | None) -> bool:
-        """Whether each feature stays fixed to the same link (:func:`feature_links`) with these changes."""
-        names = self.model.feature_names
-        for f in {o.feature for o in added} | ({self.by_block[block][remove].feature} if remove is not None else set()):
-            if f not in self.links:
-                return False
-            keep = self.model.fidx == names.index(f)
-            if remove is not None:
-                keep[self.start[block] + remove] = False
-            q = np.vstack([self.joints[keep]] + [o.joints[None, :] for o in added if o.feature == f])
-            varying = [k for k in range(q.shape[1]) if len(q) and np.ptp(q[:, k]) > 1e-9]
-            if (max(varying) if varying else -1) != self.links[f]:
-                return False
-        return True
+    if info is None or not 4 <= len(block) <= NAMED_SLIP_TOUCHES:
+        return None
+    to_mm = session.units.length_to_mm
+    L = session.units.length
+    sizes = info.named_slip(j)
+    worst = np.nanmax(sizes, initial=0.0)
+    if not worst > NAMED_SLIP_MM:
+        return None
+    c = int(np.nanargmax(np.nanmax(np.where(np.isnan(sizes), -1.0, sizes), axis=0)))  # the coordinate of the worst
+    touches = [t for t in pos.axes[k].touches if t.enabled and t.is_complete() and len(t.joints) == len(pos.axes)]
+    weak = [touches[i].label or f"{pos.axes[k].name} {i + 1}" for i in np.flatnonzero(sizes[:, c] > NAMED_SLIP_MM)]
+    qs = sorted({round(q[j], 9) for q, _ in block})
+    step = (qs[-1] - qs[0]) / (len(qs) - 1) if len(qs) > 1 else 30.0
+    tries = [(u + v) / 2 for u, v in zip(qs, qs[1:])] + [qs[-1] + step, qs[0] - step]  # inside the arc first
+    tries = [a for a in tries if all(abs((a - q + 180.0) % 360.0 - 180.0) >= MIN_GAP_DEG for q in qs)]
+    ref = block[0]
+    best: tuple[float, float] | None = None
+    for i, a in enumerate(tries):
+        q = list(ref[0])
+        q[j] = a
+        try:
+            after = float(np.nanmax(info.named_slip(j, [(tuple(q), ref[1])]), initial=0.0))
+        except (CalibrationError, np.linalg.LinAlgError):
+            continue
+        if best is None or after < best[1] - 1e-9 and not (best[1] <= NAMED_SLIP_MM and i >= len(qs) - 1):
+            best = (a, after)  # the lowest; one inside the arc when it is enough already
+    axis = "XYZ"[c]
+    size = f"{worst / to_mm:.3g} {L}" if math.isfinite(worst) else Note("any size")
+    head = Note("axis '{0}': a slip of up to {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: "
+                "the rest fit as well without any one of them", pos.axes[k].name, size, axis, join_notes(weak, " or "))
+    if best is None:
+        return GeometryWarning("unnamed_slip", where, head, "named_slip", worst / to_mm, None)
+    return GeometryWarning("unnamed_slip", where,
+                           Note("{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named",
+                                head, ang(best[0]), best[1] / to_mm, L),
+                           "named_slip", worst / to_mm, best[1] / to_mm)
 
 
 def _fmt(v: float | None) -> str:

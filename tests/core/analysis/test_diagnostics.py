@@ -261,10 +261,11 @@ def test_collinear_triple_is_reported_not_raised():
 # -- geometry warnings ---------------------------------------------------------------------------
 
 
-def test_no_geometry_warning_for_the_paper_plan_but_the_slip_its_four_pair_points_hide():
+def test_no_geometry_warning_for_the_paper_plan_but_the_slips_its_four_touches_per_axis_and_pair_points_hide():
     for name in ("hbs150_paper", "cell3_positioner"):
         s = core.load_session(f"sample_sessions/{name}.yaml")
-        assert diagnose(s, _solve(s), loo="none").warnings == ()
+        warns = diagnose(s, _solve(s), loo="none").warnings
+        assert [(w.code, w.where) for w in warns] == [("unnamed_slip", f"positioners[0].axes[{k}]") for k in (0, 1)]
     s = core.load_session("sample_sessions/dual_rb08.yaml")  # the paper's P1..P4, within 0.2 mm of one plane
     (w,) = diagnose(s, _solve(s), loo="none").warnings
     assert w.code == "hidden_slip" and w.where == "pairs[0]" and w.current > 10.0 and w.predicted < 5.0
@@ -332,7 +333,7 @@ def test_small_radius_and_close_joint_values_warnings():
     s = positioner_session(np.random.default_rng(4), 0.1, tilt=(-30.0, 0.0, 2.0, 60.0), truth=truth)
     d = diagnose(s, _solve(s), loo="none")
     codes = {w.code: w for w in d.warnings}
-    assert set(codes) == {"small_radius", "close_joint_values"}
+    assert set(codes) == {"small_radius", "close_joint_values", "unnamed_slip"}  # 4 touches per axis: see test_unnamed_slip
     # the direction's lever arm is the radius: 30 -> 150 mm gives ~5x smaller direction sigma
     assert codes["small_radius"].quantity == "direction"
     assert codes["small_radius"].predicted == pytest.approx(codes["small_radius"].current / 5, rel=0.25)

@@ -2,7 +2,7 @@
 
 :func:`core.analysis.planning.predict_blocks` fits the noise-free touches of a plan
 (start estimate, Levenberg-Marquardt, covariance at the solution);
-:func:`core.analysis.geometry_warnings.linearised_prediction` takes the covariance at
+:func:`core.analysis.plan_information.linearised_prediction` takes the covariance at
 the layout's own parameters.  Noise-free touches are fitted exactly by the layout, so
 both must agree to the refit's convergence tolerance, for rotary and linear axes.
 """
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core.analysis.geometry_warnings import PlanInformation, linearised_prediction
+from core.analysis.plan_information import PlanInformation, linearised_prediction
 from core.analysis.planning import PositionerLayout, blocks_of, predict_blocks
 from core.errors import CalibrationError
 from core.solve import solve

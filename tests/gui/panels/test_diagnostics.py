@@ -67,7 +67,7 @@ def test_solutions_table_and_table_three(panel):
     assert panel.cell_text(t, 0, 2) == f"({x:.3f}, {y:.3f}, {z:.3f})"
     assert "Table" in panel.solutions_box.title()
     assert f"{d.links[0].average:.3f}" in panel.links.text() and "nominal 125" in panel.links.text()
-    assert "None" in panel.warnings.text()
+    assert "is found but cannot be named" in panel.warnings.text()  # the paper's 4 touches per axis
     assert "consistent" in panel.consistency.text()
 
 
