@@ -5,7 +5,9 @@ positioner and pair a :class:`~core.analysis.verdict.CalibrationVerdict`
 (consistent / inconsistent / failed, naming the suspect touch) and "did you
 mean" :class:`~core.analysis.typos.Suggestion` objects.  :class:`VerdictBanner`
 shows an inconsistent or failed verdict of one calibration in red, with one
-button per suggestion; a click applies it as one undoable edit
+button per suggestion and per alternative offered with it (the master's or the
+slave's reading along parallel axes: the operator knows which pendant was typed),
+one under the other; a click applies it as one undoable edit
 (:meth:`calib_gui.controller.SessionController.apply_suggestion`).  Nothing
 changes without the click.  :func:`verdict_status` is the status-bar line,
 visible whatever tab is in front.
@@ -15,7 +17,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtWidgets import QHBoxLayout, QLabel, QMainWindow, QPushButton, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QLabel, QMainWindow, QPushButton, QVBoxLayout, QWidget
 
 from calib_gui.core_text import shown, word
 from calib_gui.tr import tr
@@ -57,7 +59,7 @@ class VerdictBanner(QWidget):
         self.label.setWordWrap(True)
         self.label.setStyleSheet(f"QLabel#verdictText {{ color: {RED}; font-weight: bold; }}")
         layout.addWidget(self.label)
-        self._row = QHBoxLayout()
+        self._row = QVBoxLayout()  # one button per line: the results column is 260 px at 1280x800
         layout.addLayout(self._row)
         self.buttons: list[QPushButton] = []
         self.verdict: Any = None
@@ -78,7 +80,7 @@ class VerdictBanner(QWidget):
             return
         v = self.verdict
         self.label.setText(f"\u2716 {shown(v.message)}")
-        for s in v.suggestions:
+        for s in (x for best in v.suggestions for x in (best, *best.alternatives)):
             b = QPushButton(suggestion_button_text(s), self)
             b.setObjectName("applySuggestion")
             b.setToolTip(shown(s.text) + "\n" + tr("One click changes this value (Undo takes it back)"))

@@ -147,3 +147,38 @@ def test_a_slip_in_a_track_touch_fitted_with_its_pair_is_shown_with_the_pair(mai
     assert w.ctl.session.tracks[0].touches[2].xyz[0] == 893.9
     assert w.ctl.results.pairs[0].transform == pytest.approx(clean, abs=1e-9)
     assert not w.verdict_label.isVisibleTo(w)
+
+
+def test_each_alternative_is_a_button_too(main_window):
+    """P3's slave X typed 10 mm high; the slave's base is turned 178 deg about the master's Z, so a 10 mm slip in
+    the master's X explains P3 as well: both corrections are offered, one button each, and the operator, who
+    knows which pendant was typed, clicks the slave's: the fit is the clean one again."""
+    from tests.support.synthetic import spread_points
+    from tests.support.synthetic_extra import dual_session
+
+    def session():
+        rng = np.random.default_rng(11)
+        s = dual_session(rng, 0.3, spread_points(6, rng))
+        for t in s.pairs[0].touches:
+            t.master = [round(float(v), 3) for v in t.master]
+            t.slave = [round(float(v), 3) for v in t.slave]
+        return s
+
+    clean = solve(session()).pairs[0].transform
+    s = session()
+    assert s.pairs[0].touches[2].slave[0] == 1446.595
+    s.pairs[0].touches[2].slave[0] = 1456.595
+    w = main_window(None, session=s)
+    w.ctl.wait_idle(30_000)
+    w.tabs.setCurrentWidget(w.robots_tab)
+    banner = w.robots_tab.results.verdict_banner
+    assert banner.isVisibleTo(w) and "P3 is the outlier" in banner.label.text()
+    texts = [b.text() for b in banner.buttons]
+    assert len(texts) == 2 and texts[0].startswith("Apply: P3 master X \u2192 ")
+    assert texts[1] == "Apply: P3 slave X \u2192 1446.595"
+    assert "P3 slave X: typed 1456.595, the other touches say" in banner.buttons[1].toolTip()
+    banner.buttons[1].click()
+    w.ctl.wait_idle(30_000)
+    assert w.ctl.session.pairs[0].touches[2].slave[0] == 1446.595 and w.ctl.undo_stack.count() == 1
+    assert w.ctl.results.pairs[0].transform == pytest.approx(clean, abs=1e-9)
+    assert not banner.isVisibleTo(w)
