@@ -25,6 +25,7 @@ from typing import Concatenate, ParamSpec
 
 from core.note import Note
 
+from .provenance import source_after
 from .session import MAX_AXES, PAIR_METHODS, POSITIONER_FITS, Axis, Pair, Positioner, Session, Track
 
 P = ParamSpec("P")
@@ -192,7 +193,8 @@ def set_tolerance(s: Session, index: int, key: str, value: float | None) -> None
 # ---------------------------------------------------------------- axes
 @_on_copy
 def add_axis(s: Session, index: int, name: str = "") -> None:
-    """Append an axis to positioner ``index``; every existing touch and check gets joint value 0 for it."""
+    """Append an axis to positioner ``index``; every existing touch and check gets joint value 0 for it (not read
+    from a controller: a touch whose joints were read has them typed now, see :mod:`core.model.provenance`)."""
     pos = s.positioners[index]
     if len(pos.axes) >= MAX_AXES:
         raise EditError(Note("a positioner has at most {0} axes", MAX_AXES))
@@ -200,6 +202,7 @@ def add_axis(s: Session, index: int, name: str = "") -> None:
     check_name(n, [a.name for a in pos.axes], Note("axis"))
     for t in [t for a in pos.axes for t in a.touches] + pos.checks:
         t.joints.append(0.0)
+        t.source = source_after(t, typed={"joints"})
     pos.axes.append(Axis(n))
 
 

@@ -10,8 +10,9 @@ The fields are those a Record fills: a positioner touch's ``xyz`` and ``joints``
 only when the positioner's axes are mapped to the controller's external axes), a pair
 touch's ``master`` and ``slave`` (each side read on its own robot's controller) and a
 tracked slave's ``track`` value, a track touch's ``xyz`` and ``track``.  A value typed
-over a read one makes its field typed again (:func:`source_after`): the mark never claims
-a hand-typed value.  A value read from the controller cannot hold a typing slip, so
+over a read one makes its field typed again (:func:`source_after`), and so does an axis added to
+a positioner (its joint value was not read: :func:`core.model.edits.add_axis`): the mark never
+claims a hand-typed value.  A value read from the controller cannot hold a typing slip, so
 the "did you mean" suggestions (:mod:`core.analysis.typos`) are not tried on it.
 """
 from __future__ import annotations

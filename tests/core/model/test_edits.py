@@ -173,3 +173,14 @@ def test_a_robot_put_on_a_track_gets_an_empty_track_entry_and_taken_off_loses_it
         edits.set_rides_track(cell(), "B", True)
     with pytest.raises(EditError, match="no robot named 'Z'"):
         edits.set_rides_track(cell(), "Z", True)
+
+
+def test_a_new_axis_makes_read_joints_typed() -> None:
+    """The joint value added for the new axis was never read from a controller: a touch whose joints were read
+    keeps its X Y Z read, its joints typed now."""
+    s = cell()
+    s.positioners[0].axes[0].touches[0].source = "controller"
+    s.positioners[0].axes[1].touches[0].source = ("xyz",)
+    pos = edits.add_axis(s, 0).positioners[0]
+    assert [t.source for a in pos.axes for t in a.touches] == [("xyz",), ("xyz",)]
+    assert pos.checks[0].source is None
