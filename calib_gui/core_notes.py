@@ -35,7 +35,7 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
     "core/analysis/geometry_warnings.py": (
         QT_TR_NOOP("(not predictable)"),
         QT_TR_NOOP("any size"),
-        QT_TR_NOOP("axis '{0}': a slip of up to {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them"),
+        QT_TR_NOOP("axis '{0}': a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them"),
         QT_TR_NOOP("axis '{0}': feature '{1}' is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}"),
         QT_TR_NOOP("axis '{0}': its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}"),
         QT_TR_NOOP("axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}"),
@@ -44,6 +44,7 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("nearly on one line"),
         QT_TR_NOOP("pair {0}-{1}: a slip of up to {2:.3g} {3} along {4} in a reading of {5} passes the test unseen (a tens digit typed wrong there is not found): touch a point about {6:.3g} {3} off along {4}, near ({7}) in {0}'s base: then a slip hides only up to {8:.3g} {3}"),
         QT_TR_NOOP("pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}"),
+        QT_TR_NOOP("up to {0:.3g} {1}"),
         QT_TR_NOOP("{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named"),
     ),
     "core/analysis/nominal.py": (

@@ -236,29 +236,33 @@ def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Blo
     weak = [touches[i].label or f"{pos.axes[k].name} {i + 1}" for i in np.flatnonzero(sizes[:, c] > NAMED_SLIP_MM)]
     qs = sorted({round(q[j], 9) for q, _ in block})
     step = (qs[-1] - qs[0]) / (len(qs) - 1) if len(qs) > 1 else 30.0
-    tries = [(u + v) / 2 for u, v in zip(qs, qs[1:])] + [qs[-1] + step, qs[0] - step]  # inside the arc first
-    tries = [a for a in tries if all(abs((a - q + 180.0) % 360.0 - 180.0) >= MIN_GAP_DEG for q in qs)]
-    ref = block[0]
-    best: tuple[float, float] | None = None
-    for i, a in enumerate(tries):
-        q = list(ref[0])
+
+    def new_angles(angles: list[float]) -> list[float]:  # not within MIN_GAP_DEG of a joint value touched already
+        return [a for a in angles if all(abs((a - q + 180.0) % 360.0 - 180.0) >= MIN_GAP_DEG for q in qs)]
+
+    def worst_with(a: float) -> float | None:
+        """The largest slip not named with one more touch at joint value ``a``."""
+        q = list(block[0][0])
         q[j] = a
         try:
-            after = float(np.nanmax(info.named_slip(j, [(tuple(q), ref[1])]), initial=0.0))
+            return float(np.nanmax(info.named_slip(j, [(tuple(q), block[0][1])]), initial=0.0))
         except (CalibrationError, np.linalg.LinAlgError):
-            continue
-        if best is None or after < best[1] - 1e-9 and not (best[1] <= NAMED_SLIP_MM and i >= len(qs) - 1):
-            best = (a, after)  # the lowest; one inside the arc when it is enough already
+            return None
+
+    inside = [(w, a) for a in new_angles([(u + v) / 2 for u, v in zip(qs, qs[1:])]) if (w := worst_with(a)) is not None]
+    outside = [(w, a) for a in new_angles([qs[-1] + step, qs[0] - step]) if (w := worst_with(a)) is not None]
+    enough = [x for x in inside if x[0] <= NAMED_SLIP_MM]  # a joint value the axis surely reaches, when one is enough
+    best = min(enough or inside + outside, default=None)
     axis = "XYZ"[c]
-    size = f"{worst / to_mm:.3g} {L}" if math.isfinite(worst) else Note("any size")
-    head = Note("axis '{0}': a slip of up to {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: "
+    size = Note("up to {0:.3g} {1}", worst / to_mm, L) if math.isfinite(worst) else Note("any size")
+    head = Note("axis '{0}': a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: "
                 "the rest fit as well without any one of them", pos.axes[k].name, size, axis, join_notes(weak, " or "))
     if best is None:
         return GeometryWarning("unnamed_slip", where, head, "named_slip", worst / to_mm, None)
     return GeometryWarning("unnamed_slip", where,
                            Note("{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named",
-                                head, ang(best[0]), best[1] / to_mm, L),
-                           "named_slip", worst / to_mm, best[1] / to_mm)
+                                head, ang(best[1]), best[0] / to_mm, L),
+                           "named_slip", worst / to_mm, best[0] / to_mm)
 
 
 def _fmt(v: float | None) -> str:
