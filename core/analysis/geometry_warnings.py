@@ -13,6 +13,7 @@ points, by rigid refits.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -207,23 +208,27 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
                 Note("axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the "
                      "origin sigma across the axis goes from {4} to {5} {6}", a.name, ang(u), ang(v), ang(target), _fmt(current), _fmt(pred), L),
                 "origin_across", current, pred))
-        unnamed = unnamed_slip_warning(pos, k, j, where, blocks[j], current_plan(), session, ang, sigma_mm)
+        unnamed = unnamed_slip_warning(pos, k, j, where, blocks[j], current_plan, session, ang)
         if unnamed is not None:
             out.append(unnamed)
     return out
 
 
-def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Block, info: PlanInformation | None,
-                         session: Session, ang: Any, sigma_mm: float) -> GeometryWarning | None:
+def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Block,
+                         plan: Callable[[], PlanInformation | None], session: Session, ang: Any) -> GeometryWarning | None:
     """An axis whose touches cannot name a slip of :data:`NAMED_SLIP_MM` (a tens digit) in one typed coordinate
     (:meth:`PlanInformation.named_slip`), with the joint value of a further touch that would, or None.
 
     The paper's 4 touches per axis are the case: along the axis they are checked only by the plane of
     their circle, so any 3 of them fit and a slip there in one reads as one in another (found, not named).
     Blocks of more than :data:`NAMED_SLIP_TOUCHES` touches are not examined (the cost grows with the
-    block's touches times the plan's).
+    block's touches times the plan's).  ``plan()`` gives the plan's information (None when it cannot be solved),
+    built only when needed.
     """
-    if info is None or not 4 <= len(block) <= NAMED_SLIP_TOUCHES:
+    if not 4 <= len(block) <= NAMED_SLIP_TOUCHES:
+        return None
+    info = plan()
+    if info is None:
         return None
     to_mm = session.units.length_to_mm
     L = session.units.length
@@ -250,8 +255,8 @@ def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Blo
             return None
 
     inside = [(w, a) for a in new_angles([(u + v) / 2 for u, v in zip(qs, qs[1:])]) if (w := worst_with(a)) is not None]
-    outside = [(w, a) for a in new_angles([qs[-1] + step, qs[0] - step]) if (w := worst_with(a)) is not None]
     enough = [x for x in inside if x[0] <= NAMED_SLIP_MM]  # a joint value the axis surely reaches, when one is enough
+    outside = [] if enough else [(w, a) for a in new_angles([qs[-1] + step, qs[0] - step]) if (w := worst_with(a)) is not None]
     best = min(enough or inside + outside, default=None)
     axis = "XYZ"[c]
     size = Note("up to {0:.3g} {1}", worst / to_mm, L) if math.isfinite(worst) else Note("any size")

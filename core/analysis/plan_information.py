@@ -57,6 +57,7 @@ class PlanInformation:
                                      self.links, list(range(K)))
         self.x = self.model.x0()
         J = self.model.jacobian(self.x)
+        self.jacobian = J  # the weighted Jacobian of every touch (3 rows each), for named_slip
         self.information = J.T @ J
         self.first = [self.by_block[j][0].feature for j in range(K)]
         self.joints = np.array([o.joints for o in obs]).reshape(len(obs), K)  # of every touch, model units
@@ -111,8 +112,7 @@ class PlanInformation:
         one-step update.  It is named when every other touch's removal costs :data:`MARGIN_CHI2` more.
         Costs ``O(n)`` per touch of the block (``n`` the touches of the plan).
         """
-        W = self.model.jacobian(self.x)
-        info = self.information
+        W, info = self.jacobian, self.information
         extra = self._observations(block, list(add))
         if extra:
             R = self._rows(extra)
