@@ -27,6 +27,7 @@ from core.analysis.verdict import ExportVerdict
 from core.export.figures import PAGE_WIDTH_PX, Figure, circle_figure, pair_figure, png_size, three_view_figure
 from core.geometry.poses import convention_from_matrix
 from core.model.paths import touch_label
+from core.model.provenance import source_text
 from core.model.session import Session
 from core.present.numbers import display_length_digits as _length_digits
 from core.present.numbers import fixed as _f
@@ -353,7 +354,7 @@ def _figures_section(figures: Sequence[Figure]) -> list[str]:
 
 
 def _positioner_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
-    """One table per positioner axis: joints, position, feature, alignment and residual of each listed touch."""
+    """One table per positioner axis: joints, position, feature, alignment, source and residual of each listed touch."""
     L, A, ld, ad = u.L, u.A, u.ld, u.ad
     h: list[str] = []
     fits = dict(results.positioners)
@@ -368,10 +369,10 @@ def _positioner_touch_tables(s: Session, results: Results, u: _Units) -> list[st
                 t = axis.touches[i]
                 r = res[i] if i < len(res) else None
                 rows.append([touch_label(t, i)] + [_f(v, ad) for v in t.joints] + [_f(v, ld) for v in t.xyz]
-                            + [t.feature or "", t.alignment, _f(r, ld) if r is not None else ("not used", "na")])
+                            + [t.feature or "", t.alignment, source_text(t), _f(r, ld) if r is not None else ("not used", "na")])
             h.append(_table(["touch"] + [f"j{n + 1} ({A})" for n in range(len(pos.axes))] + [f"x ({L})", f"y ({L})", f"z ({L})",
-                                                                                              "feature", "alignment", f"residual ({L})"],
-                            rows, tuple(range(1, len(pos.axes) + 4)) + (len(pos.axes) + 6,),
+                                                                                              "feature", "alignment", "source", f"residual ({L})"],
+                            rows, tuple(range(1, len(pos.axes) + 4)) + (len(pos.axes) + 7,),
                             caption=f"{pos.name} axis {k + 1} '{axis.name}' (touches in {pos.measured_by}'s base)"))
             if note:
                 h.append(f'<p class="note">{_e(note)}</p>')
@@ -379,7 +380,7 @@ def _positioner_touch_tables(s: Session, results: Results, u: _Units) -> list[st
 
 
 def _pair_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
-    """One table per pair: master and slave readings, alignment and residual of each listed touch."""
+    """One table per pair: master and slave readings, alignment, source and residual of each listed touch."""
     L, ld = u.L, u.ld
     h: list[str] = []
     pair_fits = {q.index: q for q in results.pairs}
@@ -391,9 +392,9 @@ def _pair_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
             t = pair.touches[i]
             r = fit_q.residuals[i] if fit_q is not None and i < len(fit_q.residuals) else None
             rows.append([touch_label(t, i)] + [_f(v, ld) for v in t.master] + [_f(v, ld) for v in t.slave]
-                        + [t.alignment, _f(r, ld) if r is not None else ("not used", "na")])
+                        + [t.alignment, source_text(t), _f(r, ld) if r is not None else ("not used", "na")])
         h.append(_table(["touch", f"{pair.master} x", f"{pair.master} y", f"{pair.master} z", f"{pair.slave} x", f"{pair.slave} y",
-                         f"{pair.slave} z", "alignment", f"residual ({L})"], rows, (1, 2, 3, 4, 5, 6, 8),
+                         f"{pair.slave} z", "alignment", "source", f"residual ({L})"], rows, (1, 2, 3, 4, 5, 6, 9),
                         caption=f"Pair {pair.master} \u2190 {pair.slave} ({pair.method}): master and slave readings"))
         if note:
             h.append(f'<p class="note">{_e(note)}</p>')

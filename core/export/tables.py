@@ -13,6 +13,7 @@ from core.calibration.track import slave_at_track_zero
 from core.geometry.covariance import point_sigma, rotation_sigma
 from core.geometry.poses import convention_from_matrix
 from core.geometry.transforms import Transform, apply
+from core.model.provenance import source_text
 from core.present.numbers import MISSING_CELL, data_length_digits, fixed
 from core.solve import Results
 
@@ -23,14 +24,15 @@ def _num(v: float | None, digits: int) -> str:
 
 
 def touches_csv(results: Results) -> str:
-    """Every positioner and pair touch (and check) with its residual, in the session's units."""
+    """Every positioner and pair touch (and check) with its residual, in the session's units, and where its values
+    came from (``source``: ``typed``, ``controller`` or the fields read, :func:`core.model.provenance.source_text`)."""
     s = results.session
     L, A = s.units.length, s.units.angle
     ld = data_length_digits(s)
     n_j = max([len(p.axes) for p in s.positioners] or [0])
     head = (["kind", "calibration", "base", "n", "label", "enabled", "used", "alignment", "feature"]
             + [f"j{k + 1} ({A})" for k in range(n_j)]
-            + [f"x ({L})", f"y ({L})", f"z ({L})", f"slave x ({L})", f"slave y ({L})", f"slave z ({L})", f"residual ({L})"])
+            + [f"x ({L})", f"y ({L})", f"z ({L})", f"slave x ({L})", f"slave y ({L})", f"slave z ({L})", f"residual ({L})", "source"])
     rows: list[list[str]] = []
     fits = {i: f for i, f in results.positioners}
     for p_i, pos in enumerate(s.positioners):
@@ -43,11 +45,11 @@ def touches_csv(results: Results) -> str:
                 joints = [_num(v, 6) for v in t.joints] + [""] * (n_j - len(t.joints))
                 rows.append(["positioner", f"{pos.name}/{axis.name}", pos.measured_by, str(i + 1), t.label, _yn(t.enabled),
                              _yn(r is not None), t.alignment, pos.feature_of(k, t)] + joints[:n_j]
-                            + [_num(v, ld) for v in t.xyz] + ["", "", "", _num(r, ld)])
+                            + [_num(v, ld) for v in t.xyz] + ["", "", "", _num(r, ld), source_text(t)])
         for i, t in enumerate(pos.checks):
             joints = [_num(v, 6) for v in t.joints] + [""] * (n_j - len(t.joints))
             rows.append(["positioner check", pos.name, pos.measured_by, str(i + 1), t.label, _yn(t.enabled), "no",
-                         t.alignment, t.feature or ""] + joints[:n_j] + [_num(v, ld) for v in t.xyz] + ["", "", "", ""])
+                         t.alignment, t.feature or ""] + joints[:n_j] + [_num(v, ld) for v in t.xyz] + ["", "", "", "", source_text(t)])
     pair_fits = {q.index: q for q in results.pairs}
     for q_i, pair in enumerate(s.pairs):
         fit = pair_fits.get(q_i)
@@ -62,7 +64,7 @@ def touches_csv(results: Results) -> str:
                     r = None
                 rows.append([kind, f"{pair.master}-{pair.slave}", f"{pair.master} (master) / {pair.slave} (slave)", str(i + 1),
                              t.label, _yn(t.enabled), _yn(kind == "pair" and r is not None), t.alignment, ""] + [""] * n_j
-                            + [_num(v, ld) for v in t.master] + [_num(v, ld) for v in t.slave] + [_num(r, ld)])
+                            + [_num(v, ld) for v in t.master] + [_num(v, ld) for v in t.slave] + [_num(r, ld), source_text(t)])
     return _csv([head] + rows)
 
 

@@ -181,6 +181,21 @@ def test_touches_csv_has_every_touch_with_its_residual(tmp_path):
             assert row["base"] == "A" and row["used"] == "yes"
 
 
+def test_the_touch_tables_say_which_values_were_read_from_a_controller(tmp_path):
+    """touches.csv and the report's touch tables carry each touch's source: typed, controller, or the fields read."""
+    s = load_session(SAMPLES / "cell3_positioner.yaml")
+    s.positioners[0].axes[0].touches[1].source = "controller"
+    s.positioners[0].axes[0].touches[2].source = ("xyz",)
+    s.pairs[0].touches[0].source = ("master",)
+    r = solve(s)
+    table = rows(export_bundle(s, r, tmp_path, "c.yaml", pdf=False).folder / "touches.csv")
+    tilt = [row["source"] for row in table if row["calibration"].endswith("/tilt")]
+    assert tilt == ["typed", "controller", "controller: xyz", "typed"]
+    assert [row["source"] for row in table if row["kind"] == "pair"][:2] == ["controller: master", "typed"]
+    html = build_report(s, r).html
+    assert "<th>source</th>" in html and ">controller: xyz<" in html and ">controller: master<" in html
+
+
 def test_frames_csv_gives_every_vendor_convention_of_the_true_frames(exact_bundle):
     s, r, out = exact_bundle
     table = {(row["frame"], row["in"]): row for row in rows(out.folder / "frames.csv")}
