@@ -57,7 +57,7 @@ from core.calibration.pairs import point_sigma  # noqa: E402
 from core.model.provenance import read_fields  # noqa: E402
 from core.model.session import Session, Track  # noqa: E402
 from tests.support.synthetic import spread_points  # noqa: E402
-from tests.support.synthetic_extra import dual_session, positioner_session  # noqa: E402
+from tests.support.synthetic_extra import as_typed, dual_session, positioner_session  # noqa: E402
 from tests.support.synthetic_linear import track_touches  # noqa: E402
 
 KINDS = ("sign", "swap", "digit", "offset")
@@ -83,17 +83,9 @@ def make_clean(layout: str, rng: np.random.Generator):
         s = dual_session(rng, 0.3, spread_points(6, rng))
     else:
         s = Session(robots=["A", "B"], touch_sigma={"laser": 0.1, "visual": 0.3}, tracks=[Track("B", track_touches(rng, 0.1))])
-    for track in s.tracks:
-        for t in track.touches:
-            t.xyz = [round(float(v), 3) for v in t.xyz]
-    for p in s.positioners:
-        for a in p.axes:
-            for t in a.touches:
-                t.xyz = [round(float(v), 3) for v in t.xyz]
+    as_typed(s)
     for q in s.pairs:
         for t in q.touches:
-            t.master = [round(float(v), 3) for v in t.master]
-            t.slave = [round(float(v), 3) for v in t.slave]
             t.source = ("master",) if layout in MASTER_READ else None
     return s
 

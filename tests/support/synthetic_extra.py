@@ -107,3 +107,21 @@ def noisy_checks(truth: PositionerTruth, rng: np.random.Generator, sigma: float)
 
 def pair_checks(T: np.ndarray, points: np.ndarray, rng: np.random.Generator, sigma: float) -> list[PairTouch]:
     return pair_touches(T, points, rng, sigma, prefix="C")
+
+
+def as_typed(s: Session, digits: int = 3) -> Session:
+    """``s`` with every reading rounded to ``digits`` decimals, as a pendant shows it and an operator types it."""
+    def typed(values: list) -> list:
+        return [round(float(v), digits) for v in values]
+
+    for p in s.positioners:
+        for a in p.axes:
+            for t in a.touches:
+                t.xyz = typed(t.xyz)
+    for track in s.tracks:
+        for t in track.touches:
+            t.xyz = typed(t.xyz)
+    for q in s.pairs:
+        for t in q.touches:
+            t.master, t.slave = typed(t.master), typed(t.slave)
+    return s

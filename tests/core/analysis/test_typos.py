@@ -22,7 +22,7 @@ from core.calibration.robust_start import MAX_TRIPLES, candidate_triples
 from core.cli.main import EXIT_INCONSISTENT, EXIT_OK, run
 from core.model.session import Touch
 from tests.support.synthetic import ROBOT_B_IN_A, hbs150_truth, pair_touches, spread_points
-from tests.support.synthetic_extra import dual_session, positioner_session
+from tests.support.synthetic_extra import as_typed, dual_session, positioner_session
 
 SAMPLES = Path(__file__).resolve().parents[3] / "sample_sessions"
 B3 = "positioners[0].axes[0].touches[2]"
@@ -431,11 +431,7 @@ def test_a_slip_is_not_suggested_in_a_reading_taken_from_the_controller():
     slave's is tried, and it is the value meant."""
     def session():
         rng = np.random.default_rng(11)
-        s = dual_session(rng, 0.3, spread_points(6, rng))
-        for t in s.pairs[0].touches:
-            t.master = [round(float(v), 3) for v in t.master]
-            t.slave = [round(float(v), 3) for v in t.slave]
-        return s
+        return as_typed(dual_session(rng, 0.3, spread_points(6, rng)))
 
     s = session()
     t = s.pairs[0].touches[2]
@@ -460,11 +456,7 @@ def test_a_slip_along_the_turn_axis_is_named_when_the_other_touches_were_read_fr
     digit of H1's Z would explain the rest as well, so the four are named together.  With H1..H3 read from the
     controller, no slip explains them and H4's does: H4 is named, and its correction gives the clean fit."""
     def session():
-        s = positioner_session(np.random.default_rng(3), 0.1)
-        for ax in s.positioners[0].axes:
-            for t in ax.touches:
-                t.xyz = [round(float(v), 3) for v in t.xyz]
-        return s
+        return as_typed(positioner_session(np.random.default_rng(3), 0.1))
 
     s = session()
     touches = s.positioners[0].axes[1].touches

@@ -154,15 +154,11 @@ def test_each_alternative_is_a_button_too(main_window):
     the master's X explains P3 as well: both corrections are offered, one button each, and the operator, who
     knows which pendant was typed, clicks the slave's: the fit is the clean one again."""
     from tests.support.synthetic import spread_points
-    from tests.support.synthetic_extra import dual_session
+    from tests.support.synthetic_extra import as_typed, dual_session
 
     def session():
         rng = np.random.default_rng(11)
-        s = dual_session(rng, 0.3, spread_points(6, rng))
-        for t in s.pairs[0].touches:
-            t.master = [round(float(v), 3) for v in t.master]
-            t.slave = [round(float(v), 3) for v in t.slave]
-        return s
+        return as_typed(dual_session(rng, 0.3, spread_points(6, rng)))
 
     clean = solve(session()).pairs[0].transform
     s = session()
