@@ -8,6 +8,8 @@ rigid model: on ``track_positioner.yaml`` the touches taken at track 1000 and 20
 from __future__ import annotations
 
 import copy
+import csv
+import io
 from pathlib import Path
 
 import numpy as np
@@ -95,5 +97,5 @@ def test_a_check_taken_down_the_track_is_predicted_at_its_track_value():
     d = diagnose(s, r)
     (check,) = [c for c in d.checks if c.where == "pairs[0].checks[0]"]
     assert check.distance == pytest.approx(r.pairs[0].residuals[2], abs=1e-9)  # the same point as touch P3 (track 2000)
-    row = next(line for line in touches_csv(r).splitlines() if line.startswith("pair check"))
-    assert float(row.rsplit(",", 1)[1]) == pytest.approx(r.pairs[0].residuals[2], abs=1e-3)
+    row = next(row for row in csv.DictReader(io.StringIO(touches_csv(r))) if row["kind"] == "pair check")
+    assert float(row["residual (mm)"]) == pytest.approx(r.pairs[0].residuals[2], abs=1e-3)
