@@ -9,9 +9,10 @@ timestamped folder ``dest_root/<session stem>-YYYYmmdd-HHMMSS[-n]/``:
                             3-touch solutions (:func:`results_document`) and the
                             checks against nominals
 ``session.yaml``            the session exactly as solved
-``touches.csv``             every touch with its residual and where its values came
-                            from (``source``: typed, controller, or the fields read;
-                            UTF-8, decimal point, units in the column names)
+``touches.csv``             every touch (positioners, pairs, tracks) with its residual,
+                            its track value and where its values came from (``source``:
+                            typed, controller, or the fields read; UTF-8, decimal point,
+                            units in the column names)
 ``frames.csv``              every frame as X, Y, Z and each vendor's rotation
 ``controllers/<vendor>/...`` files each robot's controller loads (:mod:`core.export.controller_files`)
 ``backup-patched/...``      with ``backup=``: the backup's files with only the calibrated

@@ -380,22 +380,47 @@ def _positioner_touch_tables(s: Session, results: Results, u: _Units) -> list[st
 
 
 def _pair_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
-    """One table per pair: master and slave readings, alignment, source and residual of each listed touch."""
+    """One table per pair: master and slave readings (and the slave's track value when it rides a track),
+    alignment, source and residual of each listed touch."""
     L, ld = u.L, u.ld
     h: list[str] = []
     pair_fits = {q.index: q for q in results.pairs}
     for q_i, pair in enumerate(s.pairs):
         fit_q = pair_fits.get(q_i)
+        tracked = any(t.track is not None for t in pair.touches)
         rows = []
         listed, note = listed_touches(fit_q.residuals if fit_q is not None else (), len(pair.touches))
         for i in listed:
             t = pair.touches[i]
             r = fit_q.residuals[i] if fit_q is not None and i < len(fit_q.residuals) else None
             rows.append([touch_label(t, i)] + [_f(v, ld) for v in t.master] + [_f(v, ld) for v in t.slave]
+                        + ([_f(t.track, ld)] if tracked else [])
                         + [t.alignment, source_text(t), _f(r, ld) if r is not None else ("not used", "na")])
-        h.append(_table(["touch", f"{pair.master} x", f"{pair.master} y", f"{pair.master} z", f"{pair.slave} x", f"{pair.slave} y",
-                         f"{pair.slave} z", "alignment", "source", f"residual ({L})"], rows, (1, 2, 3, 4, 5, 6, 9),
+        head = (["touch", f"{pair.master} x", f"{pair.master} y", f"{pair.master} z", f"{pair.slave} x", f"{pair.slave} y",
+                 f"{pair.slave} z"] + ([f"{pair.slave} track ({L})"] if tracked else []) + ["alignment", "source", f"residual ({L})"])
+        h.append(_table(head, rows, (1, 2, 3, 4, 5, 6) + ((7, 10) if tracked else (9,)),
                         caption=f"Pair {pair.master} \u2190 {pair.slave} ({pair.method}): master and slave readings"))
+        if note:
+            h.append(f'<p class="note">{_e(note)}</p>')
+    return h
+
+
+def _track_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
+    """One table per track: track value, position, alignment, source and residual of each listed touch."""
+    L, ld = u.L, u.ld
+    h: list[str] = []
+    for track in s.tracks:
+        fit_t = results.track(track.robot)
+        res: tuple = fit_t.residuals if fit_t is not None else ()
+        rows = []
+        listed, note = listed_touches(res, len(track.touches))
+        for i in listed:
+            t = track.touches[i]
+            r = res[i] if i < len(res) else None
+            rows.append([touch_label(t, i), _f(t.track, ld)] + [_f(v, ld) for v in t.xyz]
+                        + [t.alignment, source_text(t), _f(r, ld) if r is not None else ("not used", "na")])
+        h.append(_table(["touch", f"track ({L})", f"x ({L})", f"y ({L})", f"z ({L})", "alignment", "source", f"residual ({L})"],
+                        rows, (1, 2, 3, 4, 7), caption=f"Track of {track.robot}: one fixed point read in {track.robot}'s base"))
         if note:
             h.append(f'<p class="note">{_e(note)}</p>')
     return h
@@ -437,6 +462,7 @@ def build_report(session: Session, results: Results, *, operator: str | None = N
     h.append("<h2>Touches</h2>")
     h += _positioner_touch_tables(s, results, u)
     h += _pair_touch_tables(s, results, u)
+    h += _track_touch_tables(s, results, u)
     h += _sign_off_section(operator)
     title = f"Calibration record - {cell}"
     doc = (f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>{_e(title)}</title><style>{_CSS}</style></head>\n'

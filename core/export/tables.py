@@ -24,15 +24,17 @@ def _num(v: float | None, digits: int) -> str:
 
 
 def touches_csv(results: Results) -> str:
-    """Every positioner and pair touch (and check) with its residual, in the session's units, and where its values
-    came from (``source``: ``typed``, ``controller`` or the fields read, :func:`core.model.provenance.source_text`)."""
+    """Every positioner, pair and track touch (and check) with its residual, in the session's units: the track
+    value of a pair touch whose slave rides a track and of a track's own touch, and where its values came from
+    (``source``: ``typed``, ``controller`` or the fields read, :func:`core.model.provenance.source_text`)."""
     s = results.session
     L, A = s.units.length, s.units.angle
     ld = data_length_digits(s)
     n_j = max([len(p.axes) for p in s.positioners] or [0])
     head = (["kind", "calibration", "base", "n", "label", "enabled", "used", "alignment", "feature"]
             + [f"j{k + 1} ({A})" for k in range(n_j)]
-            + [f"x ({L})", f"y ({L})", f"z ({L})", f"slave x ({L})", f"slave y ({L})", f"slave z ({L})", f"residual ({L})", "source"])
+            + [f"x ({L})", f"y ({L})", f"z ({L})", f"slave x ({L})", f"slave y ({L})", f"slave z ({L})", f"residual ({L})", f"track ({L})",
+               "source"])
     rows: list[list[str]] = []
     fits = {i: f for i, f in results.positioners}
     for p_i, pos in enumerate(s.positioners):
@@ -45,11 +47,11 @@ def touches_csv(results: Results) -> str:
                 joints = [_num(v, 6) for v in t.joints] + [""] * (n_j - len(t.joints))
                 rows.append(["positioner", f"{pos.name}/{axis.name}", pos.measured_by, str(i + 1), t.label, _yn(t.enabled),
                              _yn(r is not None), t.alignment, pos.feature_of(k, t)] + joints[:n_j]
-                            + [_num(v, ld) for v in t.xyz] + ["", "", "", _num(r, ld), source_text(t)])
+                            + [_num(v, ld) for v in t.xyz] + ["", "", "", _num(r, ld), "", source_text(t)])
         for i, t in enumerate(pos.checks):
             joints = [_num(v, 6) for v in t.joints] + [""] * (n_j - len(t.joints))
             rows.append(["positioner check", pos.name, pos.measured_by, str(i + 1), t.label, _yn(t.enabled), "no",
-                         t.alignment, t.feature or ""] + joints[:n_j] + [_num(v, ld) for v in t.xyz] + ["", "", "", "", source_text(t)])
+                         t.alignment, t.feature or ""] + joints[:n_j] + [_num(v, ld) for v in t.xyz] + ["", "", "", "", "", source_text(t)])
     pair_fits = {q.index: q for q in results.pairs}
     for q_i, pair in enumerate(s.pairs):
         fit = pair_fits.get(q_i)
@@ -64,7 +66,16 @@ def touches_csv(results: Results) -> str:
                     r = None
                 rows.append([kind, f"{pair.master}-{pair.slave}", f"{pair.master} (master) / {pair.slave} (slave)", str(i + 1),
                              t.label, _yn(t.enabled), _yn(kind == "pair" and r is not None), t.alignment, ""] + [""] * n_j
-                            + [_num(v, ld) for v in t.master] + [_num(v, ld) for v in t.slave] + [_num(r, ld), source_text(t)])
+                            + [_num(v, ld) for v in t.master] + [_num(v, ld) for v in t.slave]
+                            + [_num(r, ld), _num(t.track, ld), source_text(t)])
+    for track in s.tracks:
+        fit_t = results.track(track.robot)
+        res_t: tuple = fit_t.residuals if fit_t is not None else ()
+        for i, t in enumerate(track.touches):
+            r = res_t[i] if i < len(res_t) else None
+            rows.append(["track", f"track of {track.robot}", track.robot, str(i + 1), t.label, _yn(t.enabled), _yn(r is not None),
+                         t.alignment, ""] + [""] * n_j + [_num(v, ld) for v in t.xyz] + ["", "", "", _num(r, ld), _num(t.track, ld),
+                                                                                     source_text(t)])
     return _csv([head] + rows)
 
 

@@ -196,6 +196,24 @@ def test_the_touch_tables_say_which_values_were_read_from_a_controller(tmp_path)
     assert "<th>source</th>" in html and ">controller: xyz<" in html and ">controller: master<" in html
 
 
+def test_the_touch_tables_carry_the_track_values_and_the_track_s_own_touches(tmp_path):
+    """A slave on a track: each pair touch's track value, and the track's own touches with theirs and their
+    residuals, are in touches.csv and in the report (before, neither had a track value anywhere)."""
+    s = load_session(SAMPLES / "track_positioner.yaml")
+    r = solve(s)
+    table = rows(export_bundle(s, r, tmp_path, "t.yaml", pdf=False).folder / "touches.csv")
+    pair = [row for row in table if row["kind"] == "pair"]
+    assert [float(row["track (mm)"]) for row in pair] == [t.track for t in s.pairs[0].touches]
+    own = [row for row in table if row["kind"] == "track"]
+    fit = r.track("B")
+    assert [(row["calibration"], row["base"], row["label"]) for row in own] == [("track of B", "B", t.label) for t in s.tracks[0].touches]
+    assert [float(row["track (mm)"]) for row in own] == [t.track for t in s.tracks[0].touches]
+    assert [float(row["residual (mm)"]) for row in own] == pytest.approx(list(fit.residuals), abs=1e-6)
+    assert all(row["track (mm)"] == "" for row in table if row["kind"] == "positioner")
+    html = build_report(s, r).html
+    assert "<th>B track (mm)</th>" in html and "Track of B: one fixed point read in B&#x27;s base" in html
+
+
 def test_frames_csv_gives_every_vendor_convention_of_the_true_frames(exact_bundle):
     s, r, out = exact_bundle
     table = {(row["frame"], row["in"]): row for row in rows(out.folder / "frames.csv")}
