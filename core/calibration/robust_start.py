@@ -401,7 +401,8 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
     n = len(slave)
     every = np.ones(n, bool)
     e2 = fit.residuals**2 / sigma2
-    if n < 4 or not inconsistent(float(np.sum(e2)), 3 * n - 6):
+    chi2_all = float(np.sum(e2))  # the ordinary fit's chi-square
+    if n < 4 or not inconsistent(chi2_all, 3 * n - 6):
         return fit, every
     best_loss = bounded_loss(e2)
     cands = []  # (bounded loss, each point's e2, rejected points), as axis_candidates' for rivals()
@@ -417,7 +418,6 @@ def robust_rigid(slave: Array, master: Array, sigma2: Array, fit: Any) -> tuple[
         return fit, every
     cands.sort(key=lambda c: c[0])
     # the best-supported frame, then its rivals (as robust_refit's circles)
-    chi2_all = float(np.sum(fit.residuals**2 / sigma2))
     fits = [f for f in (_refine_rigid(slave, master, sigma2, fit, cands[i][1], best_loss, chi2_all) for i in [0] + rivals(cands))
             if f is not None]
     if not fits:
