@@ -16,7 +16,7 @@ from PySide6.QtGui import QBrush
 
 from calib_gui.core_text import shown, word
 from calib_gui.tr import tr
-from core.model.provenance import FIELD_ORDER, read_fields, touch_fields
+from core.model.provenance import split_fields
 
 from ..session.document import get_field
 from .cells import (
@@ -192,8 +192,7 @@ class CellAppearance:
         if touch.source == "controller":
             lines.append(tr("Read from the robot controller (Record touch); a value typed over a read one counts as typed"))
         elif recorded:
-            read = read_fields(touch)
+            read, typed = split_fields(touch)
             lines.append(tr("Read from the robot controller: {0}; typed: {1}").format(
-                ", ".join(word(f) for f in FIELD_ORDER if f in read),
-                ", ".join(word(f) for f in touch_fields(touch) if f not in read)))
+                ", ".join(map(word, read)), ", ".join(map(word, typed))))
         return "\n".join(lines)

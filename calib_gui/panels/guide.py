@@ -31,7 +31,7 @@ from PySide6.QtWidgets import QFrame, QHBoxLayout, QLabel, QPushButton, QVBoxLay
 
 from calib_gui.core_text import word
 from calib_gui.tr import tr
-from core.model.provenance import FIELD_ORDER, read_fields, touch_fields
+from core.model.provenance import split_fields
 from core.model.session import Positioner, Touch
 
 #: Complete, enabled touches at different joint values an axis needs before it can be fitted.
@@ -62,11 +62,10 @@ def _num(v: Any) -> str:
 
 def recording_text(touch: Touch) -> str:
     """How this touch is expected to be recorded."""
-    read = read_fields(touch)
+    read, typed = split_fields(touch)
     if read:
-        text = tr("Record: read from the controller ({0})").format(", ".join(word(f) for f in FIELD_ORDER if f in read))
-        typed = [word(f) for f in touch_fields(touch) if f not in read]
-        return text + (tr("; type the {0}").format(", ".join(typed)) if typed else "")
+        text = tr("Record: read from the controller ({0})").format(", ".join(map(word, read)))
+        return text + (tr("; type the {0}").format(", ".join(map(word, typed))) if typed else "")
     if touch.alignment == "laser":
         return tr("Record: laser-confirmed \u2014 align on the laser, then type or read X Y Z")
     return tr("Record: type X Y Z from the pendant (visual alignment)")

@@ -54,7 +54,7 @@ from core.calibration.pairs import PairFit, calibrate_pair
 from core.calibration.positioner import PositionerFit, batch_jacobian, calibrate_positioner
 from core.calibration.track import fit_track, refit_pair, slave_at_track_zero
 from core.geometry.transforms import skew
-from core.model.provenance import read_fields
+from core.model.provenance import all_read, read_fields
 from core.model.session import Positioner, Session, Track
 from core.note import Note, join_notes
 
@@ -196,9 +196,9 @@ def positioner_suggestion(pos: Positioner, p_index: int, key: tuple[int, int], s
     """
     k, i = key
     t = pos.axes[k].touches[i]
-    read = read_fields(t)  # values read from the controller hold no typing slip
-    if {"xyz", "joints"} <= read:
+    if all_read(t):  # values read from the controller hold no typing slip
         return None
+    read = read_fields(t)
     where = f"positioners[{p_index}].axes[{k}].touches[{i}]"
     trial = copy.deepcopy(pos)
     trial.axes[k].touches[i].enabled = False
@@ -263,7 +263,7 @@ def pair_suggestion(pair: Any, q_index: int, i: int, session: Session, solved: P
     slave's track when it has one).
     """
     t = pair.touches[i]
-    if {"master", "slave"} <= read_fields(t) and (t.track is None or "track" in read_fields(t)):
+    if all_read(t):
         return None  # every value read from the controllers: no typing slip
     trial = copy.deepcopy(pair)
     trial.touches[i].enabled = False
@@ -361,9 +361,9 @@ def track_suggestion(track: Track, k: int, i: int, session: Session) -> Suggesti
     normal matrix of that fit).  A corrected track value ``q'`` is judged against the prediction at ``q'``.
     """
     t = track.touches[i]
-    read = read_fields(t)  # values read from the controller hold no typing slip
-    if {"xyz", "track"} <= read:
+    if all_read(t):  # values read from the controller hold no typing slip
         return None
+    read = read_fields(t)
     trial = copy.deepcopy(track)
     trial.touches[i].enabled = False
     fit, _, _ = fit_track(trial, session, f"tracks[{k}]", robust=False)

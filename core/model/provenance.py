@@ -58,6 +58,17 @@ def read_fields(touch: Any) -> frozenset[str]:
     return frozenset(s)
 
 
+def all_read(touch: Any) -> bool:
+    """Whether every value of ``touch`` was read from the controller (none can hold a typing slip)."""
+    return set(touch_fields(touch)) <= read_fields(touch)
+
+
+def split_fields(touch: Any) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(the fields of ``touch`` read from the controller, those typed), each in :data:`FIELD_ORDER`."""
+    read = read_fields(touch)
+    return tuple(f for f in FIELD_ORDER if f in read), tuple(f for f in touch_fields(touch) if f not in read)
+
+
 def normal_source(touch: Any, read: frozenset[str] | set[str], also: frozenset[str] | set[str] = frozenset()) -> Source:
     """The ``source`` value for ``touch`` with the fields ``read`` from the controller (the shortest form).
 
