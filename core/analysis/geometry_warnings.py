@@ -26,6 +26,7 @@ from core.analysis.planning import (
     Block,
     PairPlan,
     PositionerLayout,
+    block_touches,
     blocks_of,
     predict_pair,
     rotation_condition,
@@ -237,7 +238,7 @@ def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Blo
     if not worst > NAMED_SLIP_MM:
         return None
     c = int(np.nanargmax(np.nanmax(np.where(np.isnan(sizes), -1.0, sizes), axis=0)))  # the coordinate of the worst
-    touches = [t for t in pos.axes[k].touches if t.enabled and t.is_complete() and len(t.joints) == len(pos.axes)]
+    touches = block_touches(pos, k)  # the touches of ``block``, in its order
     weak = [touches[i].label or f"{pos.axes[k].name} {i + 1}" for i in np.flatnonzero(sizes[:, c] > NAMED_SLIP_MM)]
     qs = sorted({round(q[j], 9) for q, _ in block})
     step = (qs[-1] - qs[0]) / (len(qs) - 1) if len(qs) > 1 else 30.0

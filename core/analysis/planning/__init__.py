@@ -29,6 +29,7 @@ from .positioner import (
     Block,
     PositionerPlan,
     PositionerPrediction,
+    block_touches,
     blocks_of,
     plan_blocks,
     predict_blocks,
@@ -41,7 +42,7 @@ from .tracks import TrackPlan, TrackPrediction, predict_track
 __all__ = [
     "DEG", "LINEAR", "ONE_METRE_MM", "ROTARY",
     "AxisPlan", "Block", "PairPlan", "PairPrediction", "PositionerLayout", "PositionerPlan", "PositionerPrediction",
-    "at_distance_sigma", "blocks_of", "compare", "fitzpatrick_tre", "format_table", "pair_pattern", "parse_angles",
+    "at_distance_sigma", "block_touches", "blocks_of", "compare", "fitzpatrick_tre", "format_table", "pair_pattern", "parse_angles",
     "parse_plan", "plan_blocks", "predict_blocks", "predict_pair", "predict_positioner", "rotation_condition",
     "synthetic_positioner", "TrackPlan", "TrackPrediction", "predict_track",
 ]

@@ -188,12 +188,14 @@ def predict_positioner(layout: PositionerLayout, plan: PositionerPlan) -> Positi
     return predict_blocks(lay, blocks, plan.sigma, plan.name, plan.describe(layout))
 
 
+def block_touches(pos: Positioner, k: int) -> list[Touch]:
+    """The touches of axis ``k`` that :func:`blocks_of` takes: enabled, complete, a joint value for every axis."""
+    return [t for t in pos.axes[k].touches if t.enabled and t.is_complete() and len(t.joints) == len(pos.axes)]
+
+
 def blocks_of(pos: Positioner, session: Session) -> list[Block]:
     """The enabled, complete touches of a session's positioner as blocks (joints in deg; mm for linear axes)."""
     to_deg = session.units.angle_to_rad / DEG
     f = [session.units.length_to_mm if a.linear else to_deg for a in pos.axes]
-    out = []
-    for k, axis in enumerate(pos.axes):
-        out.append([(tuple(float(v) * fk for v, fk in zip(t.joints, f)), pos.feature_of(k, t))
-                    for t in axis.touches if t.enabled and t.is_complete() and len(t.joints) == len(pos.axes)])
-    return out
+    return [[(tuple(float(v) * fk for v, fk in zip(t.joints, f)), pos.feature_of(k, t)) for t in block_touches(pos, k)]
+            for k in range(len(pos.axes))]
