@@ -353,6 +353,21 @@ def _figures_section(figures: Sequence[Figure]) -> list[str]:
     return ["<h2>Figures</h2>"] + [f"<p>{f.img()}</p><p class=\"caption\">{_e(f.caption)}</p>" for f in figures]
 
 
+def _listed(residuals: Sequence[float | None], touches: Sequence[Any]) -> tuple[list[tuple[int, Any, float | None]], str]:
+    """The touches a touch table lists (:func:`listed_touches`) as (index, touch, residual or None), and its note."""
+    listed, note = listed_touches(residuals, len(touches))
+    return [(i, touches[i], residuals[i] if i < len(residuals) else None) for i in listed], note
+
+
+def _residual_cell(r: float | None, digits: int) -> Any:
+    return _f(r, digits) if r is not None else ("not used", "na")
+
+
+def _noted(table: str, note: str) -> list[str]:
+    """A touch table and the note saying which touches it leaves out (none when it lists them all)."""
+    return [table] + ([f'<p class="note">{_e(note)}</p>'] if note else [])
+
+
 def _positioner_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
     """One table per positioner axis: joints, position, feature, alignment, source and residual of each listed touch."""
     L, A, ld, ad = u.L, u.A, u.ld, u.ad
@@ -362,20 +377,13 @@ def _positioner_touch_tables(s: Session, results: Results, u: _Units) -> list[st
         fit = fits.get(p_i)
         for k, axis in enumerate(pos.axes):
             axis_fit = fit.axis_fit(k) if fit is not None else None
-            res: tuple = axis_fit.residuals if axis_fit is not None else ()
-            rows = []
-            listed, note = listed_touches(res, len(axis.touches))
-            for i in listed:
-                t = axis.touches[i]
-                r = res[i] if i < len(res) else None
-                rows.append([touch_label(t, i)] + [_f(v, ad) for v in t.joints] + [_f(v, ld) for v in t.xyz]
-                            + [t.feature or "", t.alignment, source_text(t), _f(r, ld) if r is not None else ("not used", "na")])
-            h.append(_table(["touch"] + [f"j{n + 1} ({A})" for n in range(len(pos.axes))] + [f"x ({L})", f"y ({L})", f"z ({L})",
-                                                                                              "feature", "alignment", "source", f"residual ({L})"],
-                            rows, tuple(range(1, len(pos.axes) + 4)) + (len(pos.axes) + 7,),
-                            caption=f"{pos.name} axis {k + 1} '{axis.name}' (touches in {pos.measured_by}'s base)"))
-            if note:
-                h.append(f'<p class="note">{_e(note)}</p>')
+            listed, note = _listed(axis_fit.residuals if axis_fit is not None else (), axis.touches)
+            rows = [[touch_label(t, i)] + [_f(v, ad) for v in t.joints] + [_f(v, ld) for v in t.xyz]
+                    + [t.feature or "", t.alignment, source_text(t), _residual_cell(r, ld)] for i, t, r in listed]
+            h += _noted(_table(["touch"] + [f"j{n + 1} ({A})" for n in range(len(pos.axes))] + [f"x ({L})", f"y ({L})", f"z ({L})",
+                                                                                                 "feature", "alignment", "source", f"residual ({L})"],
+                               rows, tuple(range(1, len(pos.axes) + 4)) + (len(pos.axes) + 7,),
+                               caption=f"{pos.name} axis {k + 1} '{axis.name}' (touches in {pos.measured_by}'s base)"), note)
     return h
 
 
@@ -388,20 +396,14 @@ def _pair_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
     for q_i, pair in enumerate(s.pairs):
         fit_q = pair_fits.get(q_i)
         tracked = any(t.track is not None for t in pair.touches)
-        rows = []
-        listed, note = listed_touches(fit_q.residuals if fit_q is not None else (), len(pair.touches))
-        for i in listed:
-            t = pair.touches[i]
-            r = fit_q.residuals[i] if fit_q is not None and i < len(fit_q.residuals) else None
-            rows.append([touch_label(t, i)] + [_f(v, ld) for v in t.master] + [_f(v, ld) for v in t.slave]
-                        + ([_f(t.track, ld)] if tracked else [])
-                        + [t.alignment, source_text(t), _f(r, ld) if r is not None else ("not used", "na")])
+        listed, note = _listed(fit_q.residuals if fit_q is not None else (), pair.touches)
+        rows = [[touch_label(t, i)] + [_f(v, ld) for v in t.master] + [_f(v, ld) for v in t.slave]
+                + ([_f(t.track, ld)] if tracked else []) + [t.alignment, source_text(t), _residual_cell(r, ld)]
+                for i, t, r in listed]
         head = (["touch", f"{pair.master} x", f"{pair.master} y", f"{pair.master} z", f"{pair.slave} x", f"{pair.slave} y",
                  f"{pair.slave} z"] + ([f"{pair.slave} track ({L})"] if tracked else []) + ["alignment", "source", f"residual ({L})"])
-        h.append(_table(head, rows, (1, 2, 3, 4, 5, 6) + ((7, 10) if tracked else (9,)),
-                        caption=f"Pair {pair.master} \u2190 {pair.slave} ({pair.method}): master and slave readings"))
-        if note:
-            h.append(f'<p class="note">{_e(note)}</p>')
+        h += _noted(_table(head, rows, (1, 2, 3, 4, 5, 6) + ((7, 10) if tracked else (9,)),
+                           caption=f"Pair {pair.master} \u2190 {pair.slave} ({pair.method}): master and slave readings"), note)
     return h
 
 
@@ -411,18 +413,11 @@ def _track_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
     h: list[str] = []
     for track in s.tracks:
         fit_t = results.track(track.robot)
-        res: tuple = fit_t.residuals if fit_t is not None else ()
-        rows = []
-        listed, note = listed_touches(res, len(track.touches))
-        for i in listed:
-            t = track.touches[i]
-            r = res[i] if i < len(res) else None
-            rows.append([touch_label(t, i), _f(t.track, ld)] + [_f(v, ld) for v in t.xyz]
-                        + [t.alignment, source_text(t), _f(r, ld) if r is not None else ("not used", "na")])
-        h.append(_table(["touch", f"track ({L})", f"x ({L})", f"y ({L})", f"z ({L})", "alignment", "source", f"residual ({L})"],
-                        rows, (1, 2, 3, 4, 7), caption=f"Track of {track.robot}: one fixed point read in {track.robot}'s base"))
-        if note:
-            h.append(f'<p class="note">{_e(note)}</p>')
+        listed, note = _listed(fit_t.residuals if fit_t is not None else (), track.touches)
+        rows = [[touch_label(t, i), _f(t.track, ld)] + [_f(v, ld) for v in t.xyz] + [t.alignment, source_text(t), _residual_cell(r, ld)]
+                for i, t, r in listed]
+        h += _noted(_table(["touch", f"track ({L})", f"x ({L})", f"y ({L})", f"z ({L})", "alignment", "source", f"residual ({L})"],
+                           rows, (1, 2, 3, 4, 7), caption=f"Track of {track.robot}: one fixed point read in {track.robot}'s base"), note)
     return h
 
 
