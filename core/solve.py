@@ -6,8 +6,9 @@ is reported in ``Results.errors`` while the others still solve.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Collection
 
-from core.analysis.diagnostics import circle_mode_uncertainty, diagnose
+from core.analysis.diagnostics import Diagnostics, circle_mode_uncertainty, diagnose
 from core.calibration.cell import place_frames
 from core.calibration.pairs import PairFit, calibrate_pair
 from core.calibration.positioner import PositionerFit, calibrate_positioner
@@ -19,7 +20,7 @@ from core.model.session import Session
 from core.note import Note
 from core.runtime import collector_paused
 
-__all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "solve", "with_circle_uncertainty"]
+__all__ = ["RESULTS_FORMAT", "RESULTS_VERSION", "Results", "fit_left_out", "follow_diagnostics", "solve", "with_circle_uncertainty"]
 
 def with_circle_uncertainty(pos, session: Session, where: str, fit: PositionerFit) -> tuple[PositionerFit, list[Problem]]:
     """A ``fit: circle`` result with its sigma, by propagating the touch errors through the
@@ -32,7 +33,7 @@ def with_circle_uncertainty(pos, session: Session, where: str, fit: PositionerFi
     return dataclasses.replace(fit, axes=axes, sigma=extra, frame_covariances=tuple(frame_covs)), []
 
 
-def solve(session: Session, *, diagnostics: bool = False) -> Results:
+def solve(session: Session, *, diagnostics: bool = False, leave_out: Collection[str] = ()) -> Results:
     """Solve every positioner and pair of ``session`` and place all frames in the world.
 
     ``diagnostics=True`` adds :func:`core.analysis.diagnostics.diagnose` (normalised residuals,
@@ -40,19 +41,77 @@ def solve(session: Session, *, diagnostics: bool = False) -> Results:
     as ``Results.diagnostics``; it costs a few milliseconds more.  The cyclic garbage
     collector is paused meanwhile (:func:`core.runtime.collector_paused`: a solve with
     diagnostics makes several objects per touch, and full collections walking them made
-    the cost grow faster than the touches).
+    the cost grow faster than the touches).  With diagnostics, the fits follow them
+    (:func:`follow_diagnostics`).
+
+    ``leave_out``: session paths of touches the fits leave out (their residuals
+    still reported) instead of those their robust start would choose; the
+    positioner and pair fits take it when the rest still determine them (a
+    tracked pair's and a track's, when it names one of their touches).
     """
     with collector_paused():
-        return _solve(session, diagnostics)
+        results = _solve(session, leave_out)
+        if diagnostics:
+            results, diag = follow_diagnostics(session, results, diagnose(session, results, loo="linear"))
+            results = results.with_diagnostics(diag)
+        return results
 
 
-def _solve(session: Session, diagnostics: bool) -> Results:
+def follow_diagnostics(session: Session, results: Results, diag: Diagnostics) -> tuple[Results, Diagnostics]:
+    """The results and diagnostics again when the diagnostics name an outlier the fit kept; else as they are.
+
+    A fit's robust start leaves a gross touch out only when one choice is
+    clearly best (:mod:`core.calibration.robust_start`); when several choices
+    fit as well (a slip along an axis of the paper's 4 touches), it keeps the
+    ordinary fit, dragged by the slip.  The diagnostics refit without each
+    touch and weigh which slip of a typed value explains it
+    (:mod:`core.analysis.deletion`, :mod:`core.analysis.typos`), and may still
+    name one touch.  Then the calibrations are fitted again leaving out the
+    touches named (``solve(..., leave_out=...)``) and diagnosed again; that
+    answer is taken when every such fit left out just those touches and its
+    diagnostics name them too (a tracked pair's fit, and a track's from its own
+    touches, leave out one touch at most).
+    """
+    wanted: dict[str, set[str]] = {}
+    for block in diag.deletions:
+        named = {t.where for t in block.suspects} if block.finding == "outlier" else set()
+        left = fit_left_out(results, block.where)
+        if named and left is not None and named != set(left):
+            wanted[block.where] = named
+    if not wanted:
+        return results, diag
+    again = _solve(session, frozenset().union(*wanted.values()))
+    if any(set(fit_left_out(again, w) or ()) != named for w, named in wanted.items()):
+        return results, diag
+    diag_again = diagnose(session, again, diag.working_point, loo=diag.loo)
+    named_again = {b.where: {t.where for t in b.suspects} for b in diag_again.deletions if b.finding == "outlier"}
+    if any(named_again.get(w) != named for w, named in wanted.items()):
+        return results, diag
+    return again, diag_again
+
+
+def fit_left_out(results: Results, where: str) -> tuple[str, ...] | None:
+    """The touches the fit of calibration ``where`` (``positioners[i]``, ``pairs[q]``, ``tracks[k]`` fitted from its own
+    touches) left out; None for another calibration or one not solved."""
+    kind, _, rest = where.partition("[")
+    index = int(rest.rstrip("]")) if rest.rstrip("]").isdigit() else -1
+    if kind == "positioners":
+        return next((fit.left_out for i, fit in results.positioners if i == index), None)
+    if kind == "pairs":
+        return next((fit.left_out for fit in results.pairs if fit.index == index), None)
+    if kind == "tracks" and 0 <= index < len(results.session.tracks):
+        fit_t = results.track(results.session.tracks[index].robot)
+        return fit_t.left_out if fit_t is not None and fit_t.pair is None else None
+    return None
+
+
+def _solve(session: Session, leave_out: Collection[str]) -> Results:
     errors: list[Problem] = []
     warnings: list[Problem] = []
     positioners: list[tuple[int, PositionerFit]] = []
     for i, pos in enumerate(session.positioners):
         where = str(SessionPath(positioner=i))
-        fit, e, w = calibrate_positioner(pos, session, where)
+        fit, e, w = calibrate_positioner(pos, session, where, leave_out)
         if fit is not None and fit.fit == "circle":
             fit, w2 = with_circle_uncertainty(pos, session, where, fit)
             w += w2
@@ -60,17 +119,17 @@ def _solve(session: Session, diagnostics: bool) -> Results:
         warnings += w
         if fit is not None:
             positioners.append((i, fit))
-    tracks, e, w = calibrate_tracks(session)
+    tracks, e, w = calibrate_tracks(session, leave_out)
     errors += e
     warnings += w
     pairs: list[PairFit] = []
     for i, pair in enumerate(session.pairs):
         if pair_uses_track(pair) or (pair.slave in tracks and pair.master not in tracks):
-            fit_p, fit_t, e, w = calibrate_track_pair(pair, session, str(SessionPath(pair=i)), i)
+            fit_p, fit_t, e, w = calibrate_track_pair(pair, session, str(SessionPath(pair=i)), i, leave_out=leave_out)
             if fit_t is not None:
                 tracks[pair.slave] = fit_t
         else:
-            fit_p, e, w = calibrate_pair(pair, session, str(SessionPath(pair=i)), i)
+            fit_p, e, w = calibrate_pair(pair, session, str(SessionPath(pair=i)), i, leave_out)
         errors += e
         warnings += w
         if fit_p is not None:
@@ -80,6 +139,4 @@ def _solve(session: Session, diagnostics: bool) -> Results:
     results = Results(session, tuple(positioners), tuple(pairs), placed.frames, placed.covariances, session.world_robot,
                       tuple(errors), tuple(warnings), network=placed.network, loops=placed.loops,
                       tracks=tuple(tracks.values()))
-    if diagnostics:
-        results = results.with_diagnostics(diagnose(session, results, loo="linear"))
     return results

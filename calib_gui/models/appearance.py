@@ -167,7 +167,12 @@ class CellAppearance:
                 lines.append(tr("Without it the fit is consistent (p {0:.2g})").format(p) if p >= 0.01
                              else tr("Without it the fit is still inconsistent (p {0:.2g})").format(p))
         lines.append(tr("Residual {0:.3f} {1} (touch sigma {2:.3g} {1}, {3})").format(r, L, sigma, word(alignment)))
-        if d.outlier:
+        results = self.ctl.results
+        if results is not None and d.where in results.left_out:
+            lines.append(tr("Left out of the fit: the results are those of the other touches"))
+            if d.outlier:
+                lines.append(tr("Re-check this touch"))
+        elif d.outlier:
             lines.append(tr("Re-check this touch, or untick 'enabled' to leave it out"))
         return "\n".join(lines)
 

@@ -20,6 +20,10 @@ on a worker thread, one at a time; an answer for an older edit is dropped
 (the newest results then ask again), and they arrive with ``diagnosticsChanged``.  A field edit keeps the diagnostics on
 screen until the new ones arrive (the touch paths they name are still right);
 an edit that moves touch paths drops them at once (:meth:`SolveScheduler.drop_diagnostics`).
+When the diagnostics name a touch a fit kept, the job fits again without it
+(:func:`core.solve.follow_diagnostics`) and those results replace the ones on screen, with
+``resultsChanged`` just before ``diagnosticsChanged``: the numbers shown are then those
+``basecal solve`` and the export give.
 While :attr:`SolveScheduler.defer_diagnosis` says the window is busy with the new results (drawing a big
 session's 3-D scene), a big session's diagnosis waits for it: a diagnosis holding the GIL on a worker made
 every call from Qt into Python on the GUI thread wait, so drawing that scene stalled the window twice as long.
@@ -52,7 +56,7 @@ from calib_gui.tr import tr
 from core.calibration.cell import reexpress
 from core.errors import BaseCalError, Problem
 from core.model.session import Session, validate_session
-from core.solve import Results, solve
+from core.solve import Results, follow_diagnostics, solve
 
 from .document import SessionDocument, describe_where
 from .gc_pause import collector_paused
@@ -75,13 +79,15 @@ LIVE_LOO = "linear"
 
 class _Relay(QObject):
     done = Signal(int, object, object)  # generation, Results | None, exception | None
-    diagnosed = Signal(int, object, object)  # generation, Diagnostics | None, exception | None
+    diagnosed = Signal(int, object, object)  # generation, (Diagnostics, touches by path, followed Results | None) | None, exception | None
 
 
-def _run_diagnose(results: Results) -> Diagnostics:
+def _run_diagnose(results: Results) -> tuple[Results, Diagnostics]:
+    """The diagnostics of ``results``, and the results the fits give when they follow them
+    (:func:`core.solve.follow_diagnostics`: ``results`` itself unless they name a touch a fit kept)."""
     from core.analysis.diagnostics import diagnose  # scipy.stats (~0.7 s): imported at the first diagnosis
 
-    return diagnose(results.session, results, loo=LIVE_LOO)
+    return follow_diagnostics(results.session, results, diagnose(results.session, results, loo=LIVE_LOO))
 
 
 def _emit(relay: _Relay, signal: str, generation: int, result: object, error: Exception | None) -> None:
@@ -102,8 +108,9 @@ class _DiagnoseJob(QRunnable):
     def run(self) -> None:  # worker thread
         try:
             with collector_paused(freeze_after=_touch_count(self._results.session) > BIG_SESSION_TOUCHES):
-                diag = _run_diagnose(self._results)
-                result, error = (diag, {t.where: t for t in diag.touches}), None  # the look-up table too: 10,000 touches
+                followed, diag = _run_diagnose(self._results)
+                # the look-up table too (10,000 touches), and the results again when the fits followed the diagnostics
+                result, error = (diag, {t.where: t for t in diag.touches}, None if followed is self._results else followed), None
         except Exception as exc:  # noqa: BLE001 - reported on the GUI thread
             result, error = None, exc
         _emit(self._relay, "diagnosed", self._generation, result, error)
@@ -451,13 +458,17 @@ class SolveScheduler(QObject):
             self._diag_timer.start()
 
     @Slot(int, object, object)
-    def _on_diagnosed(self, generation: int, answer: tuple[Diagnostics, dict[str, TouchDiagnostic]] | None,
+    def _on_diagnosed(self, generation: int, answer: tuple[Diagnostics, dict[str, TouchDiagnostic], Results | None] | None,
                       exc: Exception | None) -> None:
-        diag, touches = answer if answer is not None else (None, None)
+        diag, touches, followed = answer if answer is not None else (None, None, None)
         self._diagnosing = None
         self.last_diagnose_ms = (time.perf_counter() - self._diag_t0) * 1000.0
         if generation != self._generation or self._published != generation:
             return  # stale: the results it was computed for are gone; the new ones scheduled their own
+        if followed is not None:  # a fit left out the touch the diagnostics name: those are the results now
+            self._results = followed
+            self._results_private = True  # fitted on the job's copy of the session
+            self.resultsChanged.emit(followed)
         self._diag.set(generation, diag, exc, touches)
         self.diagnosticsChanged.emit(diag)
 

@@ -10,6 +10,7 @@ Uncertainty is a 6x6 covariance of a left perturbation ``xi = (omega, v)``
 """
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -18,10 +19,10 @@ from numpy.typing import NDArray
 
 from core.calibration.positioner_uncertainty import numeric_jacobian
 from core.calibration.residuals import ResidualSummary
-from core.calibration.robust_start import robust_rigid
+from core.calibration.robust_start import rigid_without, robust_rigid
 from core.errors import CalibrationError, Problem
 from core.geometry.covariance import point_sigma, rotation_sigma, xi_of
-from core.geometry.fitting import fit_rigid, fit_rigid_paper
+from core.geometry.fitting import RigidFit, fit_rigid, fit_rigid_paper
 from core.geometry.transforms import Transform, Vector3, skew
 from core.note import Note
 
@@ -93,8 +94,25 @@ def usable_touches(pair: Any, where: str) -> tuple[list[int], list[Problem]]:
     return used, warnings
 
 
-def calibrate_pair(pair, session, where: str, index: int = 0) -> tuple[PairFit | None, list[Problem], list[Problem]]:
-    """Fit one robot pair; returns (fit or None, errors, warnings)."""
+def _named_left_out(slave: NDArray[np.float64], master: NDArray[np.float64], sigma2: NDArray[np.float64],
+                    named: list[bool]) -> tuple[RigidFit, NDArray[np.bool_]] | None:
+    """(fit, keep) without the points ``named``, or None when none is named or the rest cannot fix a frame."""
+    keep = ~np.array(named, bool)
+    if keep.all() or keep.sum() < 3:
+        return None
+    try:
+        return rigid_without(slave, master, sigma2, keep), keep
+    except CalibrationError:
+        return None
+
+
+def calibrate_pair(pair, session, where: str, index: int = 0, leave_out: Collection[str] = ()
+                   ) -> tuple[PairFit | None, list[Problem], list[Problem]]:
+    """Fit one robot pair; returns (fit or None, errors, warnings).
+
+    The ``least_squares`` fit leaves out the touches of ``leave_out`` (session paths: those the diagnostics name,
+    :func:`core.solve.follow_diagnostics`) when at least 3 others fix the frame; else its robust start
+    (:func:`core.calibration.robust_start.robust_rigid`) chooses."""
     errors: list[Problem] = []
     warnings: list[Problem] = []
     used, skipped = usable_touches(pair, where)
@@ -118,8 +136,9 @@ def calibrate_pair(pair, session, where: str, index: int = 0) -> tuple[PairFit |
             if len(used) > 4:
                 warnings.append(Problem(where, Note("the paper's method uses only the first 4 touches ({0}); least_squares would use all {1}", ', '.join(labels[:4]), len(used)), "paper_uses_four"))
         else:
-            fit = fit_rigid(s, m, weights=1.0 / sigma2)
-            fit, keep = robust_rigid(s, m, sigma2, fit)  # one gross error must not drag the frame
+            named = _named_left_out(s, m, sigma2, [f"{where}.touches[{i}]" in leave_out for i in used]) if leave_out else None
+            # else the robust start: one gross error must not drag the frame
+            fit, keep = named or robust_rigid(s, m, sigma2, fit_rigid(s, m, weights=1.0 / sigma2))
             left_out = tuple(f"{where}.touches[{i}]" for i, k in zip(used, keep) if not k)
             cov = rigid_covariance(s[keep], fit.transform, sigma2[keep])
     except CalibrationError as exc:

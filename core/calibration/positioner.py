@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import itertools
 import operator
+from collections.abc import Collection
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -109,6 +110,7 @@ class PositionerFit:
     param_vector: NDArray[np.float64] | None = None
     model: KnownAngleModel | None = None  # the fit's parameterisation (for propagation)
     frame_covariances: tuple[NDArray[np.float64], ...] = ()  # 6x6 per axis frame, in measured_by's base
+    left_out: tuple[str, ...] = ()  # session paths of the touches the fit left out (their residuals still reported)
 
     def forward_kinematics(self, joints_rad: NDArray[np.float64] | list[float], tcp: Transform | None = None) -> Transform:
         """Pose of the positioner TCP (paper eq. 8) in measured_by's base, joints in rad
@@ -265,11 +267,13 @@ def collect_observations(pos, session, where: str) -> tuple[dict[int, list[Obser
     return out, warnings
 
 
-def calibrate_positioner(pos, session, where: str) -> tuple[PositionerFit | None, list[Problem], list[Problem]]:
+def calibrate_positioner(pos, session, where: str, leave_out: Collection[str] = ()) -> tuple[PositionerFit | None, list[Problem], list[Problem]]:
     """Fit one positioner of ``session``; returns (fit or None, errors, warnings).
 
     An axis whose touches cannot determine it is an error for that axis; the
-    other axes are still fitted when they do not depend on it.
+    other axes are still fitted when they do not depend on it.  ``leave_out``:
+    session paths of touches the known-angle fit leaves out when the rest
+    still determine it (:func:`core.calibration.positioner_model.solve_known_angles`).
     """
     by_block, warnings = collect_observations(pos, session, where)
     errors: list[Problem] = []
@@ -306,7 +310,9 @@ def calibrate_positioner(pos, session, where: str) -> tuple[PositionerFit | None
         if pos.fit == "circle":
             fit = _fit_circle_mode(pos, by_block, good, links, first)
         else:
-            fit = _fit_known_angles(pos, by_block, obs, good, links, first)
+            gone = {(k, i) for k in good for i in range(len(pos.axes[k].touches))
+                    if f"{where}.axes[{k}].touches[{i}]" in leave_out} if leave_out else set()
+            fit = _fit_known_angles(pos, by_block, obs, good, links, first, gone)
     except (CalibrationError, np.linalg.LinAlgError, ValueError) as exc:
         reason = exc.message if isinstance(exc, CalibrationError) and not exc.where else str(exc)  # a Note stays one
         errors.append(Problem(where, Note("positioner '{0}' could not be fitted: {1}", pos.name, reason)))
@@ -326,6 +332,7 @@ def calibrate_positioner(pos, session, where: str) -> tuple[PositionerFit | None
         lines=tuple(lines), features=fit.features, tcp=tcp, link_length=ll, axis_angle=ang, common_normal=cn,
         sigma=fit.sigma, covariance=fit.covariance, chi2=fit.chi2, dof=fit.dof,
         param_vector=fit.x, model=fit.model, frame_covariances=fit.frame_covariances,
+        left_out=tuple(f"{where}.axes[{o.block}].touches[{o.index}]" for o in fit.left_out),
     ), errors, warnings
 
 
@@ -347,10 +354,11 @@ class AxesSolution:
     x: NDArray[np.float64] | None = None
     model: KnownAngleModel | None = None
     frame_covariances: tuple[NDArray[np.float64], ...] = ()
+    left_out: list[Observation] = field(default_factory=list)
 
 
-def _fit_known_angles(pos, by_block, obs, good, links, first) -> AxesSolution:
-    model, x, cov = solve_known_angles(obs, by_block, good, links, [pos.axes[k].type for k in good])
+def _fit_known_angles(pos, by_block, obs, good, links, first, leave_out: Collection[tuple[int, int]] = ()) -> AxesSolution:
+    model, x, cov, left = solve_known_angles(obs, by_block, good, links, [pos.axes[k].type for k in good], leave_out)
     lines, feats = model.unpack(x)
     pred = model.predict(x)
     dist = np.linalg.norm(pred - model.points, axis=1)
@@ -365,7 +373,7 @@ def _fit_known_angles(pos, by_block, obs, good, links, first) -> AxesSolution:
                             tuple(residuals[k]), per_axis_sigma[j], lines[j].kind, lines[j].scale))
     chi2 = float(np.sum(model.residuals(x) ** 2))
     dof = 3 * len(obs) - model.n_params
-    return AxesSolution(axes, lines, feats, extra_sigma, cov, chi2, dof, x, model, tuple(frame_covs))
+    return AxesSolution(axes, lines, feats, extra_sigma, cov, chi2, dof, x, model, tuple(frame_covs), left)
 
 
 def _fit_circle_mode(pos, by_block, good, links, first) -> AxesSolution:

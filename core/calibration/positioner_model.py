@@ -26,7 +26,7 @@ turns the parameter covariance into the 1-sigma of every derived quantity.
 """
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -394,17 +394,32 @@ def _last_value(fn: Callable[[NDArray[np.float64]], NDArray[np.float64]]) -> Cal
 
 
 def solve_known_angles(obs: list[Observation], obs_by_block: dict[int, list[Observation]], fitted: list[int],
-                       links: dict[str, int], kinds: Sequence[str] | None = None) -> tuple[KnownAngleModel, NDArray[np.float64], NDArray[np.float64]]:
-    """Refine the closed-form start by Levenberg-Marquardt; returns (model, x, covariance).
+                       links: dict[str, int], kinds: Sequence[str] | None = None, leave_out: Collection[tuple[int, int]] = ()
+                       ) -> tuple[KnownAngleModel, NDArray[np.float64], NDArray[np.float64], list[Observation]]:
+    """Refine the closed-form start by Levenberg-Marquardt; returns (model, x, covariance, touches left out).
 
-    ``kinds[j]`` is fitted axis ``j``'s type (``rotary`` when omitted).
+    ``kinds[j]`` is fitted axis ``j``'s type (``rotary`` when omitted).  The
+    touches left out are those the robust start left out (:func:`robust_refit`), or
+    the ``(block, index)`` pairs of ``leave_out`` (the touches the diagnostics
+    name: :func:`core.solve.follow_diagnostics`) when the rest still determine
+    every axis and feature.  The model returned covers every touch, so those
+    left out keep their full residual.
     """
-    axes0 = initial_axes(obs_by_block, fitted, kinds)
-    feats0 = initial_features(axes0, obs, links, fitted)
-    model = KnownAngleModel(axes0, feats0, obs, links, fitted)
-    sol = levenberg_marquardt(model)
-    # one gross error can bend the closed-form start into another minimum: retry from minimal subsets
-    model, sol = robust_refit(2 * float(sol.cost), model, sol, obs_by_block, links, AxisModel) or (model, sol)
+    keep = [o for o in obs if (o.block, o.index) not in leave_out]
+    if leave_out and len(keep) < len(obs) and determined(keep, fitted, links):
+        by_block = {k: [o for o in b if (o.block, o.index) not in leave_out] for k, b in obs_by_block.items()}
+        axes0 = initial_axes(by_block, fitted, kinds)
+        model = KnownAngleModel(axes0, initial_features(axes0, keep, links, fitted), keep, links, fitted)
+        sol = levenberg_marquardt(model)
+    else:
+        axes0 = initial_axes(obs_by_block, fitted, kinds)
+        feats0 = initial_features(axes0, obs, links, fitted)
+        model = KnownAngleModel(axes0, feats0, obs, links, fitted)
+        sol = levenberg_marquardt(model)
+        # one gross error can bend the closed-form start into another minimum: retry from minimal subsets
+        model, sol = robust_refit(2 * float(sol.cost), model, sol, obs_by_block, links, AxisModel) or (model, sol)
+    used = {id(o) for o in model.obs}
+    left = [o for o in obs if id(o) not in used]
     # Re-centre the chart on the solution so the covariance is evaluated where the
     # parameterisation is well conditioned.
     axes, feats = model.unpack(sol.x)
@@ -412,4 +427,9 @@ def solve_known_angles(obs: list[Observation], obs_by_block: dict[int, list[Obse
     x = model.x0()
     J = model.jacobian(x)
     cov = np.linalg.pinv(J.T @ J, rcond=1e-12)
-    return model, x, cov
+    return model, x, cov, left
+
+
+def determined(obs: Sequence[Observation], fitted: Sequence[int], links: dict[str, int]) -> bool:
+    """Whether touches ``obs`` still fit the model of ``links``: 3 on every fitted axis, and every feature touched."""
+    return {o.feature for o in obs} == set(links) and all(sum(o.block == k for o in obs) >= 3 for k in fitted)

@@ -105,6 +105,12 @@ class Results:
     def ok(self) -> bool:
         return not self.errors
 
+    @property
+    def left_out(self) -> frozenset[str]:
+        """Session paths of the touches the positioner, pair and track fits left out (a gross slip: they keep their residual)."""
+        return (frozenset(w for _, p in self.positioners for w in p.left_out) | {w for q in self.pairs for w in q.left_out}
+                | {w for t in self.tracks for w in t.left_out})
+
     def positioner(self, name: str, measured_by: str | None = None) -> PositionerFit:
         for _, p in self.positioners:
             if p.name == name and (measured_by is None or p.measured_by == measured_by):
@@ -158,13 +164,15 @@ class Results:
                     pd["nominal"][key] = entry
             if p.chi2 is not None:
                 pd["chi2"], pd["dof"] = p.chi2, p.dof
+            if p.left_out:  # touches left out of the fit (a gross slip), by session path; their residuals are listed
+                pd["left_out"] = list(p.left_out)
             doc["positioners"].append(pd)
         for q in self.pairs:
             doc["pairs"].append({
                 "master": q.master, "slave": q.slave, "method": q.method, "transform": as_list(q.transform),
                 "rms": _f(q.rms), "max": _f(q.max), "residuals": list(q.residuals),
                 "sigma": {"rotation": q.sigma["rotation"] * ang, "translation": q.sigma["translation"]},
-                "chi2": q.chi2, "dof": q.dof,
+                "chi2": q.chi2, "dof": q.dof, **({"left_out": list(q.left_out)} if q.left_out else {}),
             })
         for name, T in self.frames.items():
             doc["frames"][name] = as_list(T)
@@ -193,6 +201,8 @@ def track_to_dict(t: TrackFit, base0: Transform | None, ang: float) -> dict[str,
     d: dict[str, Any] = {"robot": t.robot, "source": t.source, "direction_in_robot": t.direction.tolist(), "scale": t.scale,
                          "sigma": {"direction": sg["direction"] * ang, "scale": sg["scale"]}, "residuals": list(t.residuals),
                          "note": "the robot's frame is its base at track zero; the track's line position is not observable"}
+    if t.left_out:  # own touches left out of the fit (a gross slip), by session path
+        d["left_out"] = list(t.left_out)
     if base0 is not None:
         d["direction_in_world"] = unit_list(t.travel_in(base0))
         d["base_at_track_zero"] = as_list(base0)

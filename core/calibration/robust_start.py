@@ -48,7 +48,7 @@ from scipy.optimize import least_squares
 
 from core.calibration import chi2 as chi2_dist
 from core.errors import CalibrationError
-from core.geometry.fitting import circle_three_points, fit_rigid, orient_normal
+from core.geometry.fitting import RigidFit, circle_three_points, fit_rigid, orient_normal
 from core.geometry.transforms import rotation_about_line
 
 Array = NDArray[np.float64]
@@ -442,21 +442,27 @@ def _refine_rigid(slave: Array, master: Array, sigma2: Array, fit: Any, e2: Arra
         if n - keep.sum() > most or keep.sum() < 3:
             break
         try:
-            sub = fit_rigid(slave[keep], master[keep], weights=1.0 / sigma2[keep])
+            sub = rigid_without(slave, master, sigma2, keep)
         except CalibrationError:
             break
-        e2 = _rigid_e2(sub.transform, slave, master, sigma2)
+        e2 = sub.residuals**2 / sigma2
         loss = bounded_loss(e2)
         kept = float(np.sum(e2[keep]))
         if loss < best_loss and kept_consistent(kept, 3 * int(keep.sum()) - 6, chi2_all - kept, n - int(keep.sum())):
-            T = sub.transform
-            best = (type(fit)(T, np.linalg.norm(slave @ T[:3, :3].T + T[:3, 3] - master, axis=1)), keep.copy(), loss)
+            best = (sub, keep.copy(), loss)
             best_loss = loss
         new_keep = e2 <= cut
         if np.array_equal(new_keep, keep):
             break
         keep = new_keep
     return best
+
+
+def rigid_without(slave: Array, master: Array, sigma2: Array, keep: NDArray[np.bool_]) -> Any:
+    """The weighted rigid fit of the points ``keep`` marks, with the residuals of every point (those left out keep
+    their full residual); raises :class:`~core.errors.CalibrationError` when the points kept cannot fix a frame."""
+    T = fit_rigid(slave[keep], master[keep], weights=1.0 / sigma2[keep]).transform
+    return RigidFit(T, np.linalg.norm(slave @ T[:3, :3].T + T[:3, 3] - master, axis=1))
 
 
 def _rigid_e2(T: Array, slave: Array, master: Array, sigma2: Array) -> Array:

@@ -21,7 +21,7 @@ every parallel line): only its direction and scale are reported.
 """
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -57,6 +57,7 @@ class TrackFit:
     point: Vector3 | None = None  # the fixed point touched, in the robot's base at track zero
     cross: NDArray[np.float64] | None = None  # (6, 3): covariance of the pair's (omega, v) (master's base) with travel
     pair: int | None = None  # session index of the pair fitted together with the travel (``cross``)
+    left_out: tuple[str, ...] = ()  # session paths of the own touches its robust fit left out (residuals still reported)
 
     @property
     def scale(self) -> float:
@@ -120,14 +121,16 @@ def _track_rows(track: Track, session: Session, where: str) -> tuple[list[int], 
     return used, warnings
 
 
-def fit_track(track: Track, session: Session, where: str, robust: bool = True) -> tuple[TrackFit | None, list[Problem], list[Problem]]:
+def fit_track(track: Track, session: Session, where: str, robust: bool = True, leave_out: Collection[str] = ()
+              ) -> tuple[TrackFit | None, list[Problem], list[Problem]]:
     """The travel of ``track`` from its touches of one fixed point; returns (fit or None, errors, warnings).
 
     A weighted linear least-squares fit of ``x_i = P - t_i d``; when it fails
     its chi-square test and ``robust`` (the default), the fit without the one
     touch whose removal leaves the rest consistent
-    (:func:`core.calibration.track_rows.robust_line`): a mistyped touch keeps
-    its full residual instead of dragging the travel.
+    (:func:`core.calibration.track_rows.robust_line`), or without the one touch
+    of ``leave_out`` (session paths: the one the diagnostics name), when there
+    is one: a mistyped touch keeps its full residual instead of dragging the travel.
     """
     used, warnings = _track_rows(track, session, where)
     if len(used) < MIN_TRACK_TOUCHES:
@@ -138,12 +141,15 @@ def fit_track(track: Track, session: Session, where: str, robust: bool = True) -
                                           "between touches", track.robot, q[0], session.units.length))], warnings
     x = np.array([track.touches[i].xyz for i in used], float)
     w = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in used])
-    P, d, keep = robust_line(q, x, w) if robust else (*line_fit(q, x, w), np.ones(len(q), bool))
+    named = [j for j, i in enumerate(used) if f"{where}.touches[{i}]" in leave_out] if leave_out else []
+    P, d, keep = robust_line(q, x, w, named[0] if len(named) == 1 else None) if robust else (*line_fit(q, x, w), np.ones(len(q), bool))
     res = np.linalg.norm(x - (P - q[:, None] * d), axis=1)
     A = np.column_stack([np.ones(int(keep.sum())), -q[keep]]) * w[keep, None]
     cov = np.linalg.inv(A.T @ A)[1, 1] * np.eye(3)
     values = dict(zip(used, res.tolist()))
-    return TrackFit(track.robot, d, cov, tuple(values.get(i) for i in range(len(track.touches))), "track touches", P), [], warnings
+    left_out = tuple(f"{where}.touches[{i}]" for i, k in zip(used, keep) if not k)
+    return TrackFit(track.robot, d, cov, tuple(values.get(i) for i in range(len(track.touches))), "track touches", P,
+                    left_out=left_out), [], warnings
 
 
 def pair_readings(pair: Pair, rows: Sequence[int]) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
@@ -158,8 +164,8 @@ def pair_uses_track(pair: Pair) -> bool:
     return any(t.track is not None for t in pair.touches)
 
 
-def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 0, robust: bool = True
-                         ) -> tuple[PairFit | None, TrackFit | None, list[Problem], list[Problem]]:
+def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 0, robust: bool = True,
+                         leave_out: Collection[str] = ()) -> tuple[PairFit | None, TrackFit | None, list[Problem], list[Problem]]:
     """Fit a pair whose slave rides a track: (pair fit at track zero, track fit, errors, warnings).
 
     Uses the pair touches (each with its track value; a missing value counts
@@ -169,7 +175,9 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     (:meth:`core.calibration.track_rows.TrackedPairRows.robust`): a mistyped
     touch keeps its full residual instead of dragging the base and the
     travel.  ``chi2`` and the residuals cover every touch; the covariance
-    those the fit keeps.
+    those the fit keeps.  ``leave_out``: session paths of touches (the
+    pair's or its track's) the diagnostics name (:func:`core.solve.follow_diagnostics`); when it names
+    one of them and the rest still determine the fit, that one is left out instead.
     """
     errors: list[Problem] = []
     warnings: list[Problem] = []
@@ -207,7 +215,10 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     dof = 3 * len(used) + (3 * len(trk_used) if has_point else 0) - npar
     keep = np.ones(len(used) + (len(trk_used) if has_point else 0), bool)
     if robust:
-        T, d, P, keep = rows.robust(T, d, P, dof)  # one gross error must not drag the base or the travel
+        paths = _row_paths(where, used, trk_used, track, session)[:len(keep)]
+        named = [j for j, p in enumerate(paths) if p in leave_out] if leave_out else []
+        # one gross error must not drag the base or the travel
+        T, d, P, keep = rows.robust(T, d, P, dof, named[0] if len(named) == 1 else None)
     r, J = rows.residuals(T, d, P)
     Jk = J[np.repeat(keep, 3)]  # the covariance is that of the touches the fit keeps
     N = Jk.T @ Jk
@@ -236,10 +247,15 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
 def _left_out(keep: NDArray[np.bool_], where: str, used: list[int], trk_used: list[int], track: Track | None,
               session: Session) -> tuple[str, ...]:
     """Session paths of the touches the robust fit left out (``keep``: the pair's used touches, then the track's)."""
+    return tuple(p for p, k in zip(_row_paths(where, used, trk_used, track, session), keep) if not k)
+
+
+def _row_paths(where: str, used: list[int], trk_used: list[int], track: Track | None, session: Session) -> list[str]:
+    """Session paths of a tracked pair fit's touches: the pair's used touches, then its track's."""
     paths = [f"{where}.touches[{i}]" for i in used]
     if track is not None:
         paths += [f"tracks[{session.tracks.index(track)}].touches[{i}]" for i in trk_used]
-    return tuple(p for p, k in zip(paths, keep) if not k)
+    return paths
 
 
 @dataclass(frozen=True)
@@ -373,8 +389,8 @@ def track_pair_draws(fit: PairFit, session: Session, n: int, rng: np.random.Gene
     return Ts, ds, ok
 
 
-def calibrate_tracks(session: Session) -> tuple[dict[str, TrackFit], list[Problem], list[Problem]]:
-    """Every track of ``session`` from its own touches: ({robot: fit}, errors, warnings).
+def calibrate_tracks(session: Session, leave_out: Collection[str] = ()) -> tuple[dict[str, TrackFit], list[Problem], list[Problem]]:
+    """Every track of ``session`` from its own touches: ({robot: fit}, errors, warnings); ``leave_out`` as :func:`fit_track`'s.
 
     A track whose robot is the slave of a pair with track values is refitted
     with that pair (:func:`calibrate_track_pair`); its own touches alone may
@@ -385,7 +401,7 @@ def calibrate_tracks(session: Session) -> tuple[dict[str, TrackFit], list[Proble
     warnings: list[Problem] = []
     with_pair = {p.slave for p in session.pairs if pair_uses_track(p)}
     for i, track in enumerate(session.tracks):
-        fit, e, w = fit_track(track, session, f"tracks[{i}]")
+        fit, e, w = fit_track(track, session, f"tracks[{i}]", leave_out=leave_out)
         warnings += w
         if fit is not None:
             fits[track.robot] = fit

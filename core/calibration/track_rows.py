@@ -37,11 +37,11 @@ def line_fit(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float
     return coef[0], coef[1]
 
 
-def robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64]
+def robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.float64], named: int | None = None
                 ) -> tuple[Vector3, Vector3, NDArray[np.bool_]]:
     """(P, d, kept touches) of a track's line: the least-squares line of all touches when it is consistent; else
     that of all but the one :func:`one_left_out` finds (one refit per touch, as :meth:`TrackedPairRows.robust` for a
-    tracked pair)."""
+    tracked pair), or all but touch ``named`` (the one the diagnostics name) when the rest still fix the line."""
     n = len(q)
 
     def e2(P: Vector3, d: Vector3) -> NDArray[np.float64]:
@@ -54,6 +54,9 @@ def robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.fl
         line = line_fit(q[k], x[k], w[k])
         return line, e2(*line)
 
+    named_fit = without(named) if named is not None and n >= 4 else None
+    if named_fit is not None:
+        return *named_fit[0], np.arange(n) != named
     full = line_fit(q, x, w)
     found = one_left_out(e2(*full), 3 * n - 6, without) if n >= 4 else None
     if found is None:
@@ -131,9 +134,11 @@ class TrackedPairRows:
                 break
         return T, d, P
 
-    def robust(self, T: Transform, d: Vector3, P: Vector3, dof: int) -> tuple[Transform, Vector3, Vector3, NDArray[np.bool_]]:
+    def robust(self, T: Transform, d: Vector3, P: Vector3, dof: int, named: int | None = None
+               ) -> tuple[Transform, Vector3, Vector3, NDArray[np.bool_]]:
         """(T, d, P, kept touches): the fit ``(T, d, P)`` and every touch when it is consistent; else the fit
-        without the one touch :func:`one_left_out` finds (pair touches first, then track touches).
+        without the one touch :func:`one_left_out` finds (pair touches first, then track touches), or without
+        touch ``named`` (the one the diagnostics name) when the rest still determine the fit.
 
         One touch at most (a mistyped one among a pair's 4-12 and a track's 3-6): with two gross errors the
         fit is kept and the diagnostics say "several bad touches".  The cost is one refit per touch.
@@ -150,6 +155,9 @@ class TrackedPairRows:
                 return None
             return sol, touch_e2(self.residuals(*sol)[0])
 
+        named_fit = without(named) if named is not None and n >= 5 else None
+        if named_fit is not None:
+            return *named_fit[0], np.arange(n) != named
         found = one_left_out(touch_e2(self.residuals(T, d, P)[0]), dof, without) if n >= 5 else None
         if found is None:
             return T, d, P, np.ones(n, bool)

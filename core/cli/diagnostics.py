@@ -223,14 +223,14 @@ def cmd_check(args: argparse.Namespace) -> int:
 
     # the solver pulls in scipy (about 0.4 s): only the commands that solve pay for it
     from core.io.session_file import load_session
-    from core.solve import solve
+    from core.solve import follow_diagnostics, solve
 
     if args.monte_carlo is not None and not 10 <= args.monte_carlo <= MAX_MONTE_CARLO:  # limits before work
         raise CalibrationError(f"--monte-carlo needs at least 10 draws, got {args.monte_carlo}" if args.monte_carlo < 10 else
                                f"--monte-carlo {args.monte_carlo:,}: the limit is {MAX_MONTE_CARLO:,} draws")
     session = load_session(args.session)
     results = solve(session)
-    diag = diagnose(session, results, args.working_point, loo=args.loo)
+    results, diag = follow_diagnostics(session, results, diagnose(session, results, args.working_point, loo=args.loo))
     mc = None
     if args.monte_carlo:
         from core.analysis.montecarlo import monte_carlo

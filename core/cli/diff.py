@@ -46,7 +46,7 @@ def load_results(path: str) -> Any:
         raise BaseCalError(f"{path}: a results document without session_data (export it again with this BaseCal)")
     else:
         session = load_session(p)
-    return solve(session)
+    return solve(session, diagnostics=True)  # the fits basecal solve and export report (they follow the diagnostics)
 
 
 def format_diff(comparison: Any) -> str:

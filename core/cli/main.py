@@ -96,7 +96,7 @@ def cmd_fk(args: argparse.Namespace) -> int:
     from core.solve import solve
 
     session = load_session(args.session)
-    results = solve(session)
+    results = solve(session, diagnostics=True)  # the fit basecal solve and export report (it follows the diagnostics)
     matches = [(i, f) for i, f in results.positioners if f.name == args.positioner]
     if not matches:
         names = ", ".join(p.name for p in session.positioners) or "none"

@@ -30,7 +30,7 @@ def _solve(path: str, world: str | None):
     from core.io.session_file import load_session
     from core.solve import solve
 
-    results = solve(load_session(path))
+    results = solve(load_session(path), diagnostics=True)  # the fits basecal solve and export report
     if world is not None and world != results.world:
         results = reexpress(results, world)
     return results

@@ -353,14 +353,26 @@ def _figures_section(figures: Sequence[Figure]) -> list[str]:
     return ["<h2>Figures</h2>"] + [f"<p>{f.img()}</p><p class=\"caption\">{_e(f.caption)}</p>" for f in figures]
 
 
-def _listed(residuals: Sequence[float | None], touches: Sequence[Any]) -> tuple[list[tuple[int, Any, float | None]], str]:
-    """The touches a touch table lists (:func:`listed_touches`) as (index, touch, residual or None), and its note."""
+#: What a touch table's note says of a residual marked "(left out)".
+LEFT_OUT_NOTE = "(left out): the fit leaves this touch out (a gross error); its residual is to the fit of the others."
+
+
+def _listed(residuals: Sequence[float | None], touches: Sequence[Any], prefix: str, gone: frozenset[str]
+            ) -> tuple[list[tuple[int, Any, float | None, bool]], str]:
+    """The touches a touch table lists (:func:`listed_touches`) as (index, touch, residual or None, whether the fit
+    left it out: its path ``{prefix}.touches[i]`` is in ``gone``), and the table's note."""
     listed, note = listed_touches(residuals, len(touches))
-    return [(i, touches[i], residuals[i] if i < len(residuals) else None) for i in listed], note
+    rows = [(i, touches[i], residuals[i] if i < len(residuals) else None, f"{prefix}.touches[{i}]" in gone) for i in listed]
+    if any(row[3] for row in rows):
+        note = f"{note} {LEFT_OUT_NOTE}" if note else LEFT_OUT_NOTE
+    return rows, note
 
 
-def _residual_cell(r: float | None, digits: int) -> Any:
-    return _f(r, digits) if r is not None else ("not used", "na")
+def _residual_cell(r: float | None, digits: int, left_out: bool) -> Any:
+    """A touch's residual: ``not used`` when it is not in the fit, marked when the fit left it out (a gross error)."""
+    if r is None:
+        return ("not used", "na")
+    return f"{_f(r, digits)} (left out)" if left_out else _f(r, digits)
 
 
 def _noted(table: str, note: str) -> list[str]:
@@ -373,13 +385,15 @@ def _positioner_touch_tables(s: Session, results: Results, u: _Units) -> list[st
     L, A, ld, ad = u.L, u.A, u.ld, u.ad
     h: list[str] = []
     fits = dict(results.positioners)
+    gone = results.left_out
     for p_i, pos in enumerate(s.positioners):
         fit = fits.get(p_i)
         for k, axis in enumerate(pos.axes):
             axis_fit = fit.axis_fit(k) if fit is not None else None
-            listed, note = _listed(axis_fit.residuals if axis_fit is not None else (), axis.touches)
+            listed, note = _listed(axis_fit.residuals if axis_fit is not None else (), axis.touches,
+                                   f"positioners[{p_i}].axes[{k}]", gone)
             rows = [[touch_label(t, i)] + [_f(v, ad) for v in t.joints] + [_f(v, ld) for v in t.xyz]
-                    + [t.feature or "", t.alignment, source_text(t), _residual_cell(r, ld)] for i, t, r in listed]
+                    + [t.feature or "", t.alignment, source_text(t), _residual_cell(r, ld, out)] for i, t, r, out in listed]
             h += _noted(_table(["touch"] + [f"j{n + 1} ({A})" for n in range(len(pos.axes))] + [f"x ({L})", f"y ({L})", f"z ({L})",
                                                                                                  "feature", "alignment", "source", f"residual ({L})"],
                                rows, tuple(range(1, len(pos.axes) + 4)) + (len(pos.axes) + 7,),
@@ -393,13 +407,14 @@ def _pair_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
     L, ld = u.L, u.ld
     h: list[str] = []
     pair_fits = {q.index: q for q in results.pairs}
+    gone = results.left_out
     for q_i, pair in enumerate(s.pairs):
         fit_q = pair_fits.get(q_i)
         tracked = any(t.track is not None for t in pair.touches)
-        listed, note = _listed(fit_q.residuals if fit_q is not None else (), pair.touches)
+        listed, note = _listed(fit_q.residuals if fit_q is not None else (), pair.touches, f"pairs[{q_i}]", gone)
         rows = [[touch_label(t, i)] + [_f(v, ld) for v in t.master] + [_f(v, ld) for v in t.slave]
-                + ([_f(t.track, ld)] if tracked else []) + [t.alignment, source_text(t), _residual_cell(r, ld)]
-                for i, t, r in listed]
+                + ([_f(t.track, ld)] if tracked else []) + [t.alignment, source_text(t), _residual_cell(r, ld, out)]
+                for i, t, r, out in listed]
         head = (["touch", f"{pair.master} x", f"{pair.master} y", f"{pair.master} z", f"{pair.slave} x", f"{pair.slave} y",
                  f"{pair.slave} z"] + ([f"{pair.slave} track ({L})"] if tracked else []) + ["alignment", "source", f"residual ({L})"])
         h += _noted(_table(head, rows, (1, 2, 3, 4, 5, 6) + ((7, 10) if tracked else (9,)),
@@ -411,11 +426,12 @@ def _track_touch_tables(s: Session, results: Results, u: _Units) -> list[str]:
     """One table per track: track value, position, alignment, source and residual of each listed touch."""
     L, ld = u.L, u.ld
     h: list[str] = []
-    for track in s.tracks:
+    gone = results.left_out
+    for k, track in enumerate(s.tracks):
         fit_t = results.track(track.robot)
-        listed, note = _listed(fit_t.residuals if fit_t is not None else (), track.touches)
-        rows = [[touch_label(t, i), _f(t.track, ld)] + [_f(v, ld) for v in t.xyz] + [t.alignment, source_text(t), _residual_cell(r, ld)]
-                for i, t, r in listed]
+        listed, note = _listed(fit_t.residuals if fit_t is not None else (), track.touches, f"tracks[{k}]", gone)
+        rows = [[touch_label(t, i), _f(t.track, ld)] + [_f(v, ld) for v in t.xyz] + [t.alignment, source_text(t), _residual_cell(r, ld, out)]
+                for i, t, r, out in listed]
         h += _noted(_table(["touch", f"track ({L})", f"x ({L})", f"y ({L})", f"z ({L})", "alignment", "source", f"residual ({L})"],
                            rows, (1, 2, 3, 4, 7), caption=f"Track of {track.robot}: one fixed point read in {track.robot}'s base"), note)
     return h

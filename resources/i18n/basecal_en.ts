@@ -1565,29 +1565,29 @@ and guide the touches one by one</translation>
         <translation>Record: read from the controller ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="69"/>
+        <location filename="../../calib_gui/panels/guide.py" line="68"/>
         <source>; type the {0}</source>
         <translation>; type the {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="71"/>
+        <location filename="../../calib_gui/panels/guide.py" line="70"/>
         <source>Record: laser-confirmed — align on the laser, then type or read X Y Z</source>
         <translation>Record: laser-confirmed — align on the laser, then type or read X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="72"/>
+        <location filename="../../calib_gui/panels/guide.py" line="71"/>
         <source>Record: type X Y Z from the pendant (visual alignment)</source>
         <translation>Record: type X Y Z from the pendant (visual alignment)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="79"/>
+        <location filename="../../calib_gui/panels/guide.py" line="78"/>
         <source>  ✔ recorded</source>
         <translation>  ✔ recorded</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/editing.py" line="53"/>
         <location filename="../../calib_gui/models/editing.py" line="69"/>
-        <location filename="../../calib_gui/panels/guide.py" line="80"/>
+        <location filename="../../calib_gui/panels/guide.py" line="79"/>
         <location filename="../../calib_gui/session/document.py" line="107"/>
         <location filename="../../calib_gui/session/document.py" line="112"/>
         <location filename="../../calib_gui/session/document.py" line="118"/>
@@ -1655,92 +1655,92 @@ and guide the touches one by one</translation>
         <translation>Clear 1 cell</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="81"/>
+        <location filename="../../calib_gui/panels/guide.py" line="80"/>
         <source>Touch {0} of {1}: axis {2}, {3}</source>
         <translation>Touch {0} of {1}: axis {2}, {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="84"/>
+        <location filename="../../calib_gui/panels/guide.py" line="83"/>
         <source>Drive {0} to {1} {2}</source>
         <translation>Drive {0} to {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="86"/>
+        <location filename="../../calib_gui/panels/guide.py" line="85"/>
         <source> (keep {0})</source>
         <translation> (keep {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="88"/>
+        <location filename="../../calib_gui/panels/guide.py" line="87"/>
         <source>Touch feature {0}</source>
         <translation>Touch feature {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="90"/>
+        <location filename="../../calib_gui/panels/guide.py" line="89"/>
         <source>Touch the same feature as the other {0} touches</source>
         <translation>Touch the same feature as the other {0} touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="102"/>
+        <location filename="../../calib_gui/panels/guide.py" line="101"/>
         <source>{0} needs {1} more touches</source>
         <translation>{0} needs {1} more touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="102"/>
+        <location filename="../../calib_gui/panels/guide.py" line="101"/>
         <source>{0} needs {1} more touch</source>
         <translation>{0} needs {1} more touch</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="104"/>
+        <location filename="../../calib_gui/panels/guide.py" line="103"/>
         <source>For a result: {0}</source>
         <translation>For a result: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="105"/>
+        <location filename="../../calib_gui/panels/guide.py" line="104"/>
         <source>Enough touches for a result; every further touch makes it more certain</source>
         <translation>Enough touches for a result; every further touch makes it more certain</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="145"/>
+        <location filename="../../calib_gui/panels/guide.py" line="144"/>
         <source>◀ Back ({0})</source>
         <translation>◀ Back ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="146"/>
+        <location filename="../../calib_gui/panels/guide.py" line="145"/>
         <source>Skip ▶ ({0})</source>
         <translation>Skip ▶ ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="147"/>
+        <location filename="../../calib_gui/panels/guide.py" line="146"/>
         <source>End guided mode</source>
         <translation>End guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="150"/>
+        <location filename="../../calib_gui/panels/guide.py" line="149"/>
         <source>Go to the previous touch of the plan</source>
         <translation>Go to the previous touch of the plan</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="151"/>
+        <location filename="../../calib_gui/panels/guide.py" line="150"/>
         <source>Leave this touch for later and go to the next one</source>
         <translation>Leave this touch for later and go to the next one</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="172"/>
+        <location filename="../../calib_gui/panels/guide.py" line="171"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>Guided mode: no touches planned yet</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="173"/>
+        <location filename="../../calib_gui/panels/guide.py" line="172"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>Plan touches… → Use this plan creates the rows</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="181"/>
+        <location filename="../../calib_gui/panels/guide.py" line="180"/>
         <source>All {0} touches recorded. </source>
         <translation>All {0} touches recorded. </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="182"/>
+        <location filename="../../calib_gui/panels/guide.py" line="181"/>
         <source>{0} of {1} recorded. </source>
         <translation>{0} of {1} recorded. </translation>
     </message>
@@ -2877,7 +2877,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/controller.py" line="335"/>
-        <location filename="../../calib_gui/session/scheduler.py" line="170"/>
+        <location filename="../../calib_gui/session/scheduler.py" line="177"/>
         <source>could not solve: {0}</source>
         <translation>could not solve: {0}</translation>
     </message>
@@ -2898,7 +2898,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="112"/>
-        <location filename="../../calib_gui/session/scheduler.py" line="183"/>
+        <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation> (+{0} more)</translation>
     </message>
@@ -4758,7 +4758,7 @@ e.g. tilt, then turn</translation>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="38"/>
         <source>axis &apos;{0}&apos;: a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them</source>
-        <translation>axis '{0}': a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them</translation>
+        <translation>axis &apos;{0}&apos;: a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="458"/>
@@ -5720,27 +5720,37 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>Residual {0:.3f} {1} (touch sigma {2:.3g} {1}, {3})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="171"/>
+        <location filename="../../calib_gui/models/appearance.py" line="172"/>
+        <source>Left out of the fit: the results are those of the other touches</source>
+        <translation>Left out of the fit: the results are those of the other touches</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="174"/>
+        <source>Re-check this touch</source>
+        <translation>Re-check this touch</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="176"/>
         <source>Re-check this touch, or untick &apos;enabled&apos; to leave it out</source>
         <translation>Re-check this touch, or untick &apos;enabled&apos; to leave it out</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="193"/>
+        <location filename="../../calib_gui/models/appearance.py" line="198"/>
         <source>Read from the robot controller (Record touch); a value typed over a read one counts as typed</source>
         <translation>Read from the robot controller (Record touch); a value typed over a read one counts as typed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="196"/>
+        <location filename="../../calib_gui/models/appearance.py" line="201"/>
         <source>Read from the robot controller: {0}; typed: {1}</source>
         <translation>Read from the robot controller: {0}; typed: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="189"/>
+        <location filename="../../calib_gui/models/appearance.py" line="194"/>
         <source>{0}: {1:.1f} sigma (normalised); see its residual</source>
         <translation>{0}: {1:.1f} sigma (normalised); see its residual</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="191"/>
+        <location filename="../../calib_gui/models/appearance.py" line="196"/>
         <source>Unusually large residual; see its residual</source>
         <translation>Unusually large residual; see its residual</translation>
     </message>
@@ -5846,7 +5856,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>Paste 1 row</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/scheduler.py" line="147"/>
+        <location filename="../../calib_gui/session/scheduler.py" line="154"/>
         <source>diagnostics failed: {0}</source>
         <extracomment>Three solves in a row slower than this (ms) move later solves off the GUI thread. Diagnostics are computed this long (ms) after the last new result (one per pause in typing). Sessions with more touches than this are solved on a worker thread from the start. Leave-one-out variant of the live diagnostics (see :func:`core.analysis.diagnostics.diagnose`).</extracomment>
         <translation>diagnostics failed: {0}</translation>

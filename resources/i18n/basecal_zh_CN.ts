@@ -1565,29 +1565,29 @@ and guide the touches one by one</source>
         <translation>记录：从控制器读取（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="69"/>
+        <location filename="../../calib_gui/panels/guide.py" line="68"/>
         <source>; type the {0}</source>
         <translation>；请输入{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="71"/>
+        <location filename="../../calib_gui/panels/guide.py" line="70"/>
         <source>Record: laser-confirmed — align on the laser, then type or read X Y Z</source>
         <translation>记录：激光确认 — 先按激光对准，再输入或读取 X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="72"/>
+        <location filename="../../calib_gui/panels/guide.py" line="71"/>
         <source>Record: type X Y Z from the pendant (visual alignment)</source>
         <translation>记录：从示教器抄录 X Y Z（目视对准）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="79"/>
+        <location filename="../../calib_gui/panels/guide.py" line="78"/>
         <source>  ✔ recorded</source>
         <translation>  ✔ 已记录</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/editing.py" line="53"/>
         <location filename="../../calib_gui/models/editing.py" line="69"/>
-        <location filename="../../calib_gui/panels/guide.py" line="80"/>
+        <location filename="../../calib_gui/panels/guide.py" line="79"/>
         <location filename="../../calib_gui/session/document.py" line="107"/>
         <location filename="../../calib_gui/session/document.py" line="112"/>
         <location filename="../../calib_gui/session/document.py" line="118"/>
@@ -1655,92 +1655,92 @@ and guide the touches one by one</source>
         <translation>清除 1 个单元格</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="81"/>
+        <location filename="../../calib_gui/panels/guide.py" line="80"/>
         <source>Touch {0} of {1}: axis {2}, {3}</source>
         <translation>触点 {0} / {1}：轴 {2}，{3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="84"/>
+        <location filename="../../calib_gui/panels/guide.py" line="83"/>
         <source>Drive {0} to {1} {2}</source>
         <translation>将 {0} 转到 {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="86"/>
+        <location filename="../../calib_gui/panels/guide.py" line="85"/>
         <source> (keep {0})</source>
         <translation>（保持 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="88"/>
+        <location filename="../../calib_gui/panels/guide.py" line="87"/>
         <source>Touch feature {0}</source>
         <translation>触碰特征 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="90"/>
+        <location filename="../../calib_gui/panels/guide.py" line="89"/>
         <source>Touch the same feature as the other {0} touches</source>
         <translation>触碰与 {0} 其他触点相同的特征</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="102"/>
+        <location filename="../../calib_gui/panels/guide.py" line="101"/>
         <source>{0} needs {1} more touches</source>
         <translation>{0} 还需要 {1} 个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="102"/>
+        <location filename="../../calib_gui/panels/guide.py" line="101"/>
         <source>{0} needs {1} more touch</source>
         <translation>{0} 还需要 {1} 个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="104"/>
+        <location filename="../../calib_gui/panels/guide.py" line="103"/>
         <source>For a result: {0}</source>
         <translation>要得到结果：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="105"/>
+        <location filename="../../calib_gui/panels/guide.py" line="104"/>
         <source>Enough touches for a result; every further touch makes it more certain</source>
         <translation>触点已足够得到结果；每多一个触点结果更可靠</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="145"/>
+        <location filename="../../calib_gui/panels/guide.py" line="144"/>
         <source>◀ Back ({0})</source>
         <translation>◀ 上一个（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="146"/>
+        <location filename="../../calib_gui/panels/guide.py" line="145"/>
         <source>Skip ▶ ({0})</source>
         <translation>跳过 ▶（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="147"/>
+        <location filename="../../calib_gui/panels/guide.py" line="146"/>
         <source>End guided mode</source>
         <translation>结束引导模式</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="150"/>
+        <location filename="../../calib_gui/panels/guide.py" line="149"/>
         <source>Go to the previous touch of the plan</source>
         <translation>转到计划中的上一个触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="151"/>
+        <location filename="../../calib_gui/panels/guide.py" line="150"/>
         <source>Leave this touch for later and go to the next one</source>
         <translation>稍后再做此触碰点，转到下一个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="172"/>
+        <location filename="../../calib_gui/panels/guide.py" line="171"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>引导模式：尚未规划触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="173"/>
+        <location filename="../../calib_gui/panels/guide.py" line="172"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>规划触碰点… → “使用此计划”会创建表格行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="181"/>
+        <location filename="../../calib_gui/panels/guide.py" line="180"/>
         <source>All {0} touches recorded. </source>
         <translation>全部 {0} 个触点已记录。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="182"/>
+        <location filename="../../calib_gui/panels/guide.py" line="181"/>
         <source>{0} of {1} recorded. </source>
         <translation>已记录 {0} / {1}。</translation>
     </message>
@@ -2877,7 +2877,7 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/controller.py" line="335"/>
-        <location filename="../../calib_gui/session/scheduler.py" line="170"/>
+        <location filename="../../calib_gui/session/scheduler.py" line="177"/>
         <source>could not solve: {0}</source>
         <translation>无法求解：{0}</translation>
     </message>
@@ -2898,7 +2898,7 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="112"/>
-        <location filename="../../calib_gui/session/scheduler.py" line="183"/>
+        <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation>（另有 {0} 项）</translation>
     </message>
@@ -5720,27 +5720,37 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>残差 {0:.3f} {1}（触点 σ {2:.3g} {1}，{3}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="171"/>
+        <location filename="../../calib_gui/models/appearance.py" line="172"/>
+        <source>Left out of the fit: the results are those of the other touches</source>
+        <translation>已排除在拟合之外：结果由其余触点求得</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="174"/>
+        <source>Re-check this touch</source>
+        <translation>请复核该触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/models/appearance.py" line="176"/>
         <source>Re-check this touch, or untick &apos;enabled&apos; to leave it out</source>
         <translation>请复核该触点，或取消勾选“启用”以排除它</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="193"/>
+        <location filename="../../calib_gui/models/appearance.py" line="198"/>
         <source>Read from the robot controller (Record touch); a value typed over a read one counts as typed</source>
         <translation>从机器人控制器读取（记录触点）；手动输入覆盖的值算作手动输入</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="196"/>
+        <location filename="../../calib_gui/models/appearance.py" line="201"/>
         <source>Read from the robot controller: {0}; typed: {1}</source>
         <translation>从机器人控制器读取：{0}；手动输入：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="189"/>
+        <location filename="../../calib_gui/models/appearance.py" line="194"/>
         <source>{0}: {1:.1f} sigma (normalised); see its residual</source>
         <translation>{0}：{1:.1f}σ（标准化）；见其残差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/models/appearance.py" line="191"/>
+        <location filename="../../calib_gui/models/appearance.py" line="196"/>
         <source>Unusually large residual; see its residual</source>
         <translation>残差异常偏大；见其残差</translation>
     </message>
@@ -5846,7 +5856,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>粘贴 1 行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/session/scheduler.py" line="147"/>
+        <location filename="../../calib_gui/session/scheduler.py" line="154"/>
         <source>diagnostics failed: {0}</source>
         <extracomment>Three solves in a row slower than this (ms) move later solves off the GUI thread. Diagnostics are computed this long (ms) after the last new result (one per pause in typing). Sessions with more touches than this are solved on a worker thread from the start. Leave-one-out variant of the live diagnostics (see :func:`core.analysis.diagnostics.diagnose`).</extracomment>
         <translation>诊断失败：{0}</translation>

@@ -56,6 +56,7 @@ from core.analysis.slips import typed_text  # noqa: E402
 from core.calibration.pairs import point_sigma  # noqa: E402
 from core.model.provenance import read_fields  # noqa: E402
 from core.model.session import Session, Track  # noqa: E402
+from core.solve import follow_diagnostics  # noqa: E402
 from tests.support.synthetic import spread_points  # noqa: E402
 from tests.support.synthetic_extra import as_typed, dual_session, positioner_session  # noqa: E402
 from tests.support.synthetic_linear import track_touches  # noqa: E402
@@ -179,7 +180,7 @@ def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
     size = float(np.linalg.norm(np.asarray(vals) - np.asarray(original)))
     sigma = clean.sigma(get_touch(clean, key).alignment)
     r = core.solve(bad)
-    d = diagnose(bad, r, loo="linear")
+    r, d = follow_diagnostics(bad, r, diagnose(bad, r, loo="linear"))  # as basecal solve and the GUI do
     named = [o.where for o in d.outliers] == [where]
     one_of = not named and any(t.where == where and t.candidate for t in d.touches)
     wrong = any(o.where != where for o in d.outliers)

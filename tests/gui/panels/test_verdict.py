@@ -2,6 +2,7 @@
 suspect) and the "did you mean" suggestion is applied with one click, as one undoable edit."""
 from __future__ import annotations
 
+import copy
 from pathlib import Path
 
 import numpy as np
@@ -178,3 +179,32 @@ def test_each_alternative_is_a_button_too(main_window):
     assert w.ctl.session.pairs[0].touches[2].slave[0] == 1446.595 and w.ctl.undo_stack.count() == 1
     assert w.ctl.results.pairs[0].transform == pytest.approx(clean, abs=1e-9)
     assert not banner.isVisibleTo(w)
+
+
+def test_the_frame_on_screen_leaves_out_the_point_the_diagnostics_name(main_window):
+    """P2's master Z typed 10 mm high among the paper's 4 points: the rest fit without any one point, so the fit
+    alone keeps all 4, dragged; a tens digit explains P2 and no slip the others, so the diagnostics name P2, and
+    once they arrive the frame on screen is that of P1, P3 and P4 (P2 keeps its residual in the table)."""
+    from tests.support.synthetic_extra import as_typed, dual_session
+
+    s = as_typed(dual_session(np.random.default_rng(1), 0.3))
+    s.pairs[0].touches[1].master[2] = round(s.pairs[0].touches[1].master[2] + 10.0, 3)
+    dragged = solve(s).pairs[0]
+    assert dragged.left_out == ()
+    without = copy.deepcopy(s)
+    without.pairs[0].touches[1].enabled = False
+    meant = solve(without).pairs[0].transform
+    w = main_window(None, session=s)
+    w.ctl.wait_idle(30_000)
+    w.tabs.setCurrentWidget(w.robots_tab)
+    assert w.ctl.results.pairs[0].left_out == ("pairs[0].touches[1]",)
+    assert w.ctl.results.pairs[0].transform == pytest.approx(meant, abs=1e-12)
+    panel = w.robots_tab.results
+    shown = [panel.matrix_table.item(r, 3).text() for r in range(3)]
+    assert shown == [f"{v:.6f}" for v in meant[:3, 3]] != [f"{v:.6f}" for v in dragged.transform[:3, 3]]
+    assert "P2 is the outlier" in panel.verdict_banner.label.text()
+    assert w.ctl.results.pairs[0].residuals[1] > 5.0
+    m = w.robots_tab.views[0].point_model()
+    tip = m.data(m.index(1, m.column_of("residual")), Qt.ItemDataRole.ToolTipRole)
+    assert "Left out of the fit: the results are those of the other touches" in tip and "untick" not in tip
+    assert "Left out" not in m.data(m.index(0, m.column_of("residual")), Qt.ItemDataRole.ToolTipRole)

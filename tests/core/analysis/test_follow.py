@@ -1,0 +1,198 @@
+"""The fit follows the diagnostics: a touch they name is left out of the reported fit, not kept there dragging it.
+
+The ground truth is the fit of the same session with that touch disabled: leaving a touch out of a fit must give
+exactly that fit, while the touch keeps its (large) residual in the tables.
+"""
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+import core
+from core.analysis.diagnostics import diagnose
+from core.solve import fit_left_out, follow_diagnostics
+from tests.support.synthetic_extra import as_typed, dual_session, positioner_session
+
+H1, H2 = "positioners[0].axes[1].touches[0]", "positioners[0].axes[1].touches[1]"
+B3 = "positioners[0].axes[0].touches[2]"
+P2 = "pairs[0].touches[1]"
+
+
+def _tens_slip(s, where: str, field: str, component: int):
+    """``s`` with one typed value of the touch at ``where`` 10 mm too high (its tens digit one off)."""
+    bad = copy.deepcopy(s)
+    t = _touch(bad, where)
+    values = list(getattr(t, field))
+    values[component] = round(values[component] + 10.0, 3)
+    setattr(t, field, values)
+    return bad
+
+
+def _touch(s, where: str):
+    """The touch at session path ``where`` (``positioners[0].axes[k].touches[i]`` or ``pairs[q].touches[i]``)."""
+    (kind, first), *rest = [(p.split("[")[0], int(p.split("[")[1].rstrip("]"))) for p in where.split(".")]
+    if kind == "pairs":
+        return s.pairs[first].touches[rest[0][1]]
+    return s.positioners[first].axes[rest[0][1]].touches[rest[1][1]]
+
+
+def _without(s, where: str):
+    """``s`` with the touch at ``where`` disabled: the fit the reported one must equal once that touch is left out."""
+    out = copy.deepcopy(s)
+    _touch(out, where).enabled = False
+    return out
+
+
+def _same_axes(a, b) -> bool:
+    return all(np.allclose(x.origin, y.origin, atol=1e-9) and np.allclose(x.direction, y.direction, atol=1e-12)
+               for x, y in zip(a.axes, b.axes))
+
+
+def test_a_positioner_fit_leaves_out_the_touch_the_diagnostics_name_not_the_one_its_robust_start_chose():
+    """H2's Z typed 10 mm high on the paper's 4 turn touches: without H1 the rest fit a little better than without
+    H2, so the robust start leaves H1 out and keeps the slip; the diagnostics name H2 (a tens digit explains it, no
+    slip explains H1).  The reported fit is then the fit without H2, and H2 keeps its full residual."""
+    clean = as_typed(positioner_session(np.random.default_rng(0), 0.1))
+    bad = _tens_slip(clean, H2, "xyz", 2)
+    assert fit_left_out(core.solve(bad), "positioners[0]") == (H1,)  # the robust start alone chooses the wrong one
+    r = core.solve(bad, diagnostics=True)
+    fit = r.positioners[0][1]
+    assert fit.left_out == (H2,)
+    assert _same_axes(fit, core.solve(_without(bad, H2)).positioners[0][1])
+    assert fit.axes[1].residuals[1] > 5.0  # the slip stays in the tables, where the operator sees it
+    d = r.diagnostics
+    assert [o.where for o in d.outliers] == [H2] and d.verdict.state == "inconsistent"
+    assert d.verdict.calibrations[0].suspect_labels == ("H2",)
+    assert r.to_dict()["positioners"][0]["left_out"] == [H2]
+
+
+def test_a_pair_fit_leaves_out_the_point_a_slip_explains_where_its_robust_start_saw_several_choices():
+    """P2's master Z typed 10 mm high among the paper's 4 points: the rest fit without any one of P1..P4, so the
+    robust start keeps the ordinary fit (dragged); a tens digit explains P2 and nothing explains the others, so the
+    diagnostics name it, and the reported frame is that of P1, P3, P4."""
+    clean = as_typed(dual_session(np.random.default_rng(1), 0.3))
+    bad = _tens_slip(clean, P2, "master", 2)
+    assert core.solve(bad).pairs[0].left_out == ()
+    r = core.solve(bad, diagnostics=True)
+    fit = r.pairs[0]
+    assert fit.left_out == (P2,)
+    assert np.allclose(fit.transform, core.solve(_without(bad, P2)).pairs[0].transform, atol=1e-12)
+    assert fit.residuals[1] > 5.0
+    dragged = core.solve(bad).pairs[0].transform
+    truth = core.solve(_without(clean, P2)).pairs[0].transform
+    assert np.linalg.norm(fit.transform[:3, 3] - truth[:3, 3]) < 1e-9 < np.linalg.norm(dragged[:3, 3] - truth[:3, 3])
+    assert [o.where for o in r.diagnostics.outliers] == [P2]
+    assert r.to_dict()["pairs"][0]["left_out"] == [P2] and "left_out" not in core.solve(clean).to_dict()["pairs"][0]
+
+
+def test_follow_returns_the_same_answer_when_the_fit_already_agrees():
+    """A clean session, and the paper's sample with B3's Z negated (the robust start leaves B3 out itself): nothing
+    is fitted again."""
+    clean = as_typed(positioner_session(np.random.default_rng(0), 0.1))
+    bad = copy.deepcopy(clean)
+    t = _touch(bad, B3)
+    t.xyz = [t.xyz[0], t.xyz[1], -t.xyz[2]]
+    for s in (clean, bad):
+        r = core.solve(s)
+        d = diagnose(s, r, loo="linear")
+        assert follow_diagnostics(s, r, d) == (r, d)
+    assert core.solve(bad).positioners[0][1].left_out == (B3,)
+    assert core.solve(clean).positioners[0][1].left_out == ()
+
+
+def test_leave_out_gives_the_fit_without_the_touch_and_keeps_its_residual():
+    s = as_typed(positioner_session(np.random.default_rng(4), 0.1))
+    r = core.solve(s, leave_out={B3})
+    fit, ref = r.positioners[0][1], core.solve(_without(s, B3)).positioners[0][1]
+    assert fit.left_out == (B3,) and _same_axes(fit, ref)
+    assert fit.axes[0].residuals[2] is not None and ref.axes[0].residuals[2] is None
+    assert fit.dof == ref.dof + 3 and fit.chi2 > ref.chi2  # judged on every touch, the one left out too
+    q = as_typed(dual_session(np.random.default_rng(4), 0.3))
+    pair, ref_p = core.solve(q, leave_out={P2}).pairs[0], core.solve(_without(q, P2)).pairs[0]
+    assert pair.left_out == (P2,) and np.allclose(pair.transform, ref_p.transform, atol=1e-12)
+    assert pair.residuals[1] is not None and ref_p.residuals[1] is None
+
+
+def test_leave_out_is_ignored_where_the_rest_could_not_determine_the_fit():
+    """Two of an axis' 4 touches, or two of a pair's 4 points, leave too few: the ordinary fit stays."""
+    s = as_typed(positioner_session(np.random.default_rng(4), 0.1))
+    both = {B3, "positioners[0].axes[0].touches[3]"}
+    fit, ref = core.solve(s, leave_out=both).positioners[0][1], core.solve(s).positioners[0][1]
+    assert fit.left_out == () and _same_axes(fit, ref)
+    q = as_typed(dual_session(np.random.default_rng(4), 0.3))
+    pair = core.solve(q, leave_out={P2, "pairs[0].touches[2]"}).pairs[0]
+    assert pair.left_out == () and np.array_equal(pair.transform, core.solve(q).pairs[0].transform)
+
+
+def test_the_report_marks_the_touch_left_out_of_the_fit():
+    from core.export.report_html import build_report
+
+    clean = as_typed(dual_session(np.random.default_rng(1), 0.3))
+    bad = _tens_slip(clean, P2, "master", 2)
+    r = core.solve(bad, diagnostics=True)
+    html = build_report(bad, r).html
+    rows = [row for row in (chunk.split("</tr>")[0] for chunk in html.split("<tr>")) if "(left out)" in row]
+    assert len(rows) == 1 and f"{r.pairs[0].residuals[1]:.3f} (left out)" in rows[0] and ">P2<" in rows[0]
+    assert html.count("the fit leaves this touch out (a gross error)") == 1  # the note under that table
+    assert "(left out)" not in build_report(clean, core.solve(clean, diagnostics=True)).html
+
+
+def test_a_tracked_pair_leaves_out_the_one_touch_named():
+    """Robot B on a track: the pair fit without P3 (its slave reading, its track value and all) is the fit of the
+    session with P3 disabled; two named touches are more than its robust fit leaves out, and change nothing."""
+    from tests.support.synthetic_linear import track_positioner_session
+
+    s = track_positioner_session()
+    p3 = "pairs[0].touches[2]"
+    fit = core.solve(s, leave_out={p3}).pairs[0]
+    ref = core.solve(_without(s, p3)).pairs[0]
+    assert fit.left_out == (p3,) and np.allclose(fit.transform, ref.transform, atol=1e-9)
+    assert np.allclose(fit.slave_track, ref.slave_track, atol=1e-12) and fit.residuals[2] is not None
+    two = core.solve(s, leave_out={p3, "pairs[0].touches[3]"}).pairs[0]
+    assert two.left_out == () and np.array_equal(two.transform, core.solve(s).pairs[0].transform)
+
+
+def test_the_command_line_reports_and_exports_the_fit_without_the_named_touch(tmp_path, capsys):
+    """``basecal solve --json``, ``basecal check --json`` and ``basecal fk`` give the frame or axes without the
+    touch the verdict names, as the export does."""
+    import json
+
+    from core.cli.main import EXIT_INCONSISTENT, run
+
+    clean = as_typed(dual_session(np.random.default_rng(1), 0.3))
+    path = tmp_path / "p2.yaml"
+    core.save_session(_tens_slip(clean, P2, "master", 2), path)
+    meant = core.solve(_without(core.load_session(path), P2)).pairs[0].transform
+    assert run(["solve", str(path), "--json"]) == EXIT_INCONSISTENT
+    (doc,) = [json.loads(capsys.readouterr().out)]
+    assert doc["pairs"][0]["left_out"] == [P2] and np.allclose(doc["pairs"][0]["transform"], meant, atol=1e-9)
+    run(["check", str(path), "--json"])
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["results"]["pairs"][0]["left_out"] == [P2] and doc["diagnostics"]["outliers"] == [P2]
+    pos = tmp_path / "h2.yaml"
+    bad = _tens_slip(as_typed(positioner_session(np.random.default_rng(0), 0.1)), H2, "xyz", 2)
+    core.save_session(bad, pos)
+    fit = core.solve(_without(bad, H2)).positioners[0][1]
+    run(["fk", str(pos), "--positioner", "HBS150", "--joints", "30", "45", "--json"])
+    tcp = np.array(json.loads(capsys.readouterr().out)["tcp"])
+    dragged = core.solve(bad).positioners[0][1].forward_kinematics(np.radians([30.0, 45.0]))
+    expected = fit.forward_kinematics(np.radians([30.0, 45.0]))
+    assert np.allclose(tcp, expected, atol=1e-9) and not np.allclose(tcp, dragged, atol=1e-3)
+
+
+def test_a_track_from_its_own_touches_leaves_out_the_one_touch_named():
+    from core.model.session import Session, Track
+    from tests.support.synthetic_linear import track_touches
+
+    s = Session(robots=["A", "B"], touch_sigma={"laser": 0.1, "visual": 0.3},
+                tracks=[Track("B", track_touches(np.random.default_rng(5), 0.1))])
+    t3 = "tracks[0].touches[2]"
+    fit = core.solve(s, leave_out={t3}).track("B")
+    without = copy.deepcopy(s)
+    without.tracks[0].touches[2].enabled = False
+    ref = core.solve(without).track("B")
+    assert fit.left_out == (t3,) and np.allclose(fit.travel, ref.travel, atol=1e-12)
+    assert fit.residuals[2] is not None and ref.residuals[2] is None
+    assert core.solve(s, leave_out={t3}).to_dict()["tracks"][0]["left_out"] == [t3]
+    assert core.solve(s).track("B").left_out == () and "left_out" not in core.solve(s).to_dict()["tracks"][0]
