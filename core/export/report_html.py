@@ -55,6 +55,10 @@ table.data { border-collapse: collapse; margin-bottom: 6pt; }
 table.data th { background-color: #dfe6ee; font-weight: bold; font-size: 8pt; text-align: left; }
 table.data td { font-size: 8pt; }
 table.data td.caption { font-size: 10pt; font-weight: bold; background-color: #ffffff; border-style: none; }
+table.wide { border-collapse: collapse; margin-bottom: 6pt; }
+table.wide th { background-color: #dfe6ee; font-weight: bold; font-size: 7pt; text-align: left; }
+table.wide td { font-size: 7pt; }
+table.wide td.caption { font-size: 10pt; font-weight: bold; background-color: #ffffff; border-style: none; }
 table.info td { font-size: 9.5pt; }
 td.num { text-align: right; }
 td.pass { background-color: #c8efc8; font-weight: bold; }
@@ -65,6 +69,10 @@ p.caption { font-size: 8pt; color: #444; margin-bottom: 10pt; }
 """
 
 
+#: A data table of more columns than this is set in a smaller font (class ``wide``).
+WIDE_COLUMNS = 10
+
+
 def _table(head: Sequence[str], rows: Sequence[Sequence[Any]], num_cols: Sequence[int] = (), cls: str = "data",
            caption: str = "") -> str:
     """An HTML table; cells are text (escaped) or ``(text, css_class)`` tuples.
@@ -72,6 +80,8 @@ def _table(head: Sequence[str], rows: Sequence[Sequence[Any]], num_cols: Sequenc
     ``caption`` is a title row in the table head, so that it never ends up alone at
     the foot of a page (QTextDocument has no keep-with-next) and repeats on the next.
     """
+    if cls == "data" and len(head) > WIDE_COLUMNS:
+        cls = "wide"  # a smaller font: at 8 pt a tracked pair's 11 columns broke "alignment" and 7-digit numbers mid-word
     out = [f'<table class="{cls}" border="1" cellspacing="0" cellpadding="3" width="100%">', "<thead>"]
     if caption:
         out.append(f'<tr><td class="caption" colspan="{len(head)}">{_e(caption)}</td></tr>')

@@ -114,6 +114,22 @@ def test_pdf_text_keeps_its_point_size(bundle):
     assert 7 < body < 14, body  # 8-9.5 pt text, not shrunk to device pixels
 
 
+def test_no_word_of_a_wide_touch_table_is_broken(qtbot, tmp_path):
+    """A tracked pair's table has 11 columns: at 8 pt Qt broke its "alignment" header as "alignmen / t"; set in
+    7 pt (class ``wide``), every header and number of every touch table stays whole."""
+    s = load_session(SAMPLES / "track_positioner.yaml")
+    html = build_report(s, solve(s)).html
+    wide = re.findall(r'<table class="wide".*?colspan="\d+">([^<]*)<', html, re.S)
+    assert wide == ["Robot pairs (the slave&#x27;s base in the master&#x27;s base)",  # 12 columns: pose and sigmas
+                    "Pair A \u2190 B (least_squares): master and slave readings"]  # the others keep 8 pt
+    render_pdf(build_report(s, solve(s)), tmp_path / "r.pdf")
+    words = re.findall(r"<word [^>]*>([^<]*)</word>", tool("pdftotext", "-bbox", str(tmp_path / "r.pdf"), "-"))
+    # the two axes', the pair's and the track's headers (and a header repeated on the next page), each whole
+    assert {w for w in words if w.startswith("alignmen")} == {"alignment"} and words.count("alignment") >= 4
+    for t in s.pairs[0].touches:
+        assert all(f"{v:.3f}" in words for v in t.master + t.slave)
+
+
 def test_pdf_has_every_figure_at_print_resolution_and_none_is_empty(bundle, tmp_path):
     _, r, out = bundle
     report = build_report(r.session, r)
