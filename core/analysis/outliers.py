@@ -3,7 +3,10 @@
 For each used touch: its residual, the normalised residual of
 :func:`core.analysis.statistics.touch_statistics`, the outlier flag of
 :func:`core.analysis.statistics.snoop`, and the change of the results when the
-touch is left out (an exact refit, or the one-step linear update).
+touch is left out (an exact refit, or the one-step linear update).  When the
+reported fit left touches out (a gross slip: ``fit.left_out``), that change is
+measured by the refit without the touch and without them (:func:`_without_left_out`);
+its chi-square, for the deletion test, is that of the refit without the touch alone.
 """
 from __future__ import annotations
 
@@ -141,6 +144,19 @@ def _mode(loo: str, n: int, chi2: float, dof: int) -> str:
     return loo
 
 
+def _without_left_out(new: Any, st: TouchStat, gone: list[tuple[int, int]], refit: Any) -> Any:
+    """The fit to measure touch ``st``'s influence by: ``new`` (the refit without it), or, when the reported fit
+    left touches out (``gone``: their keys), the refit without it and without them, as the reported fit is.
+
+    The refit without one touch keeps a gross slip the reported fit left out, and is dragged by it: without
+    that, the tilt touches' "leaving it out" read 3.8 deg on the paper's 4 + 4 touches with a turn touch
+    10 mm off, their own influence being 0.05 mm.  Its chi-square (the deletion test) is still that of
+    ``new``.  ``refit(keys)`` is the fit without the touches ``keys`` (or None: then ``new``)."""
+    if not gone or st.key in gone:
+        return new
+    return refit([st.key, *gone]) or new
+
+
 def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, session: Session, loo: str) -> list[TouchDiagnostic]:
     ang = 1.0 / session.units.angle_to_rad
     stats, chi2, dof = _positioner_stats(pos, p_index, fit, session)
@@ -151,6 +167,7 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
 
     flagged, clean = snoop(stats, chi2, dof, refit)
     loo_out: dict[tuple[int, int], tuple[dict | None, str | None]] = {}
+    gone = [st.key for st in stats if st.where in fit.left_out]
     first = [a.feature for a in fit.axes]
     loo = _mode(loo, len(stats), chi2, dof)
     stepped = [st for st in stats if st.step is not None]
@@ -172,14 +189,15 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
             if new is None:
                 loo_out[st.key] = (None, err)
                 continue
-            axes, shift, rot = axis_changes([(a.name, a.origin, a.direction) for a in new.axes], fit, ang)
-            ft, fr = frame_change(new.axes[0].frame, fit.axes[0].frame)
             _, c2, d2 = _positioner_stats(pos, p_index, new, session)
             c2 = _ml_chi2(new, c2, d2)
+            moved = _without_left_out(new, st, gone, lambda keys: _refit_positioner(pos, p_index, session, keys)[0])
+            axes, shift, rot = axis_changes([(a.name, a.origin, a.direction) for a in moved.axes], fit, ang)
+            ft, fr = frame_change(moved.axes[0].frame, fit.axes[0].frame)
             d: dict[str, Any] = {"shift": shift, "rotation": rot * ang, "axes": axes, "frame": {"translation": ft, "rotation": fr * ang},
                                  **loo_fit_stats(c2, d2)}
-            if new.link_length is not None and fit.link_length is not None:
-                d["link_length"] = new.link_length - fit.link_length
+            if moved.link_length is not None and fit.link_length is not None:
+                d["link_length"] = moved.link_length - fit.link_length
             loo_out[st.key] = (d, None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 
@@ -258,6 +276,7 @@ def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[To
 
     flagged, clean = snoop(stats, chi2, dof, refit)
     loo_out: dict[tuple[int, int], tuple[dict | None, str | None]] = {}
+    gone = [st.key for st in stats if st.where in fit.left_out]
     T = fit.transform
     loo = _mode(loo, len(stats), chi2, dof)
     for st in stats:
@@ -274,7 +293,8 @@ def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[To
                 continue
             _, c2, d2 = _pair_stats(trial, new, in_session)
             c2 = _ml_pair_chi2(trial, in_session, c2, d2, new.slave_track is not None, fit.index)
-            loo_out[st.key] = ({**_pair_change(new.transform, T, fit.centroid, ang), **loo_fit_stats(c2, d2)}, None)
+            moved = _without_left_out(new, st, gone, lambda keys: _refit_pair(pair, fit, session, keys)[0])
+            loo_out[st.key] = ({**_pair_change(moved.transform, T, fit.centroid, ang), **loo_fit_stats(c2, d2)}, None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 
 

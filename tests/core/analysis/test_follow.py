@@ -8,6 +8,7 @@ from __future__ import annotations
 import copy
 
 import numpy as np
+import pytest
 
 import core
 from core.analysis.diagnostics import diagnose
@@ -196,3 +197,21 @@ def test_a_track_from_its_own_touches_leaves_out_the_one_touch_named():
     assert fit.residuals[2] is not None and ref.residuals[2] is None
     assert core.solve(s, leave_out={t3}).to_dict()["tracks"][0]["left_out"] == [t3]
     assert core.solve(s).track("B").left_out == () and "left_out" not in core.solve(s).to_dict()["tracks"][0]
+
+
+def test_leaving_out_a_touch_is_measured_against_the_fit_as_reported():
+    """The reported fit leaves H2 out; leaving out B1 as well moves it as leaving out B1 moves the fit of the session
+    without H2 (0.35 deg), not as the refit without B1 alone, which keeps H2's slip and turns 3.8 deg.  The deletion
+    test still judges the rest with H2 in it."""
+    clean = as_typed(positioner_session(np.random.default_rng(0), 0.1))
+    bad = _tens_slip(clean, H2, "xyz", 2)
+    d = core.solve(bad, diagnostics=True).diagnostics
+    without_h2 = _without(bad, H2)
+    ref = diagnose(without_h2, core.solve(without_h2), loo="refit")
+    for k in range(4):
+        where = f"positioners[0].axes[0].touches[{k}]"
+        mine, theirs = (next(t for t in x.touches if t.where == where) for x in (d, ref))
+        assert mine.loo["rotation"] == pytest.approx(theirs.loo["rotation"], abs=1e-9)
+        assert mine.loo["shift"] == pytest.approx(theirs.loo["shift"], abs=1e-9)
+        assert mine.loo["chi2"] > 1000  # the deletion test: without B1 the rest, H2 among them, is still inconsistent
+    assert max(t.loo["rotation"] for t in d.touches if t.where.startswith("positioners[0].axes[0]")) < 1.0
