@@ -26,7 +26,9 @@ def _num(v: float | None, digits: int) -> str:
 def touches_csv(results: Results) -> str:
     """Every positioner, pair and track touch (and check) with its residual, in the session's units: the track
     value of a pair touch whose slave rides a track and of a track's own touch, and where its values came from
-    (``source``: ``typed``, ``controller`` or the fields read, :func:`core.model.provenance.source_text`)."""
+    (``source``: ``typed``, ``controller`` or the fields read, :func:`core.model.provenance.source_text`).
+    ``used`` is ``yes``, ``no`` (not in the fit: disabled, incomplete, or a check) or ``left out`` (a gross
+    error the fit left out: its residual is to the fit of the others, :attr:`Results.left_out`)."""
     s = results.session
     L, A = s.units.length, s.units.angle
     ld = data_length_digits(s)
@@ -36,6 +38,11 @@ def touches_csv(results: Results) -> str:
             + [f"x ({L})", f"y ({L})", f"z ({L})", f"slave x ({L})", f"slave y ({L})", f"slave z ({L})", f"residual ({L})", f"track ({L})",
                "source"])
     rows: list[list[str]] = []
+    gone = results.left_out
+
+    def used(r: float | None, where: str) -> str:
+        return "left out" if r is not None and where in gone else _yn(r is not None)
+
     fits = {i: f for i, f in results.positioners}
     for p_i, pos in enumerate(s.positioners):
         fit = fits.get(p_i)
@@ -46,7 +53,7 @@ def touches_csv(results: Results) -> str:
                 r = res[i] if i < len(res) else None
                 joints = [_num(v, 6) for v in t.joints] + [""] * (n_j - len(t.joints))
                 rows.append(["positioner", f"{pos.name}/{axis.name}", pos.measured_by, str(i + 1), t.label, _yn(t.enabled),
-                             _yn(r is not None), t.alignment, pos.feature_of(k, t)] + joints[:n_j]
+                             used(r, f"positioners[{p_i}].axes[{k}].touches[{i}]"), t.alignment, pos.feature_of(k, t)] + joints[:n_j]
                             + [_num(v, ld) for v in t.xyz] + ["", "", "", _num(r, ld), "", source_text(t)])
         for i, t in enumerate(pos.checks):
             joints = [_num(v, 6) for v in t.joints] + [""] * (n_j - len(t.joints))
@@ -65,15 +72,17 @@ def touches_csv(results: Results) -> str:
                 else:
                     r = None
                 rows.append([kind, f"{pair.master}-{pair.slave}", f"{pair.master} (master) / {pair.slave} (slave)", str(i + 1),
-                             t.label, _yn(t.enabled), _yn(kind == "pair" and r is not None), t.alignment, ""] + [""] * n_j
+                             t.label, _yn(t.enabled), used(r, f"pairs[{q_i}].touches[{i}]") if kind == "pair" else "no", t.alignment, ""]
+                            + [""] * n_j
                             + [_num(v, ld) for v in t.master] + [_num(v, ld) for v in t.slave]
                             + [_num(r, ld), _num(t.track, ld), source_text(t)])
-    for track in s.tracks:
+    for k, track in enumerate(s.tracks):
         fit_t = results.track(track.robot)
         res_t: tuple = fit_t.residuals if fit_t is not None else ()
         for i, t in enumerate(track.touches):
             r = res_t[i] if i < len(res_t) else None
-            rows.append(["track", f"track of {track.robot}", track.robot, str(i + 1), t.label, _yn(t.enabled), _yn(r is not None),
+            rows.append(["track", f"track of {track.robot}", track.robot, str(i + 1), t.label, _yn(t.enabled),
+                         used(r, f"tracks[{k}].touches[{i}]"),
                          t.alignment, ""] + [""] * n_j + [_num(v, ld) for v in t.xyz] + ["", "", "", _num(r, ld), _num(t.track, ld),
                                                                                      source_text(t)])
     return _csv([head] + rows)

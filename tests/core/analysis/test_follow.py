@@ -215,3 +215,17 @@ def test_leaving_out_a_touch_is_measured_against_the_fit_as_reported():
         assert mine.loo["shift"] == pytest.approx(theirs.loo["shift"], abs=1e-9)
         assert mine.loo["chi2"] > 1000  # the deletion test: without B1 the rest, H2 among them, is still inconsistent
     assert max(t.loo["rotation"] for t in d.touches if t.where.startswith("positioners[0].axes[0]")) < 1.0
+
+
+def test_touches_csv_says_which_touch_the_fit_left_out():
+    import csv
+    import io
+
+    from core.export.tables import touches_csv
+
+    clean = as_typed(dual_session(np.random.default_rng(1), 0.3))
+    bad = _tens_slip(clean, P2, "master", 2)
+    rows = list(csv.DictReader(io.StringIO(touches_csv(core.solve(bad, diagnostics=True)))))
+    assert [r["used"] for r in rows if r["kind"] == "pair"] == ["yes", "left out", "yes", "yes"]
+    assert float(rows[1]["residual (mm)"]) > 5.0
+    assert [r["used"] for r in csv.DictReader(io.StringIO(touches_csv(core.solve(clean))))] == ["yes"] * 4
