@@ -37,7 +37,7 @@ from calib_gui.tr import QT_TR_NOOP, tr
 from core.analysis.nominal import nominal_checks, tolerance_of
 from core.geometry.poses import CONVENTIONS, pose_labels, pose_values
 from core.io.point_csv import parse_number
-from core.model.paths import SessionPath
+from core.model.paths import SessionPath, touch_label
 from core.model.session import Session
 
 from ..controller import SessionController
@@ -223,6 +223,15 @@ class PositionerResultsPanel(ResultsPanel):
                 return res, f
         return None
 
+    def _used_text(self, left_out: Sequence[str], k: int, with_residual: int, touches: Sequence[Any]) -> str:
+        """How many of axis ``k``'s touches the fit uses, naming those it left out (a gross slip keeps its residual)."""
+        prefix = f"{SessionPath(positioner=self.index, axis=k)}.touches["
+        out = [int(w[len(prefix):-1]) for w in left_out if w.startswith(prefix)]
+        text = tr("{0} of {1}").format(with_residual - len(out), len(touches))
+        if out:
+            text += tr(" ({0} left out of the fit)").format(", ".join(touch_label(touches[i], i) for i in out))
+        return text
+
     def refresh(self) -> None:
         s = self.ctl.session
         L, A = s.units.length, s.units.angle
@@ -254,7 +263,7 @@ class PositionerResultsPanel(ResultsPanel):
             f["direction"].setText(vec(a.direction, 5) + (f" {PM} {sg['direction'] * ang:.3f} {A}" if sg else ""))
             f["radius"].setText(pm(a.radius, sg.get("radius"), unit=L))
             f["residuals"].setText(f"{a.rms:.3f} / {a.max:.3f} {L}")
-            f["used"].setText(tr("{0} of {1}").format(len(a.used), len(axis.touches)))
+            f["used"].setText(self._used_text(fit.left_out, k, len(a.used), axis.touches))
             f["frame"].setText(pose_text(self.convention, a.frame, s))
         sig = (fit.sigma or {}) if fit else {}
         if fit is not None and fit.link_length is not None:

@@ -702,7 +702,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</tra
         <translation>SUSPECT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="248"/>
+        <location filename="../../calib_gui/panels/results.py" line="257"/>
         <location filename="../../calib_gui/views/cell_graph.py" line="33"/>
         <source>not solved</source>
         <translation>not solved</translation>
@@ -1792,7 +1792,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="93"/>
-        <location filename="../../calib_gui/panels/results.py" line="234"/>
+        <location filename="../../calib_gui/panels/results.py" line="243"/>
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1963,72 +1963,77 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>Tolerance {0}: must be a positive number (empty for the 3-sigma rule), got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="231"/>
+        <location filename="../../calib_gui/panels/results.py" line="232"/>
+        <source> ({0} left out of the fit)</source>
+        <translation> ({0} left out of the fit)</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="240"/>
         <source>No positioner: add one with &apos;Add positioner&apos;</source>
         <translation>No positioner: add one with &apos;Add positioner&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="240"/>
+        <location filename="../../calib_gui/panels/results.py" line="249"/>
         <source>{0}: axes in {1}&apos;s base ({2} fit)</source>
         <translation>{0}: axes in {1}&apos;s base ({2} fit)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="243"/>
+        <location filename="../../calib_gui/panels/results.py" line="252"/>
         <source>Axis {0}: {1}</source>
         <translation>Axis {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="252"/>
+        <location filename="../../calib_gui/panels/results.py" line="261"/>
         <source>{0} {1} across / {2} along {3}</source>
         <translation>{0} {1} across / {2} along {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="257"/>
+        <location filename="../../calib_gui/panels/results.py" line="230"/>
         <source>{0} of {1}</source>
         <translation>{0} of {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="266"/>
+        <location filename="../../calib_gui/panels/results.py" line="275"/>
         <source>— (needs two solved axes)</source>
         <translation>— (needs two solved axes)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="277"/>
+        <location filename="../../calib_gui/panels/results.py" line="286"/>
         <source>Centre of the first feature&apos;s circle, on the axis line</source>
         <translation>Centre of the first feature&apos;s circle, on the axis line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="278"/>
+        <location filename="../../calib_gui/panels/results.py" line="287"/>
         <source>1-sigma of the origin across the axis (what matters) / along it</source>
         <translation>1-sigma of the origin across the axis (what matters) / along it</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="279"/>
+        <location filename="../../calib_gui/panels/results.py" line="288"/>
         <source>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</source>
         <translation>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="324"/>
+        <location filename="../../calib_gui/panels/results.py" line="333"/>
         <source>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</source>
         <translation>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="328"/>
+        <location filename="../../calib_gui/panels/results.py" line="337"/>
         <source>— no rule</source>
         <translation>— no rule</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="328"/>
+        <location filename="../../calib_gui/panels/results.py" line="337"/>
         <source>No sigma for this quantity: give a tolerance</source>
         <translation>No sigma for this quantity: give a tolerance</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="332"/>
+        <location filename="../../calib_gui/panels/results.py" line="341"/>
         <source>✔ PASS (≤ {0})</source>
         <translation>✔ PASS (≤ {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="332"/>
+        <location filename="../../calib_gui/panels/results.py" line="341"/>
         <source>✖ FAIL (&gt; {0})</source>
         <translation>✖ FAIL (&gt; {0})</translation>
     </message>

@@ -702,7 +702,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
         <translation>可疑</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="248"/>
+        <location filename="../../calib_gui/panels/results.py" line="257"/>
         <location filename="../../calib_gui/views/cell_graph.py" line="33"/>
         <source>not solved</source>
         <translation>未求解</translation>
@@ -1792,7 +1792,7 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="93"/>
-        <location filename="../../calib_gui/panels/results.py" line="234"/>
+        <location filename="../../calib_gui/panels/results.py" line="243"/>
         <source>—</source>
         <translation>—</translation>
     </message>
@@ -1963,72 +1963,77 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>公差 {0}：必须为正数（留空则按 3σ 规则），输入为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="231"/>
+        <location filename="../../calib_gui/panels/results.py" line="232"/>
+        <source> ({0} left out of the fit)</source>
+        <translation>（{0} 已排除在拟合之外）</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/results.py" line="240"/>
         <source>No positioner: add one with &apos;Add positioner&apos;</source>
         <translation>没有变位机：请用“添加变位机”添加</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="240"/>
+        <location filename="../../calib_gui/panels/results.py" line="249"/>
         <source>{0}: axes in {1}&apos;s base ({2} fit)</source>
         <translation>{0}：{1} 基座中的轴（{2} 拟合）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="243"/>
+        <location filename="../../calib_gui/panels/results.py" line="252"/>
         <source>Axis {0}: {1}</source>
         <translation>轴 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="252"/>
+        <location filename="../../calib_gui/panels/results.py" line="261"/>
         <source>{0} {1} across / {2} along {3}</source>
         <translation>{0} 横向 {1} / 沿轴 {2} {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="257"/>
+        <location filename="../../calib_gui/panels/results.py" line="230"/>
         <source>{0} of {1}</source>
         <translation>{0} / {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="266"/>
+        <location filename="../../calib_gui/panels/results.py" line="275"/>
         <source>— (needs two solved axes)</source>
         <translation>—（需要两个已求解的轴）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="277"/>
+        <location filename="../../calib_gui/panels/results.py" line="286"/>
         <source>Centre of the first feature&apos;s circle, on the axis line</source>
         <translation>第一个特征圆的圆心，位于轴线上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="278"/>
+        <location filename="../../calib_gui/panels/results.py" line="287"/>
         <source>1-sigma of the origin across the axis (what matters) / along it</source>
         <translation>原点的 1σ：垂直于轴（关键）/ 沿轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="279"/>
+        <location filename="../../calib_gui/panels/results.py" line="288"/>
         <source>Axis frame in the chosen convention: Z along the axis, X toward the feature at zero</source>
         <translation>按所选姿态约定的轴坐标系：Z 沿轴线，X 指向零位时的特征</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="324"/>
+        <location filename="../../calib_gui/panels/results.py" line="333"/>
         <source>actual {0}, nominal {1:g} {2}: |deviation| {3:.3f} {2}; rule: {4}</source>
         <translation>实际 {0}，名义 {1:g} {2}：|偏差| {3:.3f} {2}；判定规则：{4}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="328"/>
+        <location filename="../../calib_gui/panels/results.py" line="337"/>
         <source>— no rule</source>
         <translation>— 无判定规则</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="328"/>
+        <location filename="../../calib_gui/panels/results.py" line="337"/>
         <source>No sigma for this quantity: give a tolerance</source>
         <translation>该量没有 σ：请给出公差</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="332"/>
+        <location filename="../../calib_gui/panels/results.py" line="341"/>
         <source>✔ PASS (≤ {0})</source>
         <translation>✔ 合格（≤ {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/results.py" line="332"/>
+        <location filename="../../calib_gui/panels/results.py" line="341"/>
         <source>✖ FAIL (&gt; {0})</source>
         <translation>✖ 不合格（&gt; {0}）</translation>
     </message>

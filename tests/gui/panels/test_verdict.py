@@ -208,3 +208,19 @@ def test_the_frame_on_screen_leaves_out_the_point_the_diagnostics_name(main_wind
     tip = m.data(m.index(1, m.column_of("residual")), Qt.ItemDataRole.ToolTipRole)
     assert "Left out of the fit: the results are those of the other touches" in tip and "untick" not in tip
     assert "Left out" not in m.data(m.index(0, m.column_of("residual")), Qt.ItemDataRole.ToolTipRole)
+
+
+def test_the_results_say_which_touch_the_fit_left_out(main_window):
+    """H2's Z typed 10 mm high among the paper's 4 turn touches: the fit on screen leaves H2 out, and the turn
+    axis' results say so (its residual is still in the table)."""
+    from tests.support.synthetic_extra import as_typed, positioner_session
+
+    s = as_typed(positioner_session(np.random.default_rng(0), 0.1))
+    h2 = s.positioners[0].axes[1].touches[1]
+    h2.xyz = [h2.xyz[0], h2.xyz[1], round(h2.xyz[2] + 10.0, 3)]
+    w = main_window(None, session=s)
+    w.ctl.wait_idle(30_000)
+    assert w.ctl.results.positioners[0][1].left_out == ("positioners[0].axes[1].touches[1]",)
+    fields = w.positioner_tab.results.axis_fields
+    assert fields[0]["used"].text() == "4 of 4"
+    assert fields[1]["used"].text() == "3 of 4 (H2 left out of the fit)"
