@@ -405,8 +405,8 @@ def solve_known_angles(obs: list[Observation], obs_by_block: dict[int, list[Obse
     every axis and feature.  The model returned covers every touch, so those
     left out keep their full residual.
     """
-    keep = [o for o in obs if (o.block, o.index) not in leave_out]
-    if leave_out and len(keep) < len(obs) and determined(keep, fitted, links):
+    keep = [o for o in obs if (o.block, o.index) not in leave_out] if leave_out else obs
+    if len(keep) < len(obs) and determined(keep, fitted, links):
         by_block = {k: [o for o in b if (o.block, o.index) not in leave_out] for k, b in obs_by_block.items()}
         axes0 = initial_axes(by_block, fitted, kinds)
         model = KnownAngleModel(axes0, initial_features(axes0, keep, links, fitted), keep, links, fitted)

@@ -458,7 +458,7 @@ def _refine_rigid(slave: Array, master: Array, sigma2: Array, fit: Any, e2: Arra
     return best
 
 
-def rigid_without(slave: Array, master: Array, sigma2: Array, keep: NDArray[np.bool_]) -> Any:
+def rigid_without(slave: Array, master: Array, sigma2: Array, keep: NDArray[np.bool_]) -> RigidFit:
     """The weighted rigid fit of the points ``keep`` marks, with the residuals of every point (those left out keep
     their full residual); raises :class:`~core.errors.CalibrationError` when the points kept cannot fix a frame."""
     T = fit_rigid(slave[keep], master[keep], weights=1.0 / sigma2[keep]).transform

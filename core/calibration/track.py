@@ -215,8 +215,8 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     dof = 3 * len(used) + (3 * len(trk_used) if has_point else 0) - npar
     keep = np.ones(len(used) + (len(trk_used) if has_point else 0), bool)
     if robust:
-        paths = _row_paths(where, used, trk_used, track, session)[:len(keep)]
-        named = [j for j, p in enumerate(paths) if p in leave_out] if leave_out else []
+        paths = _row_paths(where, used, trk_used, track, session)[:len(keep)] if leave_out else []
+        named = [j for j, p in enumerate(paths) if p in leave_out]
         # one gross error must not drag the base or the travel
         T, d, P, keep = rows.robust(T, d, P, dof, named[0] if len(named) == 1 else None)
     r, J = rows.residuals(T, d, P)
