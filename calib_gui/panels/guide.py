@@ -14,7 +14,11 @@ says, in large type:
 * what is still missing for a result: each axis needs
   :data:`MIN_TOUCHES` complete, enabled touches at :data:`MIN_TOUCHES`
   different joint values (the fit's own requirement,
-  :mod:`core.calibration.positioner`).
+  :mod:`core.calibration.positioner`);
+* once there is a result whose touches do not agree (the positioner's verdict,
+  :mod:`core.analysis.verdict`), which touch to check instead, in red, and
+  on that touch's step a mark: a typo is found where the operator looks while
+  walking the plan, not only in the results column (:func:`verdict_text`).
 
 The text is made by pure functions (:func:`step_lines`, :func:`missing_text`)
 over session objects, so it is tested without a window; the panel only shows
@@ -38,6 +42,8 @@ from core.model.session import Positioner, Touch
 MIN_TOUCHES = 3
 #: Shortcuts of the panel's buttons (the positioner tab installs them).
 SKIP_KEY, BACK_KEY = "F8", "Shift+F8"
+#: The last line's colours: what is missing (amber), and touches that do not agree (the verdict's red).
+MISSING_STYLE, BAD_STYLE = "color: #7a4f00;", "color: #b00020; font-weight: bold;"
 
 
 @dataclass(frozen=True)
@@ -104,6 +110,20 @@ def missing_text(pos: Positioner) -> str:
     return tr("Enough touches for a result; every further touch makes it more certain")
 
 
+def verdict_text(verdict: Any | None) -> str:
+    """What to do when the touches do not agree (the positioner's :class:`~core.analysis.verdict.CalibrationVerdict`),
+    or "" when they do (or there is no verdict yet)."""
+    if verdict is None or verdict.state != "inconsistent":
+        return ""
+    labels = verdict.suspect_labels
+    if len(labels) == 1:
+        return tr("{0} does not fit the other touches: check what was typed, or touch it again").format(labels[0])
+    if labels:
+        return tr("One of {0} does not fit the other touches: check what was typed, or touch them again").format(
+            tr(" or ").join(labels))
+    return tr("The touches do not agree with each other (see Diagnostics): more than one may be off")
+
+
 def _label(parent: QWidget, scale: float, bold: bool = False, name: str = "") -> QLabel:
     lab = QLabel(parent)
     f = QFont(lab.font())
@@ -140,7 +160,7 @@ class GuidePanel(QFrame):
         self.feature = _label(self, 1.35, False, "guideFeature")
         self.record = _label(self, 1.1, False, "guideRecord")
         self.missing = _label(self, 1.1, False, "guideMissing")
-        self.missing.setStyleSheet("color: #7a4f00;")
+        self.missing.setStyleSheet(MISSING_STYLE)
         self.back_button = QPushButton(tr("\u25c0 Back ({0})").format(BACK_KEY), self)
         self.skip_button = QPushButton(tr("Skip \u25b6 ({0})").format(SKIP_KEY), self)
         self.close_button = QPushButton(tr("End guided mode"), self)
@@ -164,9 +184,11 @@ class GuidePanel(QFrame):
         lay.addLayout(row)
         self.step: Step | None = None
 
-    def show_step(self, pos: Positioner | None, step: Step | None, angle_unit: str) -> None:
-        """Show ``step`` of ``pos`` (None: nothing to guide)."""
+    def show_step(self, pos: Positioner | None, step: Step | None, angle_unit: str, verdict: Any | None = None) -> None:
+        """Show ``step`` of ``pos`` (None: nothing to guide); ``verdict``: the positioner's calibration verdict, when
+        its diagnostics are those of the session on screen."""
         self.step = step
+        bad = verdict_text(verdict)
         if pos is None or step is None:
             self.heading.setText(tr("Guided mode: no touches planned yet"))
             self.drive.setText(tr("Plan touches\u2026 \u2192 Use this plan creates the rows"))
@@ -174,12 +196,16 @@ class GuidePanel(QFrame):
             self.record.setText("")
             self.missing.setText(missing_text(pos) if pos is not None else "")
         else:
-            for lab, text in zip((self.heading, self.drive, self.feature, self.record), step_lines(pos, step, angle_unit)):
+            lines = list(step_lines(pos, step, angle_unit))
+            if bad and f"{verdict.where}.axes[{step.axis}].touches[{step.row}]" in verdict.suspects:
+                lines[0] += tr("  \u26a0 does not fit the others")
+            for lab, text in zip((self.heading, self.drive, self.feature, self.record), lines):
                 lab.setText(text)
             recorded = sum(t.is_complete() for a in pos.axes for t in a.touches)
             done = (tr("All {0} touches recorded. ").format(step.total) if recorded == step.total
                     else tr("{0} of {1} recorded. ").format(recorded, step.total))
-            self.missing.setText(done + missing_text(pos))
+            self.missing.setText(done + (bad or missing_text(pos)))
+        self.missing.setStyleSheet(BAD_STYLE if bad else MISSING_STYLE)
         self.back_button.setEnabled(step is not None and step.number > 1)
         self.skip_button.setEnabled(step is not None and step.number < step.total)
 
@@ -188,4 +214,5 @@ class GuidePanel(QFrame):
         return "\n".join(w.text() for w in (self.heading, self.drive, self.feature, self.record, self.missing) if w.text())
 
 
-__all__ = ["BACK_KEY", "MIN_TOUCHES", "SKIP_KEY", "GuidePanel", "Step", "missing_text", "recording_text", "step_lines", "steps"]
+__all__ = ["BACK_KEY", "MIN_TOUCHES", "SKIP_KEY", "GuidePanel", "Step", "missing_text", "recording_text", "step_lines", "steps",
+           "verdict_text"]

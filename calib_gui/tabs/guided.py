@@ -47,7 +47,7 @@ class GuidedMode:
             sc.activated.connect(slot)
 
     def _follow_guide(self) -> None:
-        for sig in (self.ctl.touchesChanged, self.ctl.rowsInserted, self.ctl.rowsRemoved):
+        for sig in (self.ctl.touchesChanged, self.ctl.rowsInserted, self.ctl.rowsRemoved, self.ctl.diagnosticsChanged):
             sig.connect(lambda *_: self.update_guide())
 
     def _watch_view(self, k: int, view: PointTableView) -> None:
@@ -135,7 +135,13 @@ class GuidedMode:
             return
         s = self.ctl.session
         pos = s.positioners[self.index] if 0 <= self.index < len(s.positioners) else None
-        self.guide.show_step(pos, self.current_step() if pos is not None else None, s.units.angle)
+        self.guide.show_step(pos, self.current_step() if pos is not None else None, s.units.angle, self._verdict())
+
+    def _verdict(self) -> Any | None:
+        """This positioner's calibration verdict, when the diagnostics on screen are the session's (else None)."""
+        diag = self.ctl.diagnostics if self.ctl.diagnostics_current else None
+        where = f"positioners[{self.index}]"
+        return next((v for v in diag.verdicts if v.where == where), None) if diag is not None else None
 
     def go_to(self, axis: int, row: int) -> None:
         """Put the cursor on touch ``row`` of ``axis``, in its X cell, with the keyboard there."""

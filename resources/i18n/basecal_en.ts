@@ -1559,35 +1559,35 @@ and guide the touches one by one</translation>
         <translation>predicted from the fitted model</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="67"/>
+        <location filename="../../calib_gui/panels/guide.py" line="73"/>
         <source>Record: read from the controller ({0})</source>
-        <extracomment>Complete, enabled touches at different joint values an axis needs before it can be fitted. Shortcuts of the panel&apos;s buttons (the positioner tab installs them).</extracomment>
+        <extracomment>Complete, enabled touches at different joint values an axis needs before it can be fitted. Shortcuts of the panel&apos;s buttons (the positioner tab installs them). The last line&apos;s colours: what is missing (amber), and touches that do not agree (the verdict&apos;s red).</extracomment>
         <translation>Record: read from the controller ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="68"/>
+        <location filename="../../calib_gui/panels/guide.py" line="74"/>
         <source>; type the {0}</source>
         <translation>; type the {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="70"/>
+        <location filename="../../calib_gui/panels/guide.py" line="76"/>
         <source>Record: laser-confirmed — align on the laser, then type or read X Y Z</source>
         <translation>Record: laser-confirmed — align on the laser, then type or read X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="71"/>
+        <location filename="../../calib_gui/panels/guide.py" line="77"/>
         <source>Record: type X Y Z from the pendant (visual alignment)</source>
         <translation>Record: type X Y Z from the pendant (visual alignment)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="78"/>
+        <location filename="../../calib_gui/panels/guide.py" line="84"/>
         <source>  ✔ recorded</source>
         <translation>  ✔ recorded</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/editing.py" line="53"/>
         <location filename="../../calib_gui/models/editing.py" line="69"/>
-        <location filename="../../calib_gui/panels/guide.py" line="79"/>
+        <location filename="../../calib_gui/panels/guide.py" line="85"/>
         <location filename="../../calib_gui/session/document.py" line="107"/>
         <location filename="../../calib_gui/session/document.py" line="112"/>
         <location filename="../../calib_gui/session/document.py" line="118"/>
@@ -1655,92 +1655,117 @@ and guide the touches one by one</translation>
         <translation>Clear 1 cell</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="80"/>
+        <location filename="../../calib_gui/panels/guide.py" line="86"/>
         <source>Touch {0} of {1}: axis {2}, {3}</source>
         <translation>Touch {0} of {1}: axis {2}, {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="83"/>
+        <location filename="../../calib_gui/panels/guide.py" line="89"/>
         <source>Drive {0} to {1} {2}</source>
         <translation>Drive {0} to {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="85"/>
+        <location filename="../../calib_gui/panels/guide.py" line="91"/>
         <source> (keep {0})</source>
         <translation> (keep {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="87"/>
+        <location filename="../../calib_gui/panels/guide.py" line="93"/>
         <source>Touch feature {0}</source>
         <translation>Touch feature {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="89"/>
+        <location filename="../../calib_gui/panels/guide.py" line="95"/>
         <source>Touch the same feature as the other {0} touches</source>
         <translation>Touch the same feature as the other {0} touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="101"/>
+        <location filename="../../calib_gui/panels/guide.py" line="107"/>
         <source>{0} needs {1} more touches</source>
         <translation>{0} needs {1} more touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="101"/>
+        <location filename="../../calib_gui/panels/guide.py" line="107"/>
         <source>{0} needs {1} more touch</source>
         <translation>{0} needs {1} more touch</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="103"/>
+        <location filename="../../calib_gui/panels/guide.py" line="109"/>
         <source>For a result: {0}</source>
         <translation>For a result: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="104"/>
+        <location filename="../../calib_gui/panels/guide.py" line="110"/>
         <source>Enough touches for a result; every further touch makes it more certain</source>
         <translation>Enough touches for a result; every further touch makes it more certain</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="144"/>
+        <location filename="../../calib_gui/panels/guide.py" line="120"/>
+        <source>{0} does not fit the other touches: check what was typed, or touch it again</source>
+        <translation>{0} does not fit the other touches: check what was typed, or touch it again</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="122"/>
+        <source>One of {0} does not fit the other touches: check what was typed, or touch them again</source>
+        <translation>One of {0} does not fit the other touches: check what was typed, or touch them again</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="123"/>
+        <source> or </source>
+        <translation> or </translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="124"/>
+        <source>The touches do not agree with each other (see Diagnostics): more than one may be off</source>
+        <translation>The touches do not agree with each other (see Diagnostics): more than one may be off</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="164"/>
         <source>◀ Back ({0})</source>
         <translation>◀ Back ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="145"/>
+        <location filename="../../calib_gui/panels/guide.py" line="165"/>
         <source>Skip ▶ ({0})</source>
         <translation>Skip ▶ ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="146"/>
+        <location filename="../../calib_gui/panels/guide.py" line="166"/>
         <source>End guided mode</source>
         <translation>End guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="149"/>
+        <location filename="../../calib_gui/panels/guide.py" line="169"/>
         <source>Go to the previous touch of the plan</source>
         <translation>Go to the previous touch of the plan</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="150"/>
+        <location filename="../../calib_gui/panels/guide.py" line="170"/>
         <source>Leave this touch for later and go to the next one</source>
         <translation>Leave this touch for later and go to the next one</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="171"/>
+        <location filename="../../calib_gui/panels/guide.py" line="193"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>Guided mode: no touches planned yet</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="172"/>
+        <location filename="../../calib_gui/panels/guide.py" line="194"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>Plan touches… → Use this plan creates the rows</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="180"/>
+        <location filename="../../calib_gui/panels/guide.py" line="201"/>
+        <source>  ⚠ does not fit the others</source>
+        <translation>  ⚠ does not fit the others</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="205"/>
         <source>All {0} touches recorded. </source>
         <translation>All {0} touches recorded. </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="181"/>
+        <location filename="../../calib_gui/panels/guide.py" line="206"/>
         <source>{0} of {1} recorded. </source>
         <translation>{0} of {1} recorded. </translation>
     </message>

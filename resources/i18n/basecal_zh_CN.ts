@@ -1559,35 +1559,35 @@ and guide the touches one by one</source>
         <translation>由拟合模型预测</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="67"/>
+        <location filename="../../calib_gui/panels/guide.py" line="73"/>
         <source>Record: read from the controller ({0})</source>
-        <extracomment>Complete, enabled touches at different joint values an axis needs before it can be fitted. Shortcuts of the panel&apos;s buttons (the positioner tab installs them).</extracomment>
+        <extracomment>Complete, enabled touches at different joint values an axis needs before it can be fitted. Shortcuts of the panel&apos;s buttons (the positioner tab installs them). The last line&apos;s colours: what is missing (amber), and touches that do not agree (the verdict&apos;s red).</extracomment>
         <translation>记录：从控制器读取（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="68"/>
+        <location filename="../../calib_gui/panels/guide.py" line="74"/>
         <source>; type the {0}</source>
         <translation>；请输入{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="70"/>
+        <location filename="../../calib_gui/panels/guide.py" line="76"/>
         <source>Record: laser-confirmed — align on the laser, then type or read X Y Z</source>
         <translation>记录：激光确认 — 先按激光对准，再输入或读取 X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="71"/>
+        <location filename="../../calib_gui/panels/guide.py" line="77"/>
         <source>Record: type X Y Z from the pendant (visual alignment)</source>
         <translation>记录：从示教器抄录 X Y Z（目视对准）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="78"/>
+        <location filename="../../calib_gui/panels/guide.py" line="84"/>
         <source>  ✔ recorded</source>
         <translation>  ✔ 已记录</translation>
     </message>
     <message>
         <location filename="../../calib_gui/models/editing.py" line="53"/>
         <location filename="../../calib_gui/models/editing.py" line="69"/>
-        <location filename="../../calib_gui/panels/guide.py" line="79"/>
+        <location filename="../../calib_gui/panels/guide.py" line="85"/>
         <location filename="../../calib_gui/session/document.py" line="107"/>
         <location filename="../../calib_gui/session/document.py" line="112"/>
         <location filename="../../calib_gui/session/document.py" line="118"/>
@@ -1655,92 +1655,117 @@ and guide the touches one by one</source>
         <translation>清除 1 个单元格</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="80"/>
+        <location filename="../../calib_gui/panels/guide.py" line="86"/>
         <source>Touch {0} of {1}: axis {2}, {3}</source>
         <translation>触点 {0} / {1}：轴 {2}，{3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="83"/>
+        <location filename="../../calib_gui/panels/guide.py" line="89"/>
         <source>Drive {0} to {1} {2}</source>
         <translation>将 {0} 转到 {1} {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="85"/>
+        <location filename="../../calib_gui/panels/guide.py" line="91"/>
         <source> (keep {0})</source>
         <translation>（保持 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="87"/>
+        <location filename="../../calib_gui/panels/guide.py" line="93"/>
         <source>Touch feature {0}</source>
         <translation>触碰特征 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="89"/>
+        <location filename="../../calib_gui/panels/guide.py" line="95"/>
         <source>Touch the same feature as the other {0} touches</source>
         <translation>触碰与 {0} 其他触点相同的特征</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="101"/>
+        <location filename="../../calib_gui/panels/guide.py" line="107"/>
         <source>{0} needs {1} more touches</source>
         <translation>{0} 还需要 {1} 个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="101"/>
+        <location filename="../../calib_gui/panels/guide.py" line="107"/>
         <source>{0} needs {1} more touch</source>
         <translation>{0} 还需要 {1} 个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="103"/>
+        <location filename="../../calib_gui/panels/guide.py" line="109"/>
         <source>For a result: {0}</source>
         <translation>要得到结果：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="104"/>
+        <location filename="../../calib_gui/panels/guide.py" line="110"/>
         <source>Enough touches for a result; every further touch makes it more certain</source>
         <translation>触点已足够得到结果；每多一个触点结果更可靠</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="144"/>
+        <location filename="../../calib_gui/panels/guide.py" line="120"/>
+        <source>{0} does not fit the other touches: check what was typed, or touch it again</source>
+        <translation>{0} 与其他触点不一致：请检查输入的数值，或重新触碰</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="122"/>
+        <source>One of {0} does not fit the other touches: check what was typed, or touch them again</source>
+        <translation>{0} 之一与其他触点不一致：请检查输入的数值，或重新触碰</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="123"/>
+        <source> or </source>
+        <translation> 或 </translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="124"/>
+        <source>The touches do not agree with each other (see Diagnostics): more than one may be off</source>
+        <translation>触点之间不一致（见诊断）：可能不止一个有误</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="164"/>
         <source>◀ Back ({0})</source>
         <translation>◀ 上一个（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="145"/>
+        <location filename="../../calib_gui/panels/guide.py" line="165"/>
         <source>Skip ▶ ({0})</source>
         <translation>跳过 ▶（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="146"/>
+        <location filename="../../calib_gui/panels/guide.py" line="166"/>
         <source>End guided mode</source>
         <translation>结束引导模式</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="149"/>
+        <location filename="../../calib_gui/panels/guide.py" line="169"/>
         <source>Go to the previous touch of the plan</source>
         <translation>转到计划中的上一个触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="150"/>
+        <location filename="../../calib_gui/panels/guide.py" line="170"/>
         <source>Leave this touch for later and go to the next one</source>
         <translation>稍后再做此触碰点，转到下一个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="171"/>
+        <location filename="../../calib_gui/panels/guide.py" line="193"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>引导模式：尚未规划触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="172"/>
+        <location filename="../../calib_gui/panels/guide.py" line="194"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>规划触碰点… → “使用此计划”会创建表格行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="180"/>
+        <location filename="../../calib_gui/panels/guide.py" line="201"/>
+        <source>  ⚠ does not fit the others</source>
+        <translation>  ⚠ 与其他触点不一致</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="205"/>
         <source>All {0} touches recorded. </source>
         <translation>全部 {0} 个触点已记录。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="181"/>
+        <location filename="../../calib_gui/panels/guide.py" line="206"/>
         <source>{0} of {1} recorded. </source>
         <translation>已记录 {0} / {1}。</translation>
     </message>

@@ -1,6 +1,6 @@
 """Benchmark of the cell network (issue 7): chaining vs direct pair vs joint fit, loop tests, speed.
 
-    /work/venv/bin/python tests/benchmarks/bench_network.py [--seeds N]
+    python tests/benchmarks/bench_network.py [--seeds N]
 
 1. Seeded three-robot cells (A-B, B-C, C-A measured, 4 touches per pair on a
    tetrahedron 140 mm from its centre along each axis, 0.3 mm on each pendant):

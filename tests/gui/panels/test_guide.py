@@ -2,6 +2,7 @@
 protocol walked with the keyboard only gives the sample's result."""
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +20,7 @@ from core.model.session import Axis, Positioner, Touch
 from ..conftest import SAMPLES, activate, key, sample
 
 CTRL, SHIFT, ALT = Qt.KeyboardModifier.ControlModifier, Qt.KeyboardModifier.ShiftModifier, Qt.KeyboardModifier.AltModifier
-SHOTS = Path("/work/scratch/shots/guide")
+SHOTS = os.environ.get("BASECAL_SHOTS")  # a folder: save pictures of the guided walk there
 PAPER_PLAN = PositionerPlan("paper", (AxisPlan((-30.0, 0.0, 30.0, 60.0)), AxisPlan((0.0, 80.0, 160.0, 240.0))))
 
 
@@ -178,7 +179,6 @@ def test_guided_paper_protocol_with_the_keyboard_only(main_window, qtbot, size):
     qtbot.waitUntil(lambda: tab.plan_dialog is None or not tab.plan_dialog.isVisible())
     activate(qtbot, w)
     assert tab.guide.isVisible()
-    SHOTS.mkdir(parents=True, exist_ok=True)
     shots = {1, 3, 6}
     n = 0
     for k, axis in enumerate(paper.positioners[0].axes):
@@ -190,8 +190,8 @@ def test_guided_paper_protocol_with_the_keyboard_only(main_window, qtbot, size):
             assert text.startswith(f"Touch {n} of 8: axis {axis.name}")
             assert f"Drive {axis.name} to {moving} deg" in text
             assert f"{n - 1} of 8 recorded. For a result:" in text if n < 7 else "of 8 recorded" in text
-            if n in shots:
-                w.grab().save(str(SHOTS / f"guided_{size[0]}x{size[1]}_touch{n}.png"))
+            if SHOTS and n in shots:
+                w.grab().save(str(Path(SHOTS) / f"guided_{size[0]}x{size[1]}_touch{n}.png"))
             assert QApplication.focusWidget() is tab.views[k]
             type_cells(qtbot, [repr(float(v)) for v in t.xyz] + ["l"])
     got = w.ctl.session.positioners[0]
@@ -203,4 +203,48 @@ def test_guided_paper_protocol_with_the_keyboard_only(main_window, qtbot, size):
     assert fit.link_length == pytest.approx(expect.link_length, abs=1e-9)
     for a, b in zip(fit.axes, expect.axes):
         assert np.allclose(a.origin, b.origin, atol=1e-9) and np.allclose(a.direction, b.direction, atol=1e-12)
-    w.grab().save(str(SHOTS / f"guided_{size[0]}x{size[1]}_done.png"))
+    if SHOTS:
+        w.grab().save(str(Path(SHOTS) / f"guided_{size[0]}x{size[1]}_done.png"))
+
+
+def test_the_guide_says_which_touch_does_not_fit_and_marks_its_step(main_window, qtbot):
+    """B3's Z typed negative on the paper's sample, walked in guided mode: once the diagnostics arrive the last line
+    turns red and names B3, and B3's step is marked; after the suggested correction it reads as before."""
+    s = load_session(SAMPLES / "hbs150_paper.yaml")
+    b3 = s.positioners[0].axes[0].touches[2]
+    b3.xyz = [b3.xyz[0], b3.xyz[1], -b3.xyz[2]]
+    w = main_window(None, session=s)
+    activate(qtbot, w)
+    tab = w.positioner_tab
+    tab.views[0].setFocus()
+    key(qtbot, Qt.Key.Key_G, CTRL | SHIFT)
+    w.ctl.wait_idle(30_000)
+    assert tab.guide_at == (0, 0)
+    text = tab.guide.text()
+    assert text.endswith("All 8 touches recorded. B3 does not fit the other touches: check what was typed, or touch it again")
+    assert "does not fit the others" not in text.splitlines()[0]  # B1's step
+    assert "b00020" in tab.guide.missing.styleSheet()
+    key(qtbot, Qt.Key.Key_F8)
+    key(qtbot, Qt.Key.Key_F8)
+    assert tab.guide_at == (0, 2)
+    assert tab.guide.text().splitlines()[0] == "Touch 3 of 8: axis tilt, B3  \u2714 recorded  \u26a0 does not fit the others"
+    (suggestion,) = w.ctl.diagnostics.suggestions
+    assert w.ctl.apply_suggestion(suggestion)
+    w.ctl.wait_idle(30_000)
+    assert tab.guide.text().endswith("All 8 touches recorded. Enough touches for a result; every further touch makes it more certain")
+    assert "does not fit" not in tab.guide.text() and "7a4f00" in tab.guide.missing.styleSheet()
+
+
+def test_verdict_text():
+    from types import SimpleNamespace
+
+    from calib_gui.panels.guide import verdict_text
+
+    def verdict(state: str, labels: tuple[str, ...]) -> SimpleNamespace:
+        return SimpleNamespace(state=state, suspect_labels=labels)
+
+    assert verdict_text(None) == verdict_text(verdict("consistent", ())) == ""
+    assert verdict_text(verdict("inconsistent", ("H1", "H4"))) == (
+        "One of H1 or H4 does not fit the other touches: check what was typed, or touch them again")
+    assert verdict_text(verdict("inconsistent", ())).startswith("The touches do not agree with each other")
+    assert verdict_text(verdict("failed", ())) == ""  # no result: what is missing says why
