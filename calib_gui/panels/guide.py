@@ -96,8 +96,8 @@ def step_lines(pos: Positioner, step: Step, angle_unit: str) -> tuple[str, str, 
     return heading, drive, feature, recording_text(touch)
 
 
-def missing_text(pos: Positioner) -> str:
-    """What the positioner still lacks for a result ('tilt needs 1 more touch'), or that it has enough."""
+def _needs(pos: Positioner) -> list[str]:
+    """What each axis still lacks for a result ('tilt needs 1 more touch'); empty when it has enough."""
     needs = []
     for axis in pos.axes:
         used = [t for t in axis.touches if t.enabled and t.is_complete()]
@@ -105,9 +105,20 @@ def missing_text(pos: Positioner) -> str:
         n = MIN_TOUCHES - min(len(used), len(distinct))
         if n > 0:
             needs.append((tr("{0} needs {1} more touches") if n > 1 else tr("{0} needs {1} more touch")).format(axis.name, n))
+    return needs
+
+
+def missing_text(pos: Positioner) -> str:
+    """What the positioner still lacks for a result ('tilt needs 1 more touch'), or that it has enough."""
+    needs = _needs(pos)
     if needs:
         return tr("For a result: {0}").format("; ".join(needs))
     return tr("Enough touches for a result; every further touch makes it more certain")
+
+
+def further_text(axis: str, joint: str) -> str:
+    """The further touch an ``unnamed_slip`` warning suggests (:attr:`core.analysis.geometry_warnings.GeometryWarning.further_touch`)."""
+    return tr("A typo in one {0} touch would be found but not named: one more {0} touch at {1} names it").format(axis, joint)
 
 
 def verdict_text(verdict: Any | None) -> str:
@@ -144,11 +155,14 @@ class GuidePanel(QFrame):
     -------
     backRequested(), skipRequested(), closeRequested()
         The buttons (the positioner tab moves the table cursor).
+    addRequested()
+        "Add it": the further touch :func:`further_text` suggests (the tab adds its row).
     """
 
     backRequested = Signal()
     skipRequested = Signal()
     closeRequested = Signal()
+    addRequested = Signal()
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -164,7 +178,10 @@ class GuidePanel(QFrame):
         self.back_button = QPushButton(tr("\u25c0 Back ({0})").format(BACK_KEY), self)
         self.skip_button = QPushButton(tr("Skip \u25b6 ({0})").format(SKIP_KEY), self)
         self.close_button = QPushButton(tr("End guided mode"), self)
-        for b in (self.back_button, self.skip_button, self.close_button):
+        self.add_button = QPushButton(tr("Add this touch"), self)
+        self.add_button.hide()
+        self.add_button.clicked.connect(self.addRequested)
+        for b in (self.back_button, self.skip_button, self.add_button, self.close_button):
             b.setFocusPolicy(Qt.FocusPolicy.NoFocus)  # the keyboard stays in the table
         self.back_button.setToolTip(tr("Go to the previous touch of the plan"))
         self.skip_button.setToolTip(tr("Leave this touch for later and go to the next one"))
@@ -179,16 +196,20 @@ class GuidePanel(QFrame):
         row = QHBoxLayout()
         row.addWidget(self.back_button)
         row.addWidget(self.skip_button)
+        row.addWidget(self.add_button)
         row.addStretch(1)
         row.addWidget(self.close_button)
         lay.addLayout(row)
         self.step: Step | None = None
 
-    def show_step(self, pos: Positioner | None, step: Step | None, angle_unit: str, verdict: Any | None = None) -> None:
+    def show_step(self, pos: Positioner | None, step: Step | None, angle_unit: str, verdict: Any | None = None,
+                  further: tuple[str, str] | None = None) -> None:
         """Show ``step`` of ``pos`` (None: nothing to guide); ``verdict``: the positioner's calibration verdict, when
-        its diagnostics are those of the session on screen."""
+        its diagnostics are those of the session on screen; ``further``: (axis name, joint value text) of a further
+        touch to offer (:func:`further_text`), once the touches agree and are enough."""
         self.step = step
         bad = verdict_text(verdict)
+        offer = further is not None and not bad and pos is not None and not _needs(pos)
         if pos is None or step is None:
             self.heading.setText(tr("Guided mode: no touches planned yet"))
             self.drive.setText(tr("Plan touches\u2026 \u2192 Use this plan creates the rows"))
@@ -204,8 +225,14 @@ class GuidePanel(QFrame):
             recorded = sum(t.is_complete() for a in pos.axes for t in a.touches)
             done = (tr("All {0} touches recorded. ").format(step.total) if recorded == step.total
                     else tr("{0} of {1} recorded. ").format(recorded, step.total))
-            self.missing.setText(done + (bad or missing_text(pos)))
+            said = bad or missing_text(pos)
+            if offer and further:
+                said = tr("{0}. {1}").format(said, further_text(*further))  # two sentences
+            self.missing.setText(done + said)
         self.missing.setStyleSheet(BAD_STYLE if bad else MISSING_STYLE)
+        self.add_button.setVisible(offer and step is not None)
+        if offer and further:
+            self.add_button.setText(tr("Add a {0} touch at {1}").format(*further))
         self.back_button.setEnabled(step is not None and step.number > 1)
         self.skip_button.setEnabled(step is not None and step.number < step.total)
 
@@ -214,5 +241,5 @@ class GuidePanel(QFrame):
         return "\n".join(w.text() for w in (self.heading, self.drive, self.feature, self.record, self.missing) if w.text())
 
 
-__all__ = ["BACK_KEY", "MIN_TOUCHES", "SKIP_KEY", "GuidePanel", "Step", "missing_text", "recording_text", "step_lines", "steps",
-           "verdict_text"]
+__all__ = ["BACK_KEY", "MIN_TOUCHES", "SKIP_KEY", "GuidePanel", "Step", "further_text", "missing_text", "recording_text",
+           "step_lines", "steps", "verdict_text"]

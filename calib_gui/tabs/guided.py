@@ -12,6 +12,8 @@ from PySide6.QtGui import QAction, QKeySequence, QShortcut
 
 from calib_gui.core_text import error_text
 from calib_gui.tr import tr
+from core.analysis.planning import AxisPlan, PositionerPlan
+from core.model.session import ANGLE_UNITS
 
 from ..controller import SessionController
 from ..dialogs.plan_rows import plan_touches
@@ -42,13 +44,19 @@ class GuidedMode:
         self.guide.skipRequested.connect(self.guide_skip)
         self.guide.backRequested.connect(self.guide_back)
         self.guide.closeRequested.connect(lambda: self.guide_action.setChecked(False))
+        self.guide.addRequested.connect(self.add_further_touch)
         for keys, slot in ((SKIP_KEY, self.guide_skip), (BACK_KEY, self.guide_back)):
             sc = QShortcut(QKeySequence(keys), me, context=Qt.ShortcutContext.WidgetWithChildrenShortcut)  # type: ignore[call-overload]
             sc.activated.connect(slot)
 
     def _follow_guide(self) -> None:
-        for sig in (self.ctl.touchesChanged, self.ctl.rowsInserted, self.ctl.rowsRemoved, self.ctl.diagnosticsChanged):
+        for sig in (self.ctl.touchesChanged, self.ctl.rowsInserted, self.ctl.rowsRemoved):
             sig.connect(lambda *_: self.update_guide())
+        # a bound method, not a lambda: the diagnostics may arrive after the tab is gone, and Qt then drops the call
+        self.ctl.diagnosticsChanged.connect(self._guide_diagnosed)
+
+    def _guide_diagnosed(self, _diagnostics: Any) -> None:
+        self.update_guide()
 
     def _watch_view(self, k: int, view: PointTableView) -> None:
         """Follow axis ``k``'s table cursor, and its Enter on the last row."""
@@ -135,7 +143,51 @@ class GuidedMode:
             return
         s = self.ctl.session
         pos = s.positioners[self.index] if 0 <= self.index < len(s.positioners) else None
-        self.guide.show_step(pos, self.current_step() if pos is not None else None, s.units.angle, self._verdict())
+        further = self._further()
+        shown = None if further is None or pos is None else (pos.axes[further[0]].name, self._joint_text(further[1]))
+        self.guide.show_step(pos, self.current_step() if pos is not None else None, s.units.angle, self._verdict(), shown)
+
+    def _joint_text(self, deg: float) -> str:
+        unit = self.ctl.session.units.angle
+        return f"{deg * ANGLE_UNITS['deg'] / ANGLE_UNITS[unit]:g} {unit}"
+
+    def _further(self) -> tuple[int, float] | None:
+        """(axis, joint value in deg) of the further touch the diagnostics suggest for this positioner
+        (:attr:`core.analysis.geometry_warnings.GeometryWarning.further_touch`), once every touch planned is made."""
+        diag = self.ctl.diagnostics if self.ctl.diagnostics_current else None
+        if diag is None or not 0 <= self.index < len(self.ctl.session.positioners):
+            return None
+        pos = self.ctl.session.positioners[self.index]
+        if any(t.enabled and not t.is_complete() for a in pos.axes for t in a.touches):
+            return None
+        prefix = f"positioners[{self.index}].axes["
+        for w in diag.warnings:
+            if w.code == "unnamed_slip" and w.further_touch is not None and w.where.startswith(prefix):
+                k = int(w.where[len(prefix):].rstrip("]"))
+                if k < len(pos.axes):
+                    return k, w.further_touch
+        return None
+
+    def add_further_touch(self) -> bool:
+        """Add the further touch :meth:`_further` suggests as a row of its axis (one undo step) and guide it: its joint
+        values those of the axis' first touch with the axis' own at the suggested value."""
+        further = self._further()
+        if further is None:
+            return False
+        k, deg = further
+        s = self.ctl.session
+        pos = s.positioners[self.index]
+        axis = pos.axes[k]
+        plan = PositionerPlan("further", tuple(AxisPlan((deg,) if i == k else ()) for i in range(len(pos.axes))))
+        ref = next(t for t in axis.touches if t.is_complete())
+        touch = plan_touches(pos, plan, s.units.angle, ref.alignment)[k][0]
+        touch.joints = [touch.joints[k] if i == k else v for i, v in enumerate(ref.joints)]
+        row = len(axis.touches)
+        self.ctl.insert_touches(self.ref(k), row, [touch], f"add a {axis.name} touch")
+        self.go_to(k, row)
+        self.ctl.statusMessage.emit(tr("{0}: one more touch at {1}; the panel above the tables says where").format(
+            axis.name, self._joint_text(deg)))
+        return True
 
     def _verdict(self) -> Any | None:
         """This positioner's calibration verdict, when the diagnostics on screen are the session's (else None)."""

@@ -71,10 +71,14 @@ class GeometryWarning:
     quantity: str  # the sigma that the suggestion improves
     current: float | None
     predicted: float | None
+    #: ``unnamed_slip``: the joint value (deg) of the warned axis for a further touch that names a slip of a tens
+    #: digit, the other axes as its touches have them (the guided mode offers to add it); None: no such touch
+    further_touch: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        extra = {} if self.further_touch is None else {"further_touch": self.further_touch}
         return {"code": self.code, "where": self.where, "message": self.message, "quantity": self.quantity,
-                "current": self.current, "predicted": self.predicted}
+                "current": self.current, "predicted": self.predicted, **extra}
 
 
 def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, session: Session) -> list[GeometryWarning]:
@@ -268,7 +272,7 @@ def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Blo
     return GeometryWarning("unnamed_slip", where,
                            Note("{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named",
                                 head, ang(best[1]), best[0] / to_mm, L),
-                           "named_slip", worst / to_mm, best[0] / to_mm)
+                           "named_slip", worst / to_mm, best[0] / to_mm, float(f"{best[1]:.9g}") if best[0] <= NAMED_SLIP_MM else None)
 
 
 def _fmt(v: float | None) -> str:

@@ -1690,84 +1690,104 @@ and guide the touches one by one</translation>
         <translation>{0} needs {1} more touch</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="109"/>
+        <location filename="../../calib_gui/panels/guide.py" line="115"/>
         <source>For a result: {0}</source>
         <translation>For a result: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="110"/>
+        <location filename="../../calib_gui/panels/guide.py" line="116"/>
         <source>Enough touches for a result; every further touch makes it more certain</source>
         <translation>Enough touches for a result; every further touch makes it more certain</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="120"/>
+        <location filename="../../calib_gui/panels/guide.py" line="121"/>
+        <source>A typo in one {0} touch would be found but not named: one more {0} touch at {1} names it</source>
+        <translation>A typo in one {0} touch would be found but not named: one more {0} touch at {1} names it</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="131"/>
         <source>{0} does not fit the other touches: check what was typed, or touch it again</source>
         <translation>{0} does not fit the other touches: check what was typed, or touch it again</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="122"/>
+        <location filename="../../calib_gui/panels/guide.py" line="133"/>
         <source>One of {0} does not fit the other touches: check what was typed, or touch them again</source>
         <translation>One of {0} does not fit the other touches: check what was typed, or touch them again</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="123"/>
+        <location filename="../../calib_gui/panels/guide.py" line="134"/>
         <source> or </source>
         <translation> or </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="124"/>
+        <location filename="../../calib_gui/panels/guide.py" line="135"/>
         <source>The touches do not agree with each other (see Diagnostics): more than one may be off</source>
         <translation>The touches do not agree with each other (see Diagnostics): more than one may be off</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="164"/>
+        <location filename="../../calib_gui/panels/guide.py" line="178"/>
         <source>◀ Back ({0})</source>
         <translation>◀ Back ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="165"/>
+        <location filename="../../calib_gui/panels/guide.py" line="179"/>
         <source>Skip ▶ ({0})</source>
         <translation>Skip ▶ ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="166"/>
+        <location filename="../../calib_gui/panels/guide.py" line="180"/>
         <source>End guided mode</source>
         <translation>End guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="169"/>
+        <location filename="../../calib_gui/panels/guide.py" line="181"/>
+        <source>Add this touch</source>
+        <translation>Add this touch</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="186"/>
         <source>Go to the previous touch of the plan</source>
         <translation>Go to the previous touch of the plan</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="170"/>
+        <location filename="../../calib_gui/panels/guide.py" line="187"/>
         <source>Leave this touch for later and go to the next one</source>
         <translation>Leave this touch for later and go to the next one</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="193"/>
+        <location filename="../../calib_gui/panels/guide.py" line="214"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>Guided mode: no touches planned yet</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="194"/>
+        <location filename="../../calib_gui/panels/guide.py" line="215"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>Plan touches… → Use this plan creates the rows</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="201"/>
+        <location filename="../../calib_gui/panels/guide.py" line="222"/>
         <source>  ⚠ does not fit the others</source>
         <translation>  ⚠ does not fit the others</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="205"/>
+        <location filename="../../calib_gui/panels/guide.py" line="226"/>
         <source>All {0} touches recorded. </source>
         <translation>All {0} touches recorded. </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="206"/>
+        <location filename="../../calib_gui/panels/guide.py" line="227"/>
         <source>{0} of {1} recorded. </source>
         <translation>{0} of {1} recorded. </translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="230"/>
+        <source>{0}. {1}</source>
+        <translation>{0}. {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="235"/>
+        <source>Add a {0} touch at {1}</source>
+        <translation>Add a {0} touch at {1}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="28"/>
@@ -2172,25 +2192,30 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation> With {0}&apos;s measurement: {1} {2} away.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="33"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="35"/>
         <source>&amp;Guided mode</source>
         <translation>&amp;Guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="38"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>Show the next touch to make, in large type ({0}: skip, {1}: back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="71"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="74"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>Plan not used: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="89"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="92"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="183"/>
+        <source>{0}: one more touch at {1}; the panel above the tables says where</source>
+        <translation>{0}: one more touch at {1}; the panel above the tables says where</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="72"/>

@@ -1690,84 +1690,104 @@ and guide the touches one by one</source>
         <translation>{0} 还需要 {1} 个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="109"/>
+        <location filename="../../calib_gui/panels/guide.py" line="115"/>
         <source>For a result: {0}</source>
         <translation>要得到结果：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="110"/>
+        <location filename="../../calib_gui/panels/guide.py" line="116"/>
         <source>Enough touches for a result; every further touch makes it more certain</source>
         <translation>触点已足够得到结果；每多一个触点结果更可靠</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="120"/>
+        <location filename="../../calib_gui/panels/guide.py" line="121"/>
+        <source>A typo in one {0} touch would be found but not named: one more {0} touch at {1} names it</source>
+        <translation>某个 {0} 触点中的输入错误能被发现但无法确定是哪一个：在 {1} 处再触碰一次 {0} 即可确定</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="131"/>
         <source>{0} does not fit the other touches: check what was typed, or touch it again</source>
         <translation>{0} 与其他触点不一致：请检查输入的数值，或重新触碰</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="122"/>
+        <location filename="../../calib_gui/panels/guide.py" line="133"/>
         <source>One of {0} does not fit the other touches: check what was typed, or touch them again</source>
         <translation>{0} 之一与其他触点不一致：请检查输入的数值，或重新触碰</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="123"/>
+        <location filename="../../calib_gui/panels/guide.py" line="134"/>
         <source> or </source>
         <translation> 或 </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="124"/>
+        <location filename="../../calib_gui/panels/guide.py" line="135"/>
         <source>The touches do not agree with each other (see Diagnostics): more than one may be off</source>
         <translation>触点之间不一致（见诊断）：可能不止一个有误</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="164"/>
+        <location filename="../../calib_gui/panels/guide.py" line="178"/>
         <source>◀ Back ({0})</source>
         <translation>◀ 上一个（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="165"/>
+        <location filename="../../calib_gui/panels/guide.py" line="179"/>
         <source>Skip ▶ ({0})</source>
         <translation>跳过 ▶（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="166"/>
+        <location filename="../../calib_gui/panels/guide.py" line="180"/>
         <source>End guided mode</source>
         <translation>结束引导模式</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="169"/>
+        <location filename="../../calib_gui/panels/guide.py" line="181"/>
+        <source>Add this touch</source>
+        <translation>添加此触点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="186"/>
         <source>Go to the previous touch of the plan</source>
         <translation>转到计划中的上一个触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="170"/>
+        <location filename="../../calib_gui/panels/guide.py" line="187"/>
         <source>Leave this touch for later and go to the next one</source>
         <translation>稍后再做此触碰点，转到下一个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="193"/>
+        <location filename="../../calib_gui/panels/guide.py" line="214"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>引导模式：尚未规划触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="194"/>
+        <location filename="../../calib_gui/panels/guide.py" line="215"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>规划触碰点… → “使用此计划”会创建表格行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="201"/>
+        <location filename="../../calib_gui/panels/guide.py" line="222"/>
         <source>  ⚠ does not fit the others</source>
         <translation>  ⚠ 与其他触点不一致</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="205"/>
+        <location filename="../../calib_gui/panels/guide.py" line="226"/>
         <source>All {0} touches recorded. </source>
         <translation>全部 {0} 个触点已记录。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="206"/>
+        <location filename="../../calib_gui/panels/guide.py" line="227"/>
         <source>{0} of {1} recorded. </source>
         <translation>已记录 {0} / {1}。</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="230"/>
+        <source>{0}. {1}</source>
+        <translation>{0}。{1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="235"/>
+        <source>Add a {0} touch at {1}</source>
+        <translation>在 {1} 处添加一个 {0} 触点</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/pair_results.py" line="28"/>
@@ -2172,25 +2192,30 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation> 按 {0} 的测量：相差 {1} {2}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="33"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="35"/>
         <source>&amp;Guided mode</source>
         <translation>引导模式(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="38"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>以大字显示下一个要做的触碰点（{0}：跳过，{1}：返回）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="71"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="74"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>未采用规划：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="89"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="92"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="183"/>
+        <source>{0}: one more touch at {1}; the panel above the tables says where</source>
+        <translation>{0}：在 {1} 处再触碰一次；表格上方的面板会说明位置</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="72"/>

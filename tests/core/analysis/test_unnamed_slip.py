@@ -40,6 +40,8 @@ def test_the_papers_four_touches_per_axis_are_warned_with_the_touch_to_add():
     assert tilt.current > 100 and turn.current > 100  # the plane of 4 points on a circle checks them only weakly
     assert "touch at 15 deg too (if the axis reaches it)" in tilt.message
     assert tilt.predicted < NAMED_SLIP_MM and turn.predicted < NAMED_SLIP_MM
+    assert tilt.further_touch == 15.0 and tilt.to_dict()["further_touch"] == 15.0  # what the guided mode offers to add
+    assert f"touch at {turn.further_touch:g} deg too" in turn.message
 
 
 def test_five_touches_per_axis_are_not_warned():

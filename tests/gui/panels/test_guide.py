@@ -231,7 +231,7 @@ def test_the_guide_says_which_touch_does_not_fit_and_marks_its_step(main_window,
     (suggestion,) = w.ctl.diagnostics.suggestions
     assert w.ctl.apply_suggestion(suggestion)
     w.ctl.wait_idle(30_000)
-    assert tab.guide.text().endswith("All 8 touches recorded. Enough touches for a result; every further touch makes it more certain")
+    assert "All 8 touches recorded. Enough touches for a result; every further touch makes it more certain" in tab.guide.text()
     assert "does not fit" not in tab.guide.text() and "7a4f00" in tab.guide.missing.styleSheet()
 
 
@@ -248,3 +248,32 @@ def test_verdict_text():
         "One of H1 or H4 does not fit the other touches: check what was typed, or touch them again")
     assert verdict_text(verdict("inconsistent", ())).startswith("The touches do not agree with each other")
     assert verdict_text(verdict("failed", ())) == ""  # no result: what is missing says why
+
+
+def test_the_guide_offers_the_touch_that_lets_a_typo_be_named(main_window, qtbot):
+    """The paper's 4 + 4 touches, all made and consistent: a tens-digit slip along an axis would be found but not
+    named (the unnamed-slip warning), so the guide offers the further touch the warning names, and one click adds
+    it as the next step (one undo step), with B1's other joint values, the next label, feature and alignment."""
+    w = main_window(sample("hbs150_paper.yaml"))
+    activate(qtbot, w)
+    tab = w.positioner_tab
+    tab.views[0].setFocus()
+    key(qtbot, Qt.Key.Key_G, CTRL | SHIFT)
+    w.ctl.wait_idle(30_000)
+    (tilt,) = [x for x in w.ctl.diagnostics.warnings if x.code == "unnamed_slip" and x.where.endswith("axes[0]")]
+    assert tilt.further_touch == 15.0 and "touch at 15 deg too" in tilt.message
+    assert tab.guide.text().endswith("All 8 touches recorded. Enough touches for a result; every further touch makes it more "
+                                     "certain. A typo in one tilt touch would be found but not named: one more tilt touch at "
+                                     "15 deg names it")
+    assert tab.guide.add_button.isVisible() and tab.guide.add_button.text() == "Add a tilt touch at 15 deg"
+    count = w.ctl.undo_stack.count()
+    qtbot.mouseClick(tab.guide.add_button, Qt.MouseButton.LeftButton)
+    tilt_touches = w.ctl.session.positioners[0].axes[0].touches
+    new = tilt_touches[-1]
+    assert len(tilt_touches) == 5 and new.joints == [15.0, 0.0] and new.xyz == [None, None, None]
+    assert (new.label, new.feature, new.alignment) == ("B5", "B", "laser")
+    assert w.ctl.undo_stack.count() == count + 1 and tab.guide_at == (0, 4)
+    assert tab.guide.text().startswith("Touch 5 of 9: axis tilt, B5") and "Drive tilt to 15 deg (keep turn 0 deg)" in tab.guide.text()
+    assert not tab.guide.add_button.isVisible()  # a touch is still to make: nothing more is offered
+    w.ctl.undo_stack.undo()
+    assert len(tilt_touches) == 4
