@@ -1,6 +1,6 @@
 """Benchmark: a mistyped number must be found, named and never drag the fit.
 
-    python tests/benchmarks/bench_typos.py [--sessions N] [--clean M]
+    python tests/benchmarks/bench_typos.py [--sessions N] [--clean M] [--layout NAME ...]
 
 Seeded sessions, each with ONE typo in one touch (values rounded to 3
 decimals, as a pendant shows them):
@@ -13,7 +13,9 @@ decimals, as a pendant shows them):
   in X Y Z or in the typed track value); and the two pairs again with the
   master's readings read from its controller (``source: [master]``: one robot
   connected to BaseCal, the other's pendant typed), so every typo is in the
-  slave's readings;
+  slave's readings; and the paper's positioner protocol with the one more
+  touch per axis the guided mode offers on it ("positioner 4+4, guided": the
+  unnamed-slip warning's further touch, 15 deg tilt and 120 deg turn);
 * typos: ``sign`` (one coordinate's sign), ``swap`` (two adjacent distinct
   digits), ``digit`` (the tens or hundreds digit one off: 10 or 100 mm),
   ``offset`` (the whole point moved 4-8 mm in a random direction).
@@ -57,7 +59,7 @@ from core.calibration.pairs import point_sigma  # noqa: E402
 from core.model.provenance import read_fields  # noqa: E402
 from core.model.session import Session, Track  # noqa: E402
 from core.solve import follow_diagnostics  # noqa: E402
-from tests.support.synthetic import spread_points  # noqa: E402
+from tests.support.synthetic import TILT_ANGLES, TURN_ANGLES, spread_points  # noqa: E402
 from tests.support.synthetic_extra import as_typed, dual_session, positioner_session  # noqa: E402
 from tests.support.synthetic_linear import track_touches  # noqa: E402
 
@@ -65,7 +67,7 @@ KINDS = ("sign", "swap", "digit", "offset")
 #: A typo is "gross" when it moves the reading by at least this many touch sigma (1 mm at 0.1 mm, 3 mm at 0.3 mm).
 GROSS = 10.0
 LAYOUTS = ("positioner 4+4", "pair 4 points", "pair 6 points", "track 5 touches", "positioner 5+5",
-           "pair 4, master read", "pair 6, master read")
+           "pair 4, master read", "pair 6, master read", "positioner 4+4, guided")
 #: The layouts whose master readings come from the controller (no typo there, and none is suggested there).
 MASTER_READ = ("pair 4, master read", "pair 6, master read")
 #: The fifth touch per axis of "positioner 5+5": tilt -30..90, turn 0..280 deg (4 touches leave a slip along the axis
@@ -73,11 +75,24 @@ MASTER_READ = ("pair 4, master read", "pair 6, master read")
 FIVE_TILT, FIVE_TURN = (-30.0, 0.0, 30.0, 60.0, 90.0), (0.0, 70.0, 140.0, 210.0, 280.0)
 
 
+def guided_angles() -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """The paper's tilt and turn values and, per axis, the further touch the guided mode offers on them (the
+    unnamed-slip warning's ``further_touch``, found on the noise-free paper geometry: 15 and 120 deg)."""
+    s = positioner_session(np.random.default_rng(0), 1e-9)
+    s.touch_sigma = {"laser": 0.1, "visual": 0.1}
+    d = diagnose(s, core.solve(s), loo="none")
+    extra = {w.where: w.further_touch for w in d.warnings if w.code == "unnamed_slip" and w.further_touch is not None}
+    return (tuple(sorted(TILT_ANGLES + (extra["positioners[0].axes[0]"],))),
+            tuple(sorted(TURN_ANGLES + (extra["positioners[0].axes[1]"],))))
+
+
 def make_clean(layout: str, rng: np.random.Generator):
     if layout == "positioner 4+4":
         s = positioner_session(rng, 0.1)
     elif layout == "positioner 5+5":
         s = positioner_session(rng, 0.1, FIVE_TILT, FIVE_TURN)
+    elif layout == "positioner 4+4, guided":
+        s = positioner_session(rng, 0.1, *GUIDED)
     elif layout in ("pair 4 points", "pair 4, master read"):
         s = dual_session(rng, 0.3)
     elif layout in ("pair 6 points", "pair 6, master read"):
@@ -89,6 +104,10 @@ def make_clean(layout: str, rng: np.random.Generator):
         for t in q.touches:
             t.source = ("master",) if layout in MASTER_READ else None
     return s
+
+
+#: "positioner 4+4, guided": the paper's touches and the one more per axis the guided mode offers on them.
+GUIDED = guided_angles()
 
 
 def touch_slots(s) -> list[tuple[str, object, str]]:
@@ -243,14 +262,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sessions", type=int, default=100, help="sessions per layout and typo kind (default 100)")
     ap.add_argument("--clean", type=int, default=1000, help="clean sessions per layout for the false-alarm rate (default 1000)")
     ap.add_argument("--seed", type=int, default=2026)
+    ap.add_argument("--layout", action="append", choices=LAYOUTS, help="only this layout (repeat for more; default all)")
     args = ap.parse_args(argv)
+    chosen = args.layout or LAYOUTS
     t0 = time.perf_counter()
     print("all: every seeded typo; gross: those moving the reading by >= 10 touch sigma (the rest hide in the noise)")
-    print(f"{'layout':<19} {'typo':<7} {'n':>4} {'named':>6} {'gross':>6} {'named':>6} {'one of':>6} {'wrong':>6} {'undet':>6} "
+    print(f"{'layout':<22} {'typo':<7} {'n':>4} {'named':>6} {'gross':>6} {'named':>6} {'one of':>6} {'wrong':>6} {'undet':>6} "
           f"{'same fit':>8} {'<=3sig':>6} {'recov':>6} {'recov':>6} {'false':>6}")
-    print(f"{'':<19} {'':<7} {'':>4} {'all':>6} {'n':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'named':>8} {'gross':>6} "
+    print(f"{'':<22} {'':<7} {'':>4} {'all':>6} {'n':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'gross':>6} {'named':>8} {'gross':>6} "
           f"{'gross':>6} {'or alt':>6} {'sugg':>6}")
     for li, layout in enumerate(LAYOUTS):
+        if layout not in chosen:
+            continue
         for ki, kind in enumerate(KINDS):
             rng = np.random.default_rng([args.seed, li, ki])
             rows = [one_session(layout, kind, rng) for _ in range(args.sessions)]
@@ -265,12 +288,14 @@ def main(argv: list[str] | None = None) -> int:
             rec = pct(gross, "recovered") if kind != "offset" else "-"
             rec_any = pct(gross, "recovered_any") if kind != "offset" else "-"
             false = f"{100 * sum(r['suggested'] and not r['recovered_any'] for r in rows) / n:.1f}%"
-            print(f"{layout:<19} {kind:<7} {n:>4} {pct(rows, 'named'):>6} {len(gross):>6} {pct(gross, 'named'):>6} {pct(gross, 'one_of'):>6} "
+            print(f"{layout:<22} {kind:<7} {n:>4} {pct(rows, 'named'):>6} {len(gross):>6} {pct(gross, 'named'):>6} {pct(gross, 'one_of'):>6} "
                   f"{pct(gross, 'wrong'):>6} {pct(gross, 'undetected'):>6} {pct(named, 'not_dragged'):>8} {pct(gross, 'within'):>6} {rec:>6} {rec_any:>6} {false:>6}")
     print(f"\nclean sessions ({args.clean} per layout): outlier flags / inconsistent verdicts (expected about 0.1% each)")
     for li, layout in enumerate(x for x in LAYOUTS if x not in MASTER_READ):
+        if layout not in chosen:
+            continue
         f, i = clean_alarms(layout, args.clean, np.random.default_rng([args.seed, 99, li]))
-        print(f"  {layout:<19} {f:>4} flagged ({100 * f / args.clean:.2f}%), {i:>4} inconsistent ({100 * i / args.clean:.2f}%)")
+        print(f"  {layout:<22} {f:>4} flagged ({100 * f / args.clean:.2f}%), {i:>4} inconsistent ({100 * i / args.clean:.2f}%)")
     print(f"\n{time.perf_counter() - t0:.0f} s")
     return 0
 
