@@ -74,9 +74,13 @@ class GeometryWarning:
     #: ``unnamed_slip``: the joint value (deg) of the warned axis for a further touch that names a slip of a tens
     #: digit, the other axes as its touches have them (the guided mode offers to add it); None: no such touch
     further_touch: float | None = None
+    #: ``hidden_slip``: the point (the master's base, session length unit) the warning suggests touching too
+    further_point: tuple[float, float, float] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        extra = {} if self.further_touch is None else {"further_touch": self.further_touch}
+        extra: dict[str, Any] = {} if self.further_touch is None else {"further_touch": self.further_touch}
+        if self.further_point is not None:
+            extra["further_point"] = list(self.further_point)
         return {"code": self.code, "where": self.where, "message": self.message, "quantity": self.quantity,
                 "current": self.current, "predicted": self.predicted, **extra}
 
@@ -396,4 +400,5 @@ def pair_hidden_slip(pair: Any, fit: PairFit, session: Session) -> list[Geometry
         Note("pair {0}-{1}: a slip of up to {2:.3g} {3} along {4} in a reading of {5} passes the test unseen (a tens digit typed "
              "wrong there is not found): touch a point about {6:.3g} {3} off along {4}, near ({7}) in {0}'s base: then a slip "
              "hides only up to {8:.3g} {3}", fit.master, fit.slave, size / to_mm, unit_l, _direction(u), label, extent / to_mm,
-             ', '.join(f'{v / to_mm:.0f}' for v in new_pt), after / to_mm), "slip", size / to_mm, after / to_mm)]
+             ', '.join(f'{v / to_mm:.0f}' for v in new_pt), after / to_mm), "slip", size / to_mm, after / to_mm,
+        further_point=tuple(float(v / to_mm) for v in new_pt))]  # type: ignore[arg-type]

@@ -15,7 +15,9 @@ decimals, as a pendant shows them):
   connected to BaseCal, the other's pendant typed), so every typo is in the
   slave's readings; and the paper's positioner protocol with the one more
   touch per axis the guided mode offers on it ("positioner 4+4, guided": the
-  unnamed-slip warning's further touch, 15 deg tilt and 120 deg turn);
+  unnamed-slip warning's further touch, 15 deg tilt and 120 deg turn), and
+  the paper's 4 pair points with the one more the hidden-slip warning
+  suggests (off their plane: "pair 4 + suggested point");
 * typos: ``sign`` (one coordinate's sign), ``swap`` (two adjacent distinct
   digits), ``digit`` (the tens or hundreds digit one off: 10 or 100 mm),
   ``offset`` (the whole point moved 4-8 mm in a random direction).
@@ -59,7 +61,7 @@ from core.calibration.pairs import point_sigma  # noqa: E402
 from core.model.provenance import read_fields  # noqa: E402
 from core.model.session import Session, Track  # noqa: E402
 from core.solve import follow_diagnostics  # noqa: E402
-from tests.support.synthetic import TILT_ANGLES, TURN_ANGLES, spread_points  # noqa: E402
+from tests.support.synthetic import TILT_ANGLES, TURN_ANGLES, paper_pair_points, spread_points  # noqa: E402
 from tests.support.synthetic_extra import as_typed, dual_session, positioner_session  # noqa: E402
 from tests.support.synthetic_linear import track_touches  # noqa: E402
 
@@ -67,7 +69,7 @@ KINDS = ("sign", "swap", "digit", "offset")
 #: A typo is "gross" when it moves the reading by at least this many touch sigma (1 mm at 0.1 mm, 3 mm at 0.3 mm).
 GROSS = 10.0
 LAYOUTS = ("positioner 4+4", "pair 4 points", "pair 6 points", "track 5 touches", "positioner 5+5",
-           "pair 4, master read", "pair 6, master read", "positioner 4+4, guided")
+           "pair 4, master read", "pair 6, master read", "positioner 4+4, guided", "pair 4 + suggested point")
 #: The layouts whose master readings come from the controller (no typo there, and none is suggested there).
 MASTER_READ = ("pair 4, master read", "pair 6, master read")
 #: The fifth touch per axis of "positioner 5+5": tilt -30..90, turn 0..280 deg (4 touches leave a slip along the axis
@@ -86,6 +88,16 @@ def guided_angles() -> tuple[tuple[float, ...], tuple[float, ...]]:
             tuple(sorted(TURN_ANGLES + (extra["positioners[0].axes[1]"],))))
 
 
+def suggested_points() -> np.ndarray:
+    """The paper's 4 pair points and the one more the hidden-slip warning suggests on them (off their plane), in
+    the master's base, found on the noise-free paper geometry."""
+    s = dual_session(np.random.default_rng(0), 1e-9)
+    s.touch_sigma = {"laser": 0.3, "visual": 0.3}
+    d = diagnose(s, core.solve(s), loo="none")
+    (point,) = [w.further_point for w in d.warnings if w.code == "hidden_slip"]
+    return np.vstack([paper_pair_points(), point])
+
+
 def make_clean(layout: str, rng: np.random.Generator):
     if layout == "positioner 4+4":
         s = positioner_session(rng, 0.1)
@@ -93,6 +105,8 @@ def make_clean(layout: str, rng: np.random.Generator):
         s = positioner_session(rng, 0.1, FIVE_TILT, FIVE_TURN)
     elif layout == "positioner 4+4, guided":
         s = positioner_session(rng, 0.1, *GUIDED)
+    elif layout == "pair 4 + suggested point":
+        s = dual_session(rng, 0.3, SUGGESTED_POINTS)
     elif layout in ("pair 4 points", "pair 4, master read"):
         s = dual_session(rng, 0.3)
     elif layout in ("pair 6 points", "pair 6, master read"):
@@ -108,6 +122,8 @@ def make_clean(layout: str, rng: np.random.Generator):
 
 #: "positioner 4+4, guided": the paper's touches and the one more per axis the guided mode offers on them.
 GUIDED = guided_angles()
+#: "pair 4 + suggested point": the paper's 4 pair points and the one more the hidden-slip warning suggests.
+SUGGESTED_POINTS = suggested_points()
 
 
 def touch_slots(s) -> list[tuple[str, object, str]]:

@@ -445,3 +445,21 @@ def test_circle_fit_diagnostics_use_the_approximate_normalisation():
     bad = _touch(d, "positioners[0].axes[0].touches[2]")
     assert bad.approximate and bad.outlier
     assert d.consistency[0].dof == (2 * 5 - 6) + (2 * 4 - 6)
+
+
+def test_the_point_a_hidden_slip_warning_suggests_is_off_the_plane_and_hides_no_tens_digit_once_touched():
+    """The paper's 4 pair points (noise-free): the warning's point is the one its text names, 335 mm off their plane
+    along Z; touched too, no slip of a tens digit hides any more (no warning)."""
+    from tests.support.synthetic import paper_pair_points
+    from tests.support.synthetic_extra import dual_session
+
+    def warnings(points=None):
+        s = dual_session(np.random.default_rng(0), 1e-9, points)
+        s.touch_sigma = {"laser": 0.3, "visual": 0.3}
+        return [w for w in diagnose(s, _solve(s), loo="none").warnings if w.code == "hidden_slip"]
+
+    (w,) = warnings()
+    x, y, z = w.further_point
+    assert f"near ({x:.0f}, {y:.0f}, {z:.0f}) in A's base" in w.message and w.to_dict()["further_point"] == [x, y, z]
+    assert z - 300.0 == pytest.approx(335.0, abs=1.0)  # the paper's points lie at Z 300 mm
+    assert warnings(np.vstack([paper_pair_points(), w.further_point])) == []
