@@ -229,3 +229,25 @@ def test_touches_csv_says_which_touch_the_fit_left_out():
     assert [r["used"] for r in rows if r["kind"] == "pair"] == ["yes", "left out", "yes", "yes"]
     assert float(rows[1]["residual (mm)"]) > 5.0
     assert [r["used"] for r in csv.DictReader(io.StringIO(touches_csv(core.solve(clean))))] == ["yes"] * 4
+
+
+def test_a_cell_follows_the_touch_named_in_one_of_its_pairs():
+    """The six-pair cell with the paper's 4 points per pair, one master Z typed 10 mm high: the pair's robust start
+    keeps all 4 (the rest fit without any one), so every frame placed through that pair was dragged; the diagnostics
+    name the touch, and with the fit following them every robot's frame is that of the cell without it."""
+    from pathlib import Path
+
+    s = core.load_session(Path(__file__).resolve().parents[3] / "sample_sessions" / "cell4_six_pairs.yaml")
+    for pair in s.pairs:
+        pair.touches = pair.touches[:4]
+    where = "pairs[1].touches[1]"
+    t = s.pairs[1].touches[1]
+    t.master = [t.master[0], t.master[1], round(t.master[2] + 10.0, 3)]
+    plain, followed = core.solve(s), core.solve(s, diagnostics=True)
+    without = copy.deepcopy(s)
+    without.pairs[1].touches[1].enabled = False
+    clean = core.solve(without)
+    assert plain.pairs[1].left_out == () and followed.pairs[1].left_out == (where,)
+    assert [o.where for o in followed.diagnostics.outliers] == [where]
+    assert all(np.allclose(followed.frames[k], clean.frames[k], atol=1e-9) for k in clean.frames)
+    assert max(np.abs(plain.frames[k] - clean.frames[k]).max() for k in clean.frames) > 1e-3
