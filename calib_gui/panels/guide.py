@@ -156,7 +156,7 @@ class GuidePanel(QFrame):
     backRequested(), skipRequested(), closeRequested()
         The buttons (the positioner tab moves the table cursor).
     addRequested()
-        "Add it": the further touch :func:`further_text` suggests (the tab adds its row).
+        The button adding the further touch :func:`further_text` suggests (the tab adds its row).
     """
 
     backRequested = Signal()
@@ -178,7 +178,7 @@ class GuidePanel(QFrame):
         self.back_button = QPushButton(tr("\u25c0 Back ({0})").format(BACK_KEY), self)
         self.skip_button = QPushButton(tr("Skip \u25b6 ({0})").format(SKIP_KEY), self)
         self.close_button = QPushButton(tr("End guided mode"), self)
-        self.add_button = QPushButton(tr("Add this touch"), self)
+        self.add_button = QPushButton(self)  # its text names the touch (show_step)
         self.add_button.hide()
         self.add_button.clicked.connect(self.addRequested)
         for b in (self.back_button, self.skip_button, self.add_button, self.close_button):

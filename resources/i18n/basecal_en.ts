@@ -1740,11 +1740,6 @@ and guide the touches one by one</translation>
         <translation>End guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="181"/>
-        <source>Add this touch</source>
-        <translation>Add this touch</translation>
-    </message>
-    <message>
         <location filename="../../calib_gui/panels/guide.py" line="186"/>
         <source>Go to the previous touch of the plan</source>
         <translation>Go to the previous touch of the plan</translation>
@@ -2202,18 +2197,18 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>Show the next touch to make, in large type ({0}: skip, {1}: back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="74"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="79"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>Plan not used: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="92"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="97"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="183"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="188"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}: one more touch at {1}; the panel above the tables says where</translation>
     </message>

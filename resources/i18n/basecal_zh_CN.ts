@@ -1740,11 +1740,6 @@ and guide the touches one by one</source>
         <translation>结束引导模式</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="181"/>
-        <source>Add this touch</source>
-        <translation>添加此触点</translation>
-    </message>
-    <message>
         <location filename="../../calib_gui/panels/guide.py" line="186"/>
         <source>Go to the previous touch of the plan</source>
         <translation>转到计划中的上一个触碰点</translation>
@@ -2202,18 +2197,18 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>以大字显示下一个要做的触碰点（{0}：跳过，{1}：返回）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="74"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="79"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>未采用规划：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="92"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="97"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="183"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="188"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}：在 {1} 处再触碰一次；表格上方的面板会说明位置</translation>
     </message>
