@@ -141,8 +141,8 @@ def fit_track(track: Track, session: Session, where: str, robust: bool = True, l
                                           "between touches", track.robot, q[0], session.units.length))], warnings
     x = np.array([track.touches[i].xyz for i in used], float)
     w = 1.0 / np.array([session.sigma(track.touches[i].alignment) for i in used])
-    named = [j for j, i in enumerate(used) if f"{where}.touches[{i}]" in leave_out] if leave_out else []
-    P, d, keep = robust_line(q, x, w, named[0] if len(named) == 1 else None) if robust else (*line_fit(q, x, w), np.ones(len(q), bool))
+    named = _only_named([f"{where}.touches[{i}]" for i in used], leave_out) if leave_out else None
+    P, d, keep = robust_line(q, x, w, named) if robust else (*line_fit(q, x, w), np.ones(len(q), bool))
     res = np.linalg.norm(x - (P - q[:, None] * d), axis=1)
     A = np.column_stack([np.ones(int(keep.sum())), -q[keep]]) * w[keep, None]
     cov = np.linalg.inv(A.T @ A)[1, 1] * np.eye(3)
@@ -215,10 +215,9 @@ def calibrate_track_pair(pair: Pair, session: Session, where: str, index: int = 
     dof = 3 * len(used) + (3 * len(trk_used) if has_point else 0) - npar
     keep = np.ones(len(used) + (len(trk_used) if has_point else 0), bool)
     if robust:
-        paths = _row_paths(where, used, trk_used, track, session)[:len(keep)] if leave_out else []
-        named = [j for j, p in enumerate(paths) if p in leave_out]
+        named = _only_named(_row_paths(where, used, trk_used, track, session)[:len(keep)], leave_out) if leave_out else None
         # one gross error must not drag the base or the travel
-        T, d, P, keep = rows.robust(T, d, P, dof, named[0] if len(named) == 1 else None)
+        T, d, P, keep = rows.robust(T, d, P, dof, named)
     r, J = rows.residuals(T, d, P)
     Jk = J[np.repeat(keep, 3)]  # the covariance is that of the touches the fit keeps
     N = Jk.T @ Jk
@@ -248,6 +247,12 @@ def _left_out(keep: NDArray[np.bool_], where: str, used: list[int], trk_used: li
               session: Session) -> tuple[str, ...]:
     """Session paths of the touches the robust fit left out (``keep``: the pair's used touches, then the track's)."""
     return tuple(p for p, k in zip(_row_paths(where, used, trk_used, track, session), keep) if not k)
+
+
+def _only_named(paths: Sequence[str], leave_out: Collection[str]) -> int | None:
+    """The index of the one path of ``paths`` in ``leave_out`` (these fits leave out one touch at most), else None."""
+    named = [j for j, p in enumerate(paths) if p in leave_out]
+    return named[0] if len(named) == 1 else None
 
 
 def _row_paths(where: str, used: list[int], trk_used: list[int], track: Track | None, session: Session) -> list[str]:

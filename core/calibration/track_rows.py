@@ -54,20 +54,20 @@ def robust_line(q: NDArray[np.float64], x: NDArray[np.float64], w: NDArray[np.fl
         line = line_fit(q[k], x[k], w[k])
         return line, e2(*line)
 
-    named_fit = without(named) if named is not None and n >= 4 else None
-    if named_fit is not None:
-        return *named_fit[0], np.arange(n) != named
     full = line_fit(q, x, w)
-    found = one_left_out(e2(*full), 3 * n - 6, without) if n >= 4 else None
+    found = one_left_out(e2(*full), 3 * n - 6, without, named) if n >= 4 else None
     if found is None:
         return full[0], full[1], np.ones(n, bool)
     j, (P, d) = found
     return P, d, np.arange(n) != j
 
 
-def one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple[Any, NDArray[np.float64]] | None]
-                  ) -> tuple[int, Any] | None:
+def one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple[Any, NDArray[np.float64]] | None],
+                 named: int | None = None) -> tuple[int, Any] | None:
     """The one touch that explains an inconsistent fit: ``(j, refit's solution)``, or None.
+
+    ``named``: a touch the diagnostics name (:func:`core.solve.follow_diagnostics`): it is the one whenever the
+    rest still determine the fit.
 
     ``e2`` is every touch's squared normalised error in the fit of all, ``dof``
     its degrees of freedom; ``refit(j)`` fits without touch ``j``: (solution,
@@ -78,6 +78,8 @@ def one_left_out(e2: NDArray[np.float64], dof: int, refit: Callable[[int], tuple
     (:func:`core.calibration.robust_start.bounded_loss`) is taken when it beats
     the full fit's; a consistent fit gives None.
     """
+    if named is not None and (got := refit(named)) is not None:
+        return named, got[0]
     if not inconsistent(float(e2.sum()), dof):
         return None
     best, best_loss = None, bounded_loss(e2)
@@ -155,10 +157,7 @@ class TrackedPairRows:
                 return None
             return sol, touch_e2(self.residuals(*sol)[0])
 
-        named_fit = without(named) if named is not None and n >= 5 else None
-        if named_fit is not None:
-            return *named_fit[0], np.arange(n) != named
-        found = one_left_out(touch_e2(self.residuals(T, d, P)[0]), dof, without) if n >= 5 else None
+        found = one_left_out(touch_e2(self.residuals(T, d, P)[0]), dof, without, named) if n >= 5 else None
         if found is None:
             return T, d, P, np.ones(n, bool)
         j, (T, d, P) = found
