@@ -34,7 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import leastsq
 
-from core.calibration.robust_start import robust_refit
+from core.calibration.robust_start import determined, robust_refit
 from core.geometry.fitting import fit_circle, orient_normal
 from core.geometry.transforms import Transform, Vector3, cross, perpendicular_basis, rotation_about_line, skew, skew_many, unit
 
@@ -428,8 +428,3 @@ def solve_known_angles(obs: list[Observation], obs_by_block: dict[int, list[Obse
     J = model.jacobian(x)
     cov = np.linalg.pinv(J.T @ J, rcond=1e-12)
     return model, x, cov, left
-
-
-def determined(obs: Sequence[Observation], fitted: Sequence[int], links: dict[str, int]) -> bool:
-    """Whether touches ``obs`` still fit the model of ``links``: 3 on every fitted axis, and every feature touched."""
-    return {o.feature for o in obs} == set(links) and all(sum(o.block == k for o in obs) >= 3 for k in fitted)

@@ -39,7 +39,7 @@ session gives exactly the result of the ordinary fit.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any
 
 import numpy as np
@@ -326,6 +326,12 @@ def first_cut(e2: Array, most: int) -> NDArray[np.bool_]:
     return (e2 <= chi2_dist.ppf(QUANTILE, 3)) | (order >= most)
 
 
+def determined(obs: Sequence[Any], fitted: Sequence[int], features: Iterable[str]) -> bool:
+    """Whether positioner touches ``obs`` still fit a known-angle model of ``features``: 3 on every fitted axis
+    block, and every feature touched."""
+    return {o.feature for o in obs} == set(features) and all(sum(o.block == k for o in obs) >= 3 for k in fitted)
+
+
 def _refine(model: Any, axes: list[Any], obs_by_block: dict[int, list[Any]], links: dict[str, int],
             best_loss: float, chi2_all: float) -> tuple[Any, Any, float] | None:
     """(model, solution, bounded loss) of the touches that agree, refined from the axis lines ``axes``,
@@ -344,8 +350,7 @@ def _refine(model: Any, axes: list[Any], obs_by_block: dict[int, list[Any]], lin
     best: tuple[Any, Any, float] | None = None
     for _ in range(4):
         use = [o for o, k in zip(obs, keep) if k]
-        if (len(obs) - len(use) > most or 3 * len(use) <= model.n_params or {o.feature for o in use} != set(model.feature_names)
-                or any(sum(o.block == k for o in use) < 3 for k in fitted)):
+        if len(obs) - len(use) > most or 3 * len(use) <= model.n_params or not determined(use, fitted, model.feature_names):
             break
         sub = cls(axes, {f: feats[f] for f in model.feature_names}, use, links, fitted)
         fit = least_squares(sub.residuals, sub.x0(), jac=sub.jacobian, method="lm", xtol=1e-12, ftol=1e-12, gtol=1e-12)
