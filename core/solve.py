@@ -93,14 +93,13 @@ def follow_diagnostics(session: Session, results: Results, diag: Diagnostics) ->
 def fit_left_out(results: Results, where: str) -> tuple[str, ...] | None:
     """The touches the fit of calibration ``where`` (``positioners[i]``, ``pairs[q]``, ``tracks[k]`` fitted from its own
     touches) left out; None for another calibration or one not solved."""
-    kind, _, rest = where.partition("[")
-    index = int(rest.rstrip("]")) if rest.rstrip("]").isdigit() else -1
-    if kind == "positioners":
-        return next((fit.left_out for i, fit in results.positioners if i == index), None)
-    if kind == "pairs":
-        return next((fit.left_out for fit in results.pairs if fit.index == index), None)
-    if kind == "tracks" and 0 <= index < len(results.session.tracks):
-        fit_t = results.track(results.session.tracks[index].robot)
+    path = SessionPath.parse(where)
+    if path.positioner is not None:
+        return next((fit.left_out for i, fit in results.positioners if i == path.positioner), None)
+    if path.pair is not None:
+        return next((fit.left_out for fit in results.pairs if fit.index == path.pair), None)
+    if path.track is not None and path.track < len(results.session.tracks):
+        fit_t = results.track(results.session.tracks[path.track].robot)
         return fit_t.left_out if fit_t is not None and fit_t.pair is None else None
     return None
 

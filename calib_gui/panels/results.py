@@ -225,11 +225,11 @@ class PositionerResultsPanel(ResultsPanel):
 
     def _used_text(self, left_out: Sequence[str], k: int, with_residual: int, touches: Sequence[Any]) -> str:
         """How many of axis ``k``'s touches the fit uses, naming those it left out (a gross slip keeps its residual)."""
-        prefix = f"{SessionPath(positioner=self.index, axis=k)}.touches["
-        out = [int(w[len(prefix):-1]) for w in left_out if w.startswith(prefix)]
+        axis = SessionPath(positioner=self.index, axis=k)
+        out = [p.touch for p in map(SessionPath.parse, left_out) if p.parent == axis]
         text = tr("{0} of {1}").format(with_residual - len(out), len(touches))
         if out:
-            text += tr(" ({0} left out of the fit)").format(", ".join(touch_label(touches[i], i) for i in out))
+            text += tr(" ({0} left out of the fit)").format(", ".join(touch_label(touches[i], i) for i in out))  # type: ignore[index]
         return text
 
     def refresh(self) -> None:

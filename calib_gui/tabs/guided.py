@@ -13,6 +13,7 @@ from PySide6.QtGui import QAction, QKeySequence, QShortcut
 from calib_gui.core_text import error_text
 from calib_gui.tr import tr
 from core.analysis.planning import AxisPlan, PositionerPlan
+from core.model.paths import SessionPath
 from core.model.session import ANGLE_UNITS
 
 from ..controller import SessionController
@@ -160,12 +161,10 @@ class GuidedMode:
         pos = self.ctl.session.positioners[self.index]
         if any(t.enabled and not t.is_complete() for a in pos.axes for t in a.touches):
             return None
-        prefix = f"positioners[{self.index}].axes["
         for w in diag.warnings:
-            if w.code == "unnamed_slip" and w.further_touch is not None and w.where.startswith(prefix):
-                k = int(w.where[len(prefix):].rstrip("]"))
-                if k < len(pos.axes):
-                    return k, w.further_touch
+            path = SessionPath.parse(w.where) if w.code == "unnamed_slip" and w.further_touch is not None else None
+            if path is not None and path.positioner == self.index and path.axis is not None and path.axis < len(pos.axes):
+                return path.axis, w.further_touch  # type: ignore[return-value]
         return None
 
     def add_further_touch(self) -> bool:

@@ -12,6 +12,7 @@ import pytest
 
 import core
 from core.analysis.diagnostics import diagnose
+from core.model.paths import SessionPath
 from core.solve import fit_left_out, follow_diagnostics
 from tests.support.synthetic_extra import as_typed, dual_session, positioner_session
 
@@ -31,11 +32,8 @@ def _tens_slip(s, where: str, field: str, component: int):
 
 
 def _touch(s, where: str):
-    """The touch at session path ``where`` (``positioners[0].axes[k].touches[i]`` or ``pairs[q].touches[i]``)."""
-    (kind, first), *rest = [(p.split("[")[0], int(p.split("[")[1].rstrip("]"))) for p in where.split(".")]
-    if kind == "pairs":
-        return s.pairs[first].touches[rest[0][1]]
-    return s.positioners[first].axes[rest[0][1]].touches[rest[1][1]]
+    """The touch at session path ``where``."""
+    return SessionPath.parse(where).resolve(s)
 
 
 def _without(s, where: str):
