@@ -57,6 +57,7 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
     ),
     "core/analysis/outliers.py": (
         QT_TR_NOOP("cannot be solved"),
+        QT_TR_NOOP("the fit already leaves out {0}, and without this touch too the rest cannot be solved"),
     ),
     "core/analysis/planning/pairs.py": (
         QT_TR_NOOP("cannot be solved"),

@@ -160,6 +160,8 @@ class CellAppearance:
             lines = [tr("Normalised residual {0}{1}").format(z, approx)]
         if d.loo_error:
             lines.append(tr("Leaving it out: the fit cannot be solved ({0})").format(shown(d.loo_error)))
+        elif d.loo and "unmeasured" in d.loo:
+            lines.append(tr("Leaving it out: its influence on the result is not measured ({0})").format(shown(d.loo["unmeasured"])))
         elif d.loo:
             lines.append(tr("Leaving it out {0}").format(self.loo_text(d.loo)))
             p = d.loo.get("p")

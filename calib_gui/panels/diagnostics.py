@@ -282,9 +282,12 @@ class DiagnosticsPanel(QWidget):
             if d.normalised is not None and d.normalised_clean is not None and abs(d.normalised - d.normalised_clean) > 0.05:
                 normalised += f" \u2192 {d.normalised_clean:.2f}"  # once the outliers are left out
             cells = [self.short_place(d.where), d.label, f"{_num(d.residual)} {L}", normalised, word(d.flag),
-                     f"{_num(loo.get('shift'))} {L}" if loo else "\u2014", f"{_num(loo.get('rotation'))} {A}" if loo else "\u2014", without]
+                     f"{_num(loo.get('shift'))} {L}" if "shift" in loo else "\u2014",
+                     f"{_num(loo.get('rotation'))} {A}" if "rotation" in loo else "\u2014", without]
             for c, text in enumerate(cells):
-                t.setItem(r, c, _item(text, tip, bg, d.where))
+                # a touch the reported fit cannot do without: why its influence is not shown, on its leave-one-out cells
+                cell_tip = tr("Not measured: {0}").format(shown(loo["unmeasured"])) if c in (5, 6) and "unmeasured" in loo else tip
+                t.setItem(r, c, _item(text, cell_tip, bg, d.where))
         outl = [d for d in touches if d.outlier]
         sus = [d for d in touches if d.suspect]
         parts = []

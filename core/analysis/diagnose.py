@@ -65,8 +65,11 @@ class Diagnostics:
         return [t for t in self.touches if calibration_of(t.where, self.joint_tracks) == calibration]
 
     def most_influential(self, prefix: str = "") -> TouchDiagnostic | None:
-        """The touch whose removal moves the results most (by ``loo['shift']``), among paths starting with ``prefix``."""
-        cands = [t for t in self.touches if t.loo is not None and t.where.startswith(prefix)]
+        """The touch whose removal moves the results most (by ``loo['shift']``), among paths starting with ``prefix``
+        (touches whose influence could not be measured, ``loo['unmeasured']``, and those the reported fit left
+        out, ``loo['left_out']``, are not candidates)."""
+        cands = [t for t in self.touches if t.loo is not None and "shift" in t.loo and not t.loo.get("left_out")
+                 and t.where.startswith(prefix)]
         return max(cands, key=lambda t: t.loo["shift"], default=None)
 
     def to_dict(self, results: Any = None) -> dict[str, Any]:

@@ -38,7 +38,7 @@ from core.calibration.track import calibrate_track_pair, pair_readings, refit_pa
 from core.geometry.fitting import fit_rigid
 from core.geometry.transforms import make_transform, rotation_about_line, rotation_angle, skew, unit
 from core.model.session import Positioner, Session
-from core.note import Note
+from core.note import Note, join_notes
 
 Array = np.ndarray
 
@@ -146,15 +146,27 @@ def _mode(loo: str, n: int, chi2: float, dof: int) -> str:
 
 def _without_left_out(new: Any, st: TouchStat, gone: list[tuple[int, int]], refit: Any) -> Any:
     """The fit to measure touch ``st``'s influence by: ``new`` (the refit without it), or, when the reported fit
-    left touches out (``gone``: their keys), the refit without it and without them, as the reported fit is.
+    left touches out (``gone``: their keys), the refit without it and without them, as the reported fit is
+    (None when the rest cannot be solved without them all: its influence on the reported fit cannot be measured).
 
     The refit without one touch keeps a gross slip the reported fit left out, and is dragged by it: without
     that, the tilt touches' "leaving it out" read 3.8 deg on the paper's 4 + 4 touches with a turn touch
     10 mm off, their own influence being 0.05 mm.  Its chi-square (the deletion test) is still that of
-    ``new``.  ``refit(keys)`` is the fit without the touches ``keys`` (or None: then ``new``)."""
+    ``new``.  ``refit(keys)`` is the fit without the touches ``keys`` (or None)."""
     if not gone or st.key in gone:
         return new
-    return refit([st.key, *gone]) or new
+    return refit([st.key, *gone])
+
+
+#: Marks the leave-one-out entry of a touch the reported fit left out: leaving it out moves nothing.
+_ALREADY_OUT = {"left_out": True}
+
+
+def _unmeasured(stats: list[TouchStat], gone: list[tuple[int, int]]) -> Note:
+    """Why a touch's influence on the reported fit cannot be measured: the fit already leaves out ``gone``."""
+    labels = [st.label for st in stats if st.key in gone]
+    return Note("the fit already leaves out {0}, and without this touch too the rest cannot be solved",
+                join_notes(labels, ", "))
 
 
 def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, session: Session, loo: str) -> list[TouchDiagnostic]:
@@ -192,13 +204,16 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
             _, c2, d2 = _positioner_stats(pos, p_index, new, session)
             c2 = _ml_chi2(new, c2, d2)
             moved = _without_left_out(new, st, gone, lambda keys: _refit_positioner(pos, p_index, session, keys)[0])
+            if moved is None:
+                loo_out[st.key] = ({**loo_fit_stats(c2, d2), "unmeasured": _unmeasured(stats, gone)}, None)
+                continue
             axes, shift, rot = axis_changes([(a.name, a.origin, a.direction) for a in moved.axes], fit, ang)
             ft, fr = frame_change(moved.axes[0].frame, fit.axes[0].frame)
             d: dict[str, Any] = {"shift": shift, "rotation": rot * ang, "axes": axes, "frame": {"translation": ft, "rotation": fr * ang},
                                  **loo_fit_stats(c2, d2)}
             if moved.link_length is not None and fit.link_length is not None:
                 d["link_length"] = moved.link_length - fit.link_length
-            loo_out[st.key] = (d, None)
+            loo_out[st.key] = (d | _ALREADY_OUT if st.key in gone else d, None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 
 
@@ -294,7 +309,11 @@ def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[To
             _, c2, d2 = _pair_stats(trial, new, in_session)
             c2 = _ml_pair_chi2(trial, in_session, c2, d2, new.slave_track is not None, fit.index)
             moved = _without_left_out(new, st, gone, lambda keys: _refit_pair(pair, fit, session, keys)[0])
-            loo_out[st.key] = ({**_pair_change(moved.transform, T, fit.centroid, ang), **loo_fit_stats(c2, d2)}, None)
+            if moved is None:
+                loo_out[st.key] = ({**loo_fit_stats(c2, d2), "unmeasured": _unmeasured(stats, gone)}, None)
+                continue
+            d = {**_pair_change(moved.transform, T, fit.centroid, ang), **loo_fit_stats(c2, d2)}
+            loo_out[st.key] = (d | _ALREADY_OUT if st.key in gone else d, None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 
 

@@ -151,7 +151,8 @@ def _touch_lines(results: Any, diag: Any) -> list[str]:
     for t in diag.touches:
         loo = t.loo or {}
         out.append(f"  {t.where:<36} {t.label:<10} {_g(t.residual):>8} {_g(t.normalised, 2):>6} {t.flag:<8} "
-                   f"{_g(loo.get('shift')):>9} {_g(loo.get('rotation')):>8}" + (f"  ({t.loo_error})" if t.loo_error else ""))
+                   f"{_g(loo.get('shift')):>9} {_g(loo.get('rotation')):>8}" + (f"  ({t.loo_error})" if t.loo_error else "")
+                   + (f"  (not measured: {loo['unmeasured']})" if "unmeasured" in loo else ""))
     for prefix, label in [(str(SessionPath(positioner=i)), f.name) for i, f in results.positioners] + [(str(SessionPath(pair=q.index)), f"{q.master}-{q.slave}") for q in results.pairs]:
         top = diag.most_influential(prefix + ".")
         if top is not None:

@@ -215,6 +215,39 @@ def test_leaving_out_a_touch_is_measured_against_the_fit_as_reported():
     assert max(t.loo["rotation"] for t in d.touches if t.where.startswith("positioners[0].axes[0]")) < 1.0
 
 
+def test_a_touch_the_reported_fit_cannot_do_without_has_no_influence_shown():
+    """With H2 left out, H1, H3 and H4 are the turn axis' only 3 touches: without any of them as well it cannot be
+    solved, so their influence on the reported fit is not measured (the refit without one of them alone keeps H2's
+    slip and turned 3.8 deg, and "leaving out H4 moves the result most" named a good touch).  Their deletion
+    chi-square, which the deletion test needs, is that of the rest with H2 in it, and "moves the result most" is
+    taken among the touches that were measured."""
+    clean = as_typed(positioner_session(np.random.default_rng(0), 0.1))
+    bad = _tens_slip(clean, H2, "xyz", 2)
+    d = core.solve(bad, diagnostics=True).diagnostics
+    turn = [t for t in d.touches if t.where.startswith("positioners[0].axes[1]")]
+    for t in turn:
+        if t.where == H2:
+            assert t.loo["shift"] == pytest.approx(0.0, abs=1e-9) and t.loo["left_out"]  # already out: nothing moves
+            continue
+        assert "shift" not in t.loo and "rotation" not in t.loo
+        assert "H2" in t.loo["unmeasured"] and t.loo_error is None
+        alone = core.solve(_without(bad, t.where))  # the deletion test's fit: without it, H2 kept
+        assert t.loo["chi2"] == pytest.approx(alone.positioners[0][1].chi2, rel=1e-6)
+    assert d.most_influential("positioners[0].").where.startswith("positioners[0].axes[0]")
+
+
+def test_a_point_the_reported_pair_fit_cannot_do_without_has_no_influence_shown():
+    """The same for a pair of the paper's 4 points with P2 left out: 2 points cannot fix a frame."""
+    clean = as_typed(dual_session(np.random.default_rng(1), 0.3))
+    bad = _tens_slip(clean, P2, "master", 2)
+    d = core.solve(bad, diagnostics=True).diagnostics
+    others = [t for t in d.touches if t.where.startswith("pairs[0]") and t.where != P2]
+    assert len(others) == 3 and all("unmeasured" in t.loo and "shift" not in t.loo for t in others)
+    for t in others:  # the deletion test's fit: without it, P2 kept
+        assert t.loo["chi2"] == pytest.approx(core.solve(_without(bad, t.where)).pairs[0].chi2, rel=1e-6)
+    assert d.most_influential("pairs[0].") is None  # P2 is out already: leaving it out moves nothing
+
+
 def test_touches_csv_says_which_touch_the_fit_left_out():
     import csv
     import io

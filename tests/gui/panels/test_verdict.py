@@ -207,7 +207,18 @@ def test_the_frame_on_screen_leaves_out_the_point_the_diagnostics_name(main_wind
     m = w.robots_tab.views[0].point_model()
     tip = m.data(m.index(1, m.column_of("residual")), Qt.ItemDataRole.ToolTipRole)
     assert "Left out of the fit: the results are those of the other touches" in tip and "untick" not in tip
-    assert "Left out" not in m.data(m.index(0, m.column_of("residual")), Qt.ItemDataRole.ToolTipRole)
+    p1_tip = m.data(m.index(0, m.column_of("residual")), Qt.ItemDataRole.ToolTipRole)
+    assert "Left out" not in p1_tip
+    # P1, P3, P4 are all the reported frame has: leaving one out too cannot be solved, so no influence is shown
+    assert "its influence on the result is not measured (the fit already leaves out P2" in p1_tip
+    w.robots_tab.side_tabs.setCurrentWidget(w.robots_tab.diagnostics)
+    table = w.robots_tab.diagnostics.touch_table
+    rows = {table.item(r, 1).text(): r for r in range(table.rowCount())}
+    for label in ("P1", "P3", "P4"):
+        assert [table.item(rows[label], c).text() for c in (5, 6)] == ["\u2014", "\u2014"]
+        assert table.item(rows[label], 5).toolTip().startswith("Not measured: the fit already leaves out P2")
+        assert table.item(rows[label], 7).text().startswith("chi-square ")  # the deletion test's fit is shown
+    assert not w.robots_tab.diagnostics.influence.isVisibleTo(w)  # no touch's influence was measured (P2's is nil)
 
 
 def test_the_results_say_which_touch_the_fit_left_out(main_window):
