@@ -21,6 +21,7 @@ from .common import (
     problems_under,
     set_cell,
 )
+from .point_advice import PointAdvice
 from .results import PM, matrix_text, pose_cells, pose_text
 from .verdict import VerdictBanner
 
@@ -41,6 +42,8 @@ class PairResultsPanel(ResultsPanel):
         self.index = 0
         self.verdict_banner = VerdictBanner(controller, lambda: f"pairs[{self.index}]", self)
         self.body.addWidget(self.verdict_banner)  # under the title, in red: inconsistent, the suspect, "did you mean"
+        self.point_advice = PointAdvice(controller, lambda: self.index, self)
+        self.body.addWidget(self.point_advice)  # or, consistent: where a typo would pass unseen, and one more point
         self.pose_table = grid(1, 6, self)
         self.pose_table.setObjectName("poseTable")
         self.pose_table.verticalHeader().setVisible(False)
@@ -75,6 +78,7 @@ class PairResultsPanel(ResultsPanel):
     def set_index(self, index: int) -> None:
         self.index = index
         self.verdict_banner.refresh()
+        self.point_advice.refresh()
         self.refresh()
 
     def fit(self) -> Any:

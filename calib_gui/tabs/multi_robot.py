@@ -144,6 +144,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         cv.addWidget(self.empty_label)
         cv.addWidget(self.table_split, 1)
         self.results = PairResultsPanel(controller, self)
+        self.results.point_advice.addRequested.connect(self.add_suggested_point)
         self.side_tabs = QTabWidget(self)
         self.side_tabs.setObjectName("pairSideTabs")
         self.side_tabs.setTabBarAutoHide(True)
@@ -253,6 +254,26 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         self.reveal()
         self.pair_tabs.setCurrentIndex(q)
         return select_row(self.views[q], r, focus)
+
+    def add_suggested_point(self, q: int, point: Any) -> bool:
+        """Add a row to pair ``q`` for the point its hidden-slip warning suggests (one undo step), its readings
+        empty, and put the cursor in its master X: the operator jogs both robots there and types what they read."""
+        if not 0 <= q < len(self.views) or q >= len(self.ctl.session.pairs):
+            return False
+        view = self.views[q]
+        model = view.point_model()
+        touches = self.ctl.session.pairs[q].touches
+        row = len(touches)
+        touch = model.new_touch_after(touches[-1]) if touches else model.new_touch(0)
+        self.ctl.insert_touches(model.ref, row, [touch], tr("add a point"))
+        self.reveal()
+        self.pair_tabs.setCurrentIndex(q)
+        view.setFocus()
+        view.set_cell(row, model.column_of("master.0"))
+        near = ", ".join(f"{v:.0f}" for v in point)
+        self.ctl.statusMessage.emit(tr("{0}: touch it near ({1}) in {2}'s base and type both pendants' readings").format(
+            touch.label, near, self.ctl.session.pairs[q].master))
+        return True
 
     def focus_table(self, k: int) -> None:
         """Alt+1..9: into pair k's table (a first row is added when it is empty)."""

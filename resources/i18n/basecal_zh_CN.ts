@@ -624,7 +624,7 @@ Nothing was lost: the session is still open, and the old file is unchanged.</sou
     </message>
     <message>
         <location filename="../../calib_gui/panels/cell_results.py" line="76"/>
-        <location filename="../../calib_gui/panels/pair_results.py" line="71"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="74"/>
         <source>Copy 4x4</source>
         <translation>复制 4x4</translation>
     </message>
@@ -1790,79 +1790,79 @@ and guide the touches one by one</source>
         <translation>在 {1} 处添加一个 {0} 触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="28"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="29"/>
         <source>least squares</source>
         <extracomment>How a pair&apos;s method is shown (session key -&gt; text marked for translation, shown with tr()).</extracomment>
         <translation>最小二乘</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="28"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="29"/>
         <source>paper</source>
         <translation>论文方法</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="55"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="58"/>
         <source>Rotation sigma</source>
         <translation>旋转 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="55"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="58"/>
         <source>Translation sigma</source>
         <translation>平移 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="66"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="69"/>
         <source>Track travel</source>
         <translation>导轨行程</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="70"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="73"/>
         <source>Copy pose</source>
         <translation>复制位姿</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="70"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="73"/>
         <source>X, Y, Z and rotation in the chosen convention</source>
         <translation>X、Y、Z 及所选约定下的旋转</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="71"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="74"/>
         <source>The transform as 4 tab-separated lines</source>
         <translation>该变换，4 行，以制表符分隔</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="89"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="93"/>
         <source>No robot pair: add one with &apos;Add pair&apos;</source>
         <translation>没有机器人对：请用“添加机器人对”添加</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="93"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="97"/>
         <location filename="../../calib_gui/panels/results.py" line="243"/>
         <source>—</source>
         <translation>—</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="101"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="105"/>
         <source>{0}&apos;s base at track zero in {1}&apos;s base (p_{1} = T p_{0}), {2}</source>
         <translation>{0} 在导轨零点的基座在 {1} 基座中（p_{1} = T p_{0}），{2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="104"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="108"/>
         <source>{0}&apos;s base in {1}&apos;s base (p_{1} = T p_{0}), {2}</source>
         <translation>{0} 的基座在 {1} 基座中（p_{1} = T p_{0}），{2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="109"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="113"/>
         <source>direction ({0}) in {1}&apos;s base, {2} {3} {4}; scale {5} {2} {6} {7}/{7}</source>
         <translation>方向（{0}，{1} 基座中）{2} {3} {4}；比例 {5} {2} {6} {7}/{7}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="115"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="119"/>
         <source>— (not solved)</source>
         <translation>—（未求解）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="130"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="134"/>
         <source>{0} (at the touch centroid)</source>
         <translation>{0}（在触碰点质心处）</translation>
     </message>
@@ -1924,7 +1924,7 @@ and guide the touches one by one</source>
         <translation>半径</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="56"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="59"/>
         <location filename="../../calib_gui/panels/results.py" line="120"/>
         <source>Residual RMS / max</source>
         <translation>残差 RMS / 最大值</translation>
@@ -1941,7 +1941,7 @@ and guide the touches one by one</source>
         <translation>连杆几何</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/pair_results.py" line="56"/>
+        <location filename="../../calib_gui/panels/pair_results.py" line="59"/>
         <location filename="../../calib_gui/panels/results.py" line="138"/>
         <source>chi² / dof</source>
         <translation>χ² / 自由度</translation>
@@ -2288,10 +2288,20 @@ its pendant shows, and the fit finds the track&apos;s direction with the base</s
         <translation>还没有机器人对。请添加第二台机器人，然后“添加机器人对”（Ctrl+Shift+A）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="151"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="152"/>
         <location filename="../../calib_gui/tabs/positioner.py" line="143"/>
         <source>Results</source>
         <translation>结果</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="268"/>
+        <source>add a point</source>
+        <translation>添加一个点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="274"/>
+        <source>{0}: touch it near ({1}) in {2}&apos;s base and type both pendants&apos; readings</source>
+        <translation>{0}：在 {2} 基座坐标系中 ({1}) 附近触碰，并输入两台示教器的读数</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/track_box.py" line="45"/>
@@ -2323,7 +2333,7 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="93"/>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="153"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="154"/>
         <location filename="../../calib_gui/tabs/positioner.py" line="145"/>
         <source>Diagnostics</source>
         <translation>诊断</translation>
@@ -5973,6 +5983,16 @@ The record is in {1}, without controller files. Export again with the controller
         <location filename="../../calib_gui/session/autosave.py" line="322"/>
         <source>Recovery copy could not be written: {0}</source>
         <translation>无法写入恢复副本：{0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/point_advice.py" line="67"/>
+        <source>Add a point there</source>
+        <translation>在该处添加一个点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/point_advice.py" line="69"/>
+        <source>A new row for that point: jog both robots to it and type what their pendants read</source>
+        <translation>为该点新建一行：将两台机器人点动到该点，并输入其示教器的读数</translation>
     </message>
 </context>
 </TS>

@@ -16,7 +16,7 @@ except Exception:  # noqa: BLE001 - the window tests cover a missing 3D view too
 
 import pytest
 from PySide6.QtCore import QCoreApplication, QSettings, Qt
-from PySide6.QtWidgets import QApplication, QFileDialog, QMessageBox
+from PySide6.QtWidgets import QApplication, QFileDialog, QLineEdit, QMessageBox
 
 SAMPLES = Path(__file__).resolve().parents[2] / "sample_sessions"
 
@@ -172,3 +172,13 @@ def key(qtbot: Any, k: Any, mods: Any = Qt.KeyboardModifier.NoModifier) -> None:
     assert target is not None, "nothing has keyboard focus"
     qtbot.keyClick(target, k, mods)
     QApplication.processEvents()
+
+
+def type_cells(qtbot: Any, cells: list[str]) -> None:
+    """Type each text into the current cell (its first key opens the editor), Tab between them, Enter after the last."""
+    for i, cell in enumerate(cells):
+        qtbot.keyClicks(QApplication.focusWidget(), cell[0])
+        editor = QApplication.focusWidget()
+        assert isinstance(editor, QLineEdit), f"typing {cell!r} did not open an editor"
+        qtbot.keyClicks(editor, cell[1:])
+        key(qtbot, Qt.Key.Key_Return if i == len(cells) - 1 else Qt.Key.Key_Tab)

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QApplication, QLineEdit
+from PySide6.QtWidgets import QApplication
 
 import core
 from calib_gui.dialogs.plan import PlanDialog, plan_touches
@@ -17,20 +17,11 @@ from core.analysis.planning import AxisPlan, PositionerPlan
 from core.io.session_file import load_session
 from core.model.session import Axis, Positioner, Touch
 
-from ..conftest import SAMPLES, activate, key, sample
+from ..conftest import SAMPLES, activate, key, sample, type_cells
 
 CTRL, SHIFT, ALT = Qt.KeyboardModifier.ControlModifier, Qt.KeyboardModifier.ShiftModifier, Qt.KeyboardModifier.AltModifier
 SHOTS = os.environ.get("BASECAL_SHOTS")  # a folder: save pictures of the guided walk there
 PAPER_PLAN = PositionerPlan("paper", (AxisPlan((-30.0, 0.0, 30.0, 60.0)), AxisPlan((0.0, 80.0, 160.0, 240.0))))
-
-
-def type_cells(qtbot, cells: list[str]) -> None:
-    for i, cell in enumerate(cells):
-        qtbot.keyClicks(QApplication.focusWidget(), cell[0])
-        editor = QApplication.focusWidget()
-        assert isinstance(editor, QLineEdit), f"typing {cell!r} did not open an editor"
-        qtbot.keyClicks(editor, cell[1:])
-        key(qtbot, Qt.Key.Key_Return if i == len(cells) - 1 else Qt.Key.Key_Tab)
 
 
 # -- the text, headless ----------------------------------------------------------------
