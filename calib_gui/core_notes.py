@@ -32,6 +32,10 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("{0}: {1} is the outlier: a typing slip explains it (without {2} the rest would fit too, but no slip explains them as well)"),
         QT_TR_NOOP("{0}: {1}: touch one of them again"),
     ),
+    "core/analysis/diagnose.py": (
+        QT_TR_NOOP("one more point near ({0}) in {1}'s base would tell which"),
+        QT_TR_NOOP("one more touch of axis '{0}' at {1} would tell which"),
+    ),
     "core/analysis/geometry_warnings.py": (
         QT_TR_NOOP("(not predictable)"),
         QT_TR_NOOP("any size"),
@@ -148,6 +152,7 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("{0}: failed: {1}"),
         QT_TR_NOOP("{0}; did you mean: {1}"),
         QT_TR_NOOP("{0}; nominal check failed: {1}"),
+        QT_TR_NOOP("{0}; {1}"),
     ),
     "core/analysis/where.py": (
         QT_TR_NOOP("none"),

@@ -206,10 +206,11 @@ class GuidePanel(QFrame):
                   further: tuple[str, str] | None = None) -> None:
         """Show ``step`` of ``pos`` (None: nothing to guide); ``verdict``: the positioner's calibration verdict, when
         its diagnostics are those of the session on screen; ``further``: (axis name, joint value text) of a further
-        touch to offer (:func:`further_text`), once the touches agree and are enough."""
+        touch to offer, once the touches are enough: while they agree, the one that names a typo
+        (:func:`further_text`); when several could each be the one typed wrong, the one that tells which."""
         self.step = step
         bad = verdict_text(verdict)
-        offer = further is not None and not bad and pos is not None and not _needs(pos)
+        offer = further is not None and pos is not None and not _needs(pos)
         if pos is None or step is None:
             self.heading.setText(tr("Guided mode: no touches planned yet"))
             self.drive.setText(tr("Plan touches\u2026 \u2192 Use this plan creates the rows"))
@@ -227,7 +228,9 @@ class GuidePanel(QFrame):
                     else tr("{0} of {1} recorded. ").format(recorded, step.total))
             said = bad or missing_text(pos)
             if offer and further:
-                said = tr("{0}. {1}").format(said, further_text(*further))  # two sentences
+                tells = (tr("One more {0} touch at {1} would tell which").format(*further) if bad
+                         else further_text(*further))
+                said = tr("{0}. {1}").format(said, tells)  # two sentences
             self.missing.setText(done + said)
         self.missing.setStyleSheet(BAD_STYLE if bad else MISSING_STYLE)
         self.add_button.setVisible(offer and step is not None)

@@ -6,10 +6,12 @@ normal to the plane passes the pair's test unseen: the rigid fit absorbs it
 then warn and suggest a point off the plane
 (:attr:`~core.analysis.geometry_warnings.GeometryWarning.further_point`).
 :class:`PointAdvice` shows that warning where the operator looks, once every
-point is typed and the pair is consistent (an inconsistent pair has its red
-verdict instead), with a button that asks for the new point's row: the tab
-adds it (one undo step) and puts the cursor in its first reading.  The row is
-empty: what is typed there must be what the pendants read, never the target.
+point is typed and the pair is consistent, with a button that asks for the new
+point's row.  When such a slip was found but could be in any of several points,
+the red verdict above says that the same point would tell which, and only the
+button is shown.  The tab adds the row (one undo step) and puts the cursor in
+its first reading.  The row is empty: what is typed there must be what the
+pendants read, never the target.
 """
 from __future__ import annotations
 
@@ -30,22 +32,27 @@ __all__ = ["AMBER", "PointAdvice", "suggested_point"]
 AMBER = "#7a4f00"  # the diagnostics' warning colour
 
 
-def suggested_point(controller: Any, q: int) -> tuple[Any, tuple[float, float, float]] | None:
-    """(warning, point in the master's base) of the hidden-slip warning of pair ``q``, when the diagnostics on
-    screen are the session's, every enabled point is typed and the pair is not inconsistent; else None."""
+def suggested_point(controller: Any, q: int) -> tuple[tuple[float, float, float], Any] | None:
+    """(point in the master's base, its hidden-slip warning or None) to offer for pair ``q``, when the diagnostics
+    on screen are the session's and every enabled point is typed: while the points agree, the warning's point,
+    which would find a typo that passes unseen; when several points could each be the one typed wrong, the point
+    that tells which (:attr:`core.analysis.verdict.CalibrationVerdict.telling`: the verdict says it, so no
+    warning is given with it); else None."""
     diag = controller.diagnostics if controller.diagnostics_current else None
     s = controller.session
-    if diag is None or not 0 <= q < len(s.pairs):
+    if diag is None or not 0 <= q < len(s.pairs) or any(t.enabled and not t.is_complete() for t in s.pairs[q].touches):
         return None
     where = str(SessionPath(pair=q))
-    if any(v.where == where for v in bad_verdicts(diag)) or any(t.enabled and not t.is_complete() for t in s.pairs[q].touches):
-        return None
+    bad = next((v for v in bad_verdicts(diag) if v.where == where), None)
+    if bad is not None:
+        t = bad.telling
+        return None if t is None or t.point is None else (t.point, None)
     w = next((w for w in diag.warnings if w.where == where and w.code == "hidden_slip" and w.further_point), None)
-    return None if w is None else (w, w.further_point)
+    return None if w is None else (w.further_point, w)
 
 
 class PointAdvice(QWidget):
-    """The hidden-slip warning of one pair (``index()`` gives which) with *Add a point there*; hidden otherwise."""
+    """The hidden-slip warning of one pair (``index()`` gives which) with *Add a point near (x, y, z)*; hidden otherwise."""
 
     # the operator asked for the suggested point's row: (pair index, the point in the master's base)
     addRequested = Signal(int, object)
@@ -64,7 +71,7 @@ class PointAdvice(QWidget):
         self.label.setStyleSheet(f"QLabel#pointAdviceText {{ color: {AMBER}; }}")
         layout.addWidget(self.label)
         row = QHBoxLayout()
-        self.button = QPushButton(tr("Add a point there"), self)
+        self.button = QPushButton(self)  # its text says where (refresh)
         self.button.setObjectName("addSuggestedPoint")
         self.button.setToolTip(tr("A new row for that point: jog both robots to it and type what their pendants read"))
         self.button.clicked.connect(self._clicked)
@@ -77,8 +84,12 @@ class PointAdvice(QWidget):
 
     def refresh(self, *_: Any) -> None:
         found = suggested_point(self.ctl, self._index())
-        self.point = None if found is None else found[1]
-        self.label.setText("" if found is None else f"\u26a0 {shown(found[0].message)}")
+        self.point = None if found is None else found[0]
+        # an inconsistent pair: its red verdict above says where the point is and that it tells which
+        self.label.setText("" if found is None or found[1] is None else f"\u26a0 {shown(found[1].message)}")
+        self.label.setVisible(bool(self.label.text()))
+        if self.point is not None:
+            self.button.setText(tr("Add a point near ({0})").format(", ".join(f"{v:.0f}" for v in self.point)))
         self.setVisible(found is not None)
 
     def _clicked(self) -> None:

@@ -154,13 +154,19 @@ class GuidedMode:
 
     def _further(self) -> tuple[int, float] | None:
         """(axis, joint value in deg) of the further touch the diagnostics suggest for this positioner
-        (:attr:`core.analysis.geometry_warnings.GeometryWarning.further_touch`), once every touch planned is made."""
+        (:attr:`core.analysis.geometry_warnings.GeometryWarning.further_touch`), once every touch planned is made:
+        while the touches agree, the one that would name a typo; when several could each be the one typed wrong,
+        the one that tells which (:attr:`core.analysis.verdict.CalibrationVerdict.telling`); else None."""
         diag = self.ctl.diagnostics if self.ctl.diagnostics_current else None
         if diag is None or not 0 <= self.index < len(self.ctl.session.positioners):
             return None
         pos = self.ctl.session.positioners[self.index]
         if any(t.enabled and not t.is_complete() for a in pos.axes for t in a.touches):
             return None
+        verdict = self._verdict()
+        if verdict is not None and verdict.state != "consistent":
+            t = verdict.telling
+            return None if t is None or t.axis is None else (SessionPath.parse(t.axis).axis, t.joint)  # type: ignore[return-value]
         for w in diag.warnings:
             path = SessionPath.parse(w.where) if w.code == "unnamed_slip" and w.further_touch is not None else None
             if path is not None and path.positioner == self.index and path.axis is not None and path.axis < len(pos.axes):

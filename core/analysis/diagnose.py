@@ -19,16 +19,18 @@ import numpy as np
 
 from core.analysis.checks import CheckResult, pair_checks, positioner_checks
 from core.analysis.deletion import BlockDeletion, block_deletion, resolved_by_chi2, resolved_by_slip
-from core.analysis.geometry_warnings import GeometryWarning, pair_warnings, positioner_warnings
+from core.analysis.geometry_warnings import GeometryWarning, further_touch, joint_text, pair_warnings, positioner_warnings
 from core.analysis.nominal import nominal_checks
 from core.analysis.outliers import pair_touches, positioner_touches
 from core.analysis.solutions import AxisSolutions, LinkSolutions, solution_tables
 from core.analysis.statistics import Consistency, TouchDiagnostic, consistency, pair_used, positioner_consistency, rms_sigma
 from core.analysis.track_touches import own_track_fits, track_consistency, track_touches
 from core.analysis.typos import MARGIN_CHI2, Suggestion, suggestions_for
-from core.analysis.verdict import CalibrationVerdict, SessionVerdict, calibration_verdict, failed_verdict, session_verdict
+from core.analysis.verdict import CalibrationVerdict, SessionVerdict, Telling, calibration_verdict, failed_verdict, session_verdict
 from core.calibration.pairs import point_sigma
+from core.model.paths import SessionPath
 from core.model.session import Session
+from core.note import Note
 
 
 @dataclass(frozen=True)
@@ -146,7 +148,7 @@ def diagnose(session: Session, results: Any, working_point: Sequence[float] | No
     for k, track, fit_t, least_squares in own_track_fits(session, results):
         touches += track_touches(track, k, least_squares, session, loo)
         cons.append(track_consistency(track, k, fit_t, least_squares, session))
-    touches, deletions, suggestions, verdicts = findings(session, results, touches, cons, owner)
+    touches, deletions, suggestions, verdicts = findings(session, results, touches, cons, owner, warns)
     nominal = nominal_checks(results)[0]
     return Diagnostics(tuple(touches), sols, links, tuple(cons), tuple(warns), tuple(checks),
                        None if wp is None else tuple(float(v) for v in wp), wp_sigma, time.perf_counter() - t0, loo,  # type: ignore[arg-type]
@@ -191,9 +193,11 @@ def _flagged(touches: list[TouchDiagnostic], block: BlockDeletion) -> list[Touch
 
 
 def findings(session: Session, results: Any, touches: list[TouchDiagnostic], cons: list[Consistency],
-             owners: dict[str, str]) -> tuple[list[TouchDiagnostic], list[BlockDeletion], list[Suggestion], list[CalibrationVerdict]]:
+             owners: dict[str, str], warnings: Sequence[GeometryWarning] = ()
+             ) -> tuple[list[TouchDiagnostic], list[BlockDeletion], list[Suggestion], list[CalibrationVerdict]]:
     """Deletion diagnostics, outlier flags, "did you mean" suggestions and the verdict of every calibration
-    (``owners``: :func:`joint_track_owners`)."""
+    (``owners``: :func:`joint_track_owners`; ``warnings``: the geometry warnings, whose further touch or point
+    an ambiguous verdict names, :func:`telling`)."""
     nominal = nominal_checks(results)[0]
     out_t: list[TouchDiagnostic] = []
     deletions: list[BlockDeletion] = []
@@ -209,13 +213,46 @@ def findings(session: Session, results: Any, touches: list[TouchDiagnostic], con
         out_t += _flagged(mine, block)
         suggestions += sug
         name = c.name
-        verdicts.append(calibration_verdict(block, [n for n in nominal if c.where.startswith("positioners") and n.positioner == name], sug))
+        tells = telling(session, results, c.where, [t.where for t in block.suspects], warnings) if block.finding == "ambiguous" else None
+        verdicts.append(calibration_verdict(block, [n for n in nominal if c.where.startswith("positioners") and n.positioner == name], sug,
+                                            tells))
     solved = {c.where for c in cons}
     for e in results.errors:
         top = e.where.split(".")[0]
         if top not in solved and top not in {v.where for v in verdicts}:
             verdicts.append(failed_verdict(top, _calibration_name(session, top), e.message))
     return out_t, deletions, suggestions, verdicts
+
+
+def telling(session: Session, results: Any, where: str, suspects: Sequence[str],
+            warnings: Sequence[GeometryWarning]) -> Telling | None:
+    """What would tell which of several ``suspects`` (session paths) of calibration ``where`` is off, or None.
+
+    A pair: the point of its hidden-slip warning (4 points in one plane let any of them take a slip normal to
+    it).  A positioner whose suspects are touches of one axis: one more touch of that axis where it would name
+    a tens digit (:func:`~core.analysis.geometry_warnings.further_touch`; 4 touches let any 3 fit along it).
+    """
+    if len(suspects) < 2:
+        return None
+    path = SessionPath.parse(where)
+    if path.pair is not None:
+        w = next((w for w in warnings if w.code == "hidden_slip" and w.where == where and w.further_point is not None), None)
+        if w is None or w.further_point is None:
+            return None
+        text = Note("one more point near ({0}) in {1}'s base would tell which", ", ".join(f"{v:.0f}" for v in w.further_point),
+                    session.pairs[path.pair].master)
+        return Telling(text, point=w.further_point)
+    axes = {SessionPath.parse(x).axis for x in suspects}
+    fit = next((f for i, f in results.positioners if i == path.positioner), None)
+    if fit is None or len(axes) != 1 or None in axes:
+        return None
+    (k,) = axes
+    pos = session.positioners[path.positioner]  # type: ignore[index]
+    deg = further_touch(pos, path.positioner, fit, session, k)  # type: ignore[arg-type]
+    if deg is None:
+        return None
+    text = Note("one more touch of axis '{0}' at {1} would tell which", pos.axes[k].name, joint_text(deg, session))
+    return Telling(text, axis=str(SessionPath(positioner=path.positioner, axis=k)), joint=deg)
 
 
 def _calibration_name(session: Session, where: str) -> str:

@@ -98,11 +98,7 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
     """
     L = session.units.length
     to_mm = session.units.length_to_mm
-    layout = PositionerLayout.from_fit(fit, [a.name for a in fit.axes])
-    layout_mm = layout.scaled(to_mm)
-    sigma_mm = rms_sigma([session.sigma(t.alignment) for a in pos.axes for t in a.touches if t.enabled]) * to_mm
-    blocks_all = blocks_of(pos, session)
-    blocks = [[(tuple(q[k] for k in fit.axis_indices), f) for q, f in blocks_all[k]] for k in fit.axis_indices]
+    layout_mm, blocks, sigma_mm = _plan_inputs(pos, fit, session)
     out: list[GeometryWarning] = []
 
     deg_to_unit = math.pi / 180.0 / session.units.angle_to_rad
@@ -170,11 +166,8 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             q[j] = angle
             return [(tuple(q), feat)]
 
-        A = session.units.angle
-
         def ang(v_deg: float) -> str:
-            """A joint value (deg) in the session's angle unit."""
-            return f"{v_deg:.0f} deg" if A == "deg" else f"{v_deg * deg_to_unit:.3g} {A}"
+            return joint_text(v_deg, session)
 
         if a.linear:  # joint values in mm; arcs, radii and angle gaps do not apply
             if span < MIN_TRAVEL_MM:
@@ -223,8 +216,49 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
     return out
 
 
+def _plan_inputs(pos: Positioner, fit: PositionerFit, session: Session) -> tuple[PositionerLayout, list[Block], float]:
+    """The fitted geometry (mm), the touch blocks of the fitted axes and the touch sigma (mm, the RMS of the
+    enabled touches): what the plan predictions of the warnings are made from."""
+    to_mm = session.units.length_to_mm
+    layout_mm = PositionerLayout.from_fit(fit, [a.name for a in fit.axes]).scaled(to_mm)
+    sigma_mm = rms_sigma([session.sigma(t.alignment) for a in pos.axes for t in a.touches if t.enabled]) * to_mm
+    blocks_all = blocks_of(pos, session)
+    return layout_mm, [[(tuple(q[k] for k in fit.axis_indices), f) for q, f in blocks_all[k]] for k in fit.axis_indices], sigma_mm
+
+
+def further_touch(pos: Positioner, p_index: int, fit: PositionerFit, session: Session, k: int) -> float | None:
+    """The joint value (deg) of one more touch of axis ``k`` that names a tens-digit slip in any of its touches,
+    chosen as the unnamed-slip warning chooses it, whatever the size of the slip its touches leave unnamed
+    now (the warning itself waits for :data:`NAMED_SLIP_MM`); None when there is no such touch (or axis ``k``
+    is linear or not fitted).  It is what would tell which of an axis' touches a found slip is in."""
+    if k not in fit.axis_indices or pos.axes[k].linear:
+        return None
+    j = fit.axis_indices.index(k)
+    layout_mm, blocks, sigma_mm = _plan_inputs(pos, fit, session)
+    plan: list[PlanInformation | None] = []
+
+    def current_plan() -> PlanInformation | None:
+        if not plan:
+            try:
+                plan.append(PlanInformation(layout_mm, blocks, sigma_mm))
+            except (CalibrationError, np.linalg.LinAlgError):
+                plan.append(None)
+        return plan[0]
+
+    w = unnamed_slip_warning(pos, k, j, f"positioners[{p_index}].axes[{k}]", blocks[j], current_plan, session,
+                             lambda v: joint_text(v, session), unnamed_from=0.0)
+    return None if w is None else w.further_touch
+
+
+def joint_text(v_deg: float, session: Session) -> str:
+    """A rotary joint value (deg) in the session's angle unit: ``15 deg``, ``0.262 rad``."""
+    unit = session.units.angle
+    return f"{v_deg:.0f} deg" if unit == "deg" else f"{v_deg * math.pi / 180.0 / session.units.angle_to_rad:.3g} {unit}"
+
+
 def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Block,
-                         plan: Callable[[], PlanInformation | None], session: Session, ang: Any) -> GeometryWarning | None:
+                         plan: Callable[[], PlanInformation | None], session: Session, ang: Any,
+                         unnamed_from: float = NAMED_SLIP_MM) -> GeometryWarning | None:
     """An axis whose touches cannot name a slip of :data:`NAMED_SLIP_MM` (a tens digit) in one typed coordinate
     (:meth:`PlanInformation.named_slip`), with the joint value of a further touch that would, or None.
 
@@ -232,7 +266,7 @@ def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Blo
     their circle, so any 3 of them fit and a slip there in one reads as one in another (found, not named).
     Blocks of more than :data:`NAMED_SLIP_TOUCHES` touches are not examined (the cost grows with the
     block's touches times the plan's).  ``plan()`` gives the plan's information (None when it cannot be solved),
-    built only when needed.
+    built only when needed.  ``unnamed_from``: the slip (mm) left unnamed that is warned of.
     """
     if not 4 <= len(block) <= NAMED_SLIP_TOUCHES:
         return None
@@ -243,7 +277,7 @@ def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Blo
     L = session.units.length
     sizes = info.named_slip(j)
     worst = np.nanmax(sizes, initial=0.0)
-    if not worst > NAMED_SLIP_MM:
+    if not worst > unnamed_from:
         return None
     c = int(np.nanargmax(np.nanmax(np.where(np.isnan(sizes), -1.0, sizes), axis=0)))  # the coordinate of the worst
     touches = block_touches(pos, k)  # the touches of ``block``, in its order

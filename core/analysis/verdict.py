@@ -27,6 +27,25 @@ from core.note import Note, join_notes
 
 
 @dataclass(frozen=True)
+class Telling:
+    """What would tell which of several suspect touches is off: one more touch of a positioner axis, or one
+    more pair point (said after the suspects in the verdict's message)."""
+
+    text: str
+    axis: str | None = None  # positioners[i].axes[k]: the axis to touch once more ...
+    joint: float | None = None  # ... at this joint value (deg)
+    point: tuple[float, float, float] | None = None  # a pair: the point to touch too (the master's base, session length unit)
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"text": self.text}
+        if self.axis is not None:
+            out.update(axis=self.axis, joint=self.joint)
+        if self.point is not None:
+            out["point"] = list(self.point)
+        return out
+
+
+@dataclass(frozen=True)
 class CalibrationVerdict:
     """The verdict of one positioner or pair (``where`` = ``positioners[i]`` / ``pairs[i]``)."""
 
@@ -42,12 +61,14 @@ class CalibrationVerdict:
     message: str
     suggestions: tuple[Suggestion, ...] = ()
     testable: bool = True  # False: no redundant touches, "consistent" only because nothing can be tested
+    telling: Telling | None = None  # several suspects: the touch or point that would tell which
 
     def to_dict(self) -> dict[str, Any]:
+        extra = {} if self.telling is None else {"telling": self.telling.to_dict()}
         return {"where": self.where, "name": self.name, "state": self.state, "chi2": self.chi2, "dof": self.dof,
                 "limit": self.limit, "suspects": list(self.suspects), "suspect_labels": list(self.suspect_labels),
                 "nominal": self.nominal, "message": self.message, "testable": self.testable,
-                "suggestions": [s.to_dict() for s in self.suggestions]}
+                "suggestions": [s.to_dict() for s in self.suggestions], **extra}
 
 
 @dataclass(frozen=True)
@@ -75,20 +96,24 @@ class SessionVerdict:
                 "calibrations": [c.to_dict() for c in self.calibrations]}
 
 
-def calibration_verdict(block: BlockDeletion, nominal: Sequence[NominalCheck], suggestions: Sequence[Suggestion]) -> CalibrationVerdict:
-    """The verdict of one solved calibration from its deletion diagnostics."""
+def calibration_verdict(block: BlockDeletion, nominal: Sequence[NominalCheck], suggestions: Sequence[Suggestion],
+                        telling: Telling | None = None) -> CalibrationVerdict:
+    """The verdict of one solved calibration from its deletion diagnostics (``telling``: what would tell which
+    of several suspects is off, said after them)."""
     f = block.finding
     cands = block.suspects if f in ("outlier", "ambiguous") else ()
     state = "inconsistent" if f in ("outlier", "ambiguous", "several bad touches") else "consistent"
     mine = [s for s in suggestions if any(s.where == c.where for c in cands)]
     msg = block.message()
+    if telling is not None:
+        msg = Note("{0}; {1}", msg, telling.text)
     if mine:
         msg = Note("{0}; did you mean: {1}", msg, join_notes([s.text for s in mine], "; "))
     nv = checks_verdict(list(nominal))
     if nv == "fail":
         msg = Note("{0}; nominal check failed: {1}", msg, ", ".join(c.key for c in nominal if c.passed is False))
     return CalibrationVerdict(block.where, block.name, state, block.chi2, block.dof, block.limit, tuple(c.where for c in cands),
-                              tuple(c.label for c in cands), nv, msg, tuple(mine), f != "untestable")
+                              tuple(c.label for c in cands), nv, msg, tuple(mine), f != "untestable", telling)
 
 
 def failed_verdict(where: str, name: str, message: str) -> CalibrationVerdict:

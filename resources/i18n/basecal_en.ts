@@ -1220,7 +1220,7 @@ and guide the touches one by one</translation>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="538"/>
+        <location filename="../../calib_gui/core_notes.py" line="543"/>
         <location filename="../../calib_gui/panels/device_dock.py" line="154"/>
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1755,37 +1755,42 @@ and guide the touches one by one</translation>
         <translation>Leave this touch for later and go to the next one</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="214"/>
+        <location filename="../../calib_gui/panels/guide.py" line="215"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>Guided mode: no touches planned yet</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="215"/>
+        <location filename="../../calib_gui/panels/guide.py" line="216"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>Plan touches… → Use this plan creates the rows</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="222"/>
+        <location filename="../../calib_gui/panels/guide.py" line="223"/>
         <source>  ⚠ does not fit the others</source>
         <translation>  ⚠ does not fit the others</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="226"/>
+        <location filename="../../calib_gui/panels/guide.py" line="227"/>
         <source>All {0} touches recorded. </source>
         <translation>All {0} touches recorded. </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="227"/>
+        <location filename="../../calib_gui/panels/guide.py" line="228"/>
         <source>{0} of {1} recorded. </source>
         <translation>{0} of {1} recorded. </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="230"/>
+        <location filename="../../calib_gui/panels/guide.py" line="231"/>
+        <source>One more {0} touch at {1} would tell which</source>
+        <translation>One more {0} touch at {1} would tell which</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="233"/>
         <source>{0}. {1}</source>
         <translation>{0}. {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="235"/>
+        <location filename="../../calib_gui/panels/guide.py" line="238"/>
         <source>Add a {0} touch at {1}</source>
         <translation>Add a {0} touch at {1}</translation>
     </message>
@@ -1957,9 +1962,9 @@ and guide the touches one by one</translation>
         <translation>Nominals and tolerances are saved in the session; the export gives the same verdict. No tolerance: |deviation| ≤ 3σ.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="153"/>
-        <location filename="../../calib_gui/core_notes.py" line="454"/>
-        <location filename="../../calib_gui/core_notes.py" line="526"/>
+        <location filename="../../calib_gui/core_notes.py" line="158"/>
+        <location filename="../../calib_gui/core_notes.py" line="459"/>
+        <location filename="../../calib_gui/core_notes.py" line="531"/>
         <location filename="../../calib_gui/panels/results.py" line="160"/>
         <source>none</source>
         <extracomment>PASS / FAIL / &quot;&quot; per quantity, as shown (for tests and reports).</extracomment>
@@ -2192,28 +2197,28 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation> With {0}&apos;s measurement: {1} {2} away.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="37"/>
         <source>&amp;Guided mode</source>
         <translation>&amp;Guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="39"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="40"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>Show the next touch to make, in large type ({0}: skip, {1}: back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="80"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="81"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>Plan not used: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="98"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="99"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="187"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="195"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}: one more touch at {1}; the panel above the tables says where</translation>
     </message>
@@ -2994,7 +2999,7 @@ e.g. tilt, then turn</translation>
         <translation>unchecked</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="107"/>
+        <location filename="../../calib_gui/core_notes.py" line="111"/>
         <location filename="../../calib_gui/core_text.py" line="39"/>
         <source>consistent</source>
         <translation>consistent</translation>
@@ -3020,13 +3025,13 @@ e.g. tilt, then turn</translation>
         <translation>visual</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="120"/>
+        <location filename="../../calib_gui/core_notes.py" line="124"/>
         <location filename="../../calib_gui/core_text.py" line="44"/>
         <source>master</source>
         <translation>master</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="123"/>
+        <location filename="../../calib_gui/core_notes.py" line="127"/>
         <location filename="../../calib_gui/core_text.py" line="45"/>
         <source>slave</source>
         <translation>slave</translation>
@@ -3140,10 +3145,10 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="21"/>
-        <location filename="../../calib_gui/core_notes.py" line="59"/>
         <location filename="../../calib_gui/core_notes.py" line="63"/>
-        <location filename="../../calib_gui/core_notes.py" line="76"/>
-        <location filename="../../calib_gui/core_notes.py" line="114"/>
+        <location filename="../../calib_gui/core_notes.py" line="67"/>
+        <location filename="../../calib_gui/core_notes.py" line="80"/>
+        <location filename="../../calib_gui/core_notes.py" line="118"/>
         <source>cannot be solved</source>
         <translation>cannot be solved</translation>
     </message>
@@ -3188,453 +3193,453 @@ e.g. tilt, then turn</translation>
         <translation>{0}: {1}: touch one of them again</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="36"/>
+        <location filename="../../calib_gui/core_notes.py" line="40"/>
         <source>(not predictable)</source>
         <translation>(not predictable)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="39"/>
+        <location filename="../../calib_gui/core_notes.py" line="43"/>
         <source>axis &apos;{0}&apos;: feature &apos;{1}&apos; is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</source>
         <translation>axis &apos;{0}&apos;: feature &apos;{1}&apos; is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="40"/>
+        <location filename="../../calib_gui/core_notes.py" line="44"/>
         <source>axis &apos;{0}&apos;: its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</source>
         <translation>axis &apos;{0}&apos;: its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="41"/>
+        <location filename="../../calib_gui/core_notes.py" line="45"/>
         <source>axis &apos;{0}&apos;: its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</source>
         <translation>axis &apos;{0}&apos;: its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="42"/>
+        <location filename="../../calib_gui/core_notes.py" line="46"/>
         <source>axis &apos;{0}&apos;: touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</source>
         <translation>axis &apos;{0}&apos;: touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="43"/>
+        <location filename="../../calib_gui/core_notes.py" line="47"/>
         <source>badly spread</source>
         <translation>badly spread</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="44"/>
+        <location filename="../../calib_gui/core_notes.py" line="48"/>
         <source>nearly on one line</source>
         <translation>nearly on one line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="46"/>
+        <location filename="../../calib_gui/core_notes.py" line="50"/>
         <source>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}&apos;s base: the rotation sigma drops from {7} to {8} {9}</source>
         <translation>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}&apos;s base: the rotation sigma drops from {7} to {8} {9}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="51"/>
+        <location filename="../../calib_gui/core_notes.py" line="55"/>
         <source>no tolerance and no sigma</source>
         <translation>no tolerance and no sigma</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="52"/>
+        <location filename="../../calib_gui/core_notes.py" line="56"/>
         <source>not computed</source>
         <translation>not computed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="55"/>
+        <location filename="../../calib_gui/core_notes.py" line="59"/>
         <source>|deviation| &lt;= 3 sigma (no tolerance given)</source>
         <translation>|deviation| &lt;= 3 sigma (no tolerance given)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="56"/>
+        <location filename="../../calib_gui/core_notes.py" line="60"/>
         <source>|deviation| &lt;= {0:g} (tolerance)</source>
         <translation>|deviation| &lt;= {0:g} (tolerance)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="65"/>
-        <location filename="../../calib_gui/core_notes.py" line="84"/>
+        <location filename="../../calib_gui/core_notes.py" line="69"/>
+        <location filename="../../calib_gui/core_notes.py" line="88"/>
         <source>plan &apos;{0}&apos;: touch sigma must be positive, got {1:g}</source>
         <translation>plan &apos;{0}&apos;: touch sigma must be positive, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="66"/>
-        <location filename="../../calib_gui/core_notes.py" line="85"/>
+        <location filename="../../calib_gui/core_notes.py" line="70"/>
+        <location filename="../../calib_gui/core_notes.py" line="89"/>
         <source>plan &apos;{0}&apos;: {1}</source>
         <translation>plan &apos;{0}&apos;: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="72"/>
+        <location filename="../../calib_gui/core_notes.py" line="76"/>
         <source>unknown point pattern &apos;{0}&apos; (use paper, box, plane or line)</source>
         <translation>unknown point pattern &apos;{0}&apos; (use paper, box, plane or line)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="80"/>
+        <location filename="../../calib_gui/core_notes.py" line="84"/>
         <source>plan &apos;{0}&apos; has {1} axis entries, the layout has {2} axes</source>
         <translation>plan &apos;{0}&apos; has {1} axis entries, the layout has {2} axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="81"/>
+        <location filename="../../calib_gui/core_notes.py" line="85"/>
         <source>plan &apos;{0}&apos;: axis &apos;{1}&apos; feature radius must be positive, got {2:g}</source>
         <translation>plan &apos;{0}&apos;: axis &apos;{1}&apos; feature radius must be positive, got {2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="82"/>
+        <location filename="../../calib_gui/core_notes.py" line="86"/>
         <source>plan &apos;{0}&apos;: fit &apos;{1}&apos; reports no uncertainty</source>
         <translation>plan &apos;{0}&apos;: fit &apos;{1}&apos; reports no uncertainty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="83"/>
+        <location filename="../../calib_gui/core_notes.py" line="87"/>
         <source>plan &apos;{0}&apos;: only {1} of {2} axes can be solved</source>
         <translation>plan &apos;{0}&apos;: only {1} of {2} axes can be solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="94"/>
+        <location filename="../../calib_gui/core_notes.py" line="98"/>
         <source>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got &apos;{0}&apos;</source>
         <translation>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="95"/>
+        <location filename="../../calib_gui/core_notes.py" line="99"/>
         <source>plan &apos;{0}&apos;: expected {1} angle lists separated by &apos;/&apos;, got {2}</source>
         <translation>plan &apos;{0}&apos;: expected {1} angle lists separated by &apos;/&apos;, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="96"/>
+        <location filename="../../calib_gui/core_notes.py" line="100"/>
         <source>plan &apos;{0}&apos;: radius after &apos;@&apos; must be a number, got &apos;{1}&apos;</source>
         <translation>plan &apos;{0}&apos;: radius after &apos;@&apos; must be a number, got &apos;{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="102"/>
+        <location filename="../../calib_gui/core_notes.py" line="106"/>
         <source>track plan &apos;{0}&apos;: touch sigma must be positive, got {1:g}</source>
         <translation>track plan &apos;{0}&apos;: touch sigma must be positive, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="103"/>
+        <location filename="../../calib_gui/core_notes.py" line="107"/>
         <source>track plan &apos;{0}&apos;: {1}</source>
         <translation>track plan &apos;{0}&apos;: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="108"/>
+        <location filename="../../calib_gui/core_notes.py" line="112"/>
         <source>residuals too large</source>
         <translation>residuals too large</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="109"/>
+        <location filename="../../calib_gui/core_notes.py" line="113"/>
         <source>residuals too small</source>
         <translation>residuals too small</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="110"/>
+        <location filename="../../calib_gui/core_notes.py" line="114"/>
         <source>too few redundant touches</source>
         <translation>too few redundant touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="111"/>
+        <location filename="../../calib_gui/core_notes.py" line="115"/>
         <source>too few redundant touches ({0} at dof {1})</source>
         <translation>too few redundant touches ({0} at dof {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="118"/>
+        <location filename="../../calib_gui/core_notes.py" line="122"/>
         <source>columns swapped</source>
         <translation>columns swapped</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="119"/>
+        <location filename="../../calib_gui/core_notes.py" line="123"/>
         <source>decimal point shifted</source>
         <translation>decimal point shifted</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="121"/>
+        <location filename="../../calib_gui/core_notes.py" line="125"/>
         <source>one digit off</source>
         <translation>one digit off</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="122"/>
+        <location filename="../../calib_gui/core_notes.py" line="126"/>
         <source>sign slip</source>
         <translation>sign slip</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="125"/>
+        <location filename="../../calib_gui/core_notes.py" line="129"/>
         <source>two digits swapped</source>
         <translation>two digits swapped</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="126"/>
+        <location filename="../../calib_gui/core_notes.py" line="130"/>
         <source>{0} (or {1})</source>
         <translation>{0} (or {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="127"/>
+        <location filename="../../calib_gui/core_notes.py" line="131"/>
         <source>{0} +- {1}</source>
         <translation>{0} +- {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="128"/>
+        <location filename="../../calib_gui/core_notes.py" line="132"/>
         <source>{0} {1}</source>
         <translation>{0} {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="129"/>
+        <location filename="../../calib_gui/core_notes.py" line="133"/>
         <source>{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?</source>
         <translation>{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="130"/>
+        <location filename="../../calib_gui/core_notes.py" line="134"/>
         <source>{0} {1}: typed {2}, the other touches say {3}: {4}?</source>
         <translation>{0} {1}: typed {2}, the other touches say {3}: {4}?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="144"/>
+        <location filename="../../calib_gui/core_notes.py" line="148"/>
         <source>inconsistent: loop misses by {0} {1} against {2} expected; do not load</source>
         <translation>inconsistent: loop misses by {0} {1} against {2} expected; do not load</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="145"/>
+        <location filename="../../calib_gui/core_notes.py" line="149"/>
         <source>inconsistent: residuals {0} {1} against {2} expected; do not load</source>
         <translation>inconsistent: residuals {0} {1} against {2} expected; do not load</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="146"/>
+        <location filename="../../calib_gui/core_notes.py" line="150"/>
         <source>inconsistent: {0}; do not load</source>
         <translation>inconsistent: {0}; do not load</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="147"/>
+        <location filename="../../calib_gui/core_notes.py" line="151"/>
         <source>loop {0} does not close: {1} {2} at the working point (expected {3}; chi2 {4:.1f} / {5} dof)</source>
         <translation>loop {0} does not close: {1} {2} at the working point (expected {3}; chi2 {4:.1f} / {5} dof)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="148"/>
+        <location filename="../../calib_gui/core_notes.py" line="152"/>
         <source>{0}: failed: {1}</source>
         <translation>{0}: failed: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="149"/>
+        <location filename="../../calib_gui/core_notes.py" line="153"/>
         <source>{0}; did you mean: {1}</source>
         <translation>{0}; did you mean: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="150"/>
+        <location filename="../../calib_gui/core_notes.py" line="154"/>
         <source>{0}; nominal check failed: {1}</source>
         <translation>{0}; nominal check failed: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="154"/>
+        <location filename="../../calib_gui/core_notes.py" line="159"/>
         <source>point: expected 3 finite numbers X Y Z</source>
         <translation>point: expected 3 finite numbers X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="155"/>
+        <location filename="../../calib_gui/core_notes.py" line="160"/>
         <source>positioner &apos;{0}&apos; has no solved measurement by &apos;{1}&apos; (measured by: {2})</source>
         <translation>positioner &apos;{0}&apos; has no solved measurement by &apos;{1}&apos; (measured by: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="156"/>
+        <location filename="../../calib_gui/core_notes.py" line="161"/>
         <source>positioner &apos;{0}&apos; has {1} axes, got {2} joint values</source>
         <translation>positioner &apos;{0}&apos; has {1} axes, got {2} joint values</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="157"/>
+        <location filename="../../calib_gui/core_notes.py" line="162"/>
         <source>positioner &apos;{0}&apos; is measured by {1}, not connected to the world &apos;{2}&apos; by any solved pair</source>
         <translation>positioner &apos;{0}&apos; is measured by {1}, not connected to the world &apos;{2}&apos; by any solved pair</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="158"/>
+        <location filename="../../calib_gui/core_notes.py" line="163"/>
         <source>positioner &apos;{0}&apos; is not in the session (positioners: {1})</source>
         <translation>positioner &apos;{0}&apos; is not in the session (positioners: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="159"/>
+        <location filename="../../calib_gui/core_notes.py" line="164"/>
         <source>positioner &apos;{0}&apos; is not solved</source>
         <translation>positioner &apos;{0}&apos; is not solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="160"/>
+        <location filename="../../calib_gui/core_notes.py" line="165"/>
         <source>positioner &apos;{0}&apos; is not solved ({1})</source>
         <translation>positioner &apos;{0}&apos; is not solved ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="161"/>
+        <location filename="../../calib_gui/core_notes.py" line="166"/>
         <source>positioner &apos;{0}&apos;: joint values must be finite numbers</source>
         <translation>positioner &apos;{0}&apos;: joint values must be finite numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="162"/>
+        <location filename="../../calib_gui/core_notes.py" line="167"/>
         <source>positioner &apos;{0}&apos;: {1}</source>
         <translation>positioner &apos;{0}&apos;: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="163"/>
+        <location filename="../../calib_gui/core_notes.py" line="168"/>
         <source>robot &apos;{0}&apos; is not connected to the world &apos;{1}&apos; by any solved pair</source>
         <translation>robot &apos;{0}&apos; is not connected to the world &apos;{1}&apos; by any solved pair</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="164"/>
+        <location filename="../../calib_gui/core_notes.py" line="169"/>
         <source>robot &apos;{0}&apos; is not on a solved track: it has no track value</source>
         <translation>robot &apos;{0}&apos; is not on a solved track: it has no track value</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="165"/>
+        <location filename="../../calib_gui/core_notes.py" line="170"/>
         <source>robot TCP: expected 3 finite numbers X Y Z</source>
         <translation>robot TCP: expected 3 finite numbers X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="166"/>
+        <location filename="../../calib_gui/core_notes.py" line="171"/>
         <source>unknown robot &apos;{0}&apos; (robots are: {1})</source>
         <translation>unknown robot &apos;{0}&apos; (robots are: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="169"/>
+        <location filename="../../calib_gui/core_notes.py" line="174"/>
         <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
         <translation>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="170"/>
+        <location filename="../../calib_gui/core_notes.py" line="175"/>
         <source>robot &apos;{0}&apos; is not connected to the world &apos;{1}&apos; by any solved pair: its base is unknown</source>
         <translation>robot &apos;{0}&apos; is not connected to the world &apos;{1}&apos; by any solved pair: its base is unknown</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="173"/>
+        <location filename="../../calib_gui/core_notes.py" line="178"/>
         <source>positioner &apos;{0}&apos; measured by {1} has no covariance (fit &apos;{2}&apos;): left out of the network fit (use fit known_angles)</source>
         <translation>positioner &apos;{0}&apos; measured by {1} has no covariance (fit &apos;{2}&apos;): left out of the network fit (use fit known_angles)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="174"/>
+        <location filename="../../calib_gui/core_notes.py" line="179"/>
         <source>positioner &apos;{0}&apos; measured by {1}: axis &apos;{2}&apos; is built on feature &apos;{3}&apos;, the measurement by {4} on &apos;{5}&apos;: their axis-1 frames differ, so it is left out of the network fit</source>
         <translation>positioner &apos;{0}&apos; measured by {1}: axis &apos;{2}&apos; is built on feature &apos;{3}&apos;, the measurement by {4} on &apos;{5}&apos;: their axis-1 frames differ, so it is left out of the network fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="175"/>
+        <location filename="../../calib_gui/core_notes.py" line="180"/>
         <source>positioner &apos;{0}&apos; measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
         <translation>positioner &apos;{0}&apos; measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="178"/>
+        <location filename="../../calib_gui/core_notes.py" line="183"/>
         <source>a rigid transform needs 3 non-collinear points</source>
         <translation>a rigid transform needs 3 non-collinear points</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="179"/>
+        <location filename="../../calib_gui/core_notes.py" line="184"/>
         <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
         <translation>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="180"/>
+        <location filename="../../calib_gui/core_notes.py" line="185"/>
         <source>the paper&apos;s method needs P1..P4</source>
         <translation>the paper&apos;s method needs P1..P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="181"/>
+        <location filename="../../calib_gui/core_notes.py" line="186"/>
         <source>the paper&apos;s method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
         <translation>the paper&apos;s method uses only the first 4 touches ({0}); least_squares would use all {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="182"/>
-        <location filename="../../calib_gui/core_notes.py" line="194"/>
-        <location filename="../../calib_gui/core_notes.py" line="203"/>
+        <location filename="../../calib_gui/core_notes.py" line="187"/>
+        <location filename="../../calib_gui/core_notes.py" line="199"/>
+        <location filename="../../calib_gui/core_notes.py" line="208"/>
         <source>touch is incomplete and was left out of the fit</source>
         <translation>touch is incomplete and was left out of the fit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="185"/>
+        <location filename="../../calib_gui/core_notes.py" line="190"/>
         <source>all touches of axis &apos;{0}&apos; are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
         <translation>all touches of axis &apos;{0}&apos; are at one {1} value ({2:g} {3}): the axis must turn between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186"/>
+        <location filename="../../calib_gui/core_notes.py" line="191"/>
         <source>all touches of linear axis &apos;{0}&apos; are at one {1} value ({2:g} {3}): the axis must move between touches</source>
         <translation>all touches of linear axis &apos;{0}&apos; are at one {1} value ({2:g} {3}): the axis must move between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="187"/>
+        <location filename="../../calib_gui/core_notes.py" line="192"/>
         <source>axis &apos;{0}&apos; cannot be placed at home: its touches are at {1} != 0 and axis &apos;{1}&apos; is not solved</source>
         <translation>axis &apos;{0}&apos; cannot be placed at home: its touches are at {1} != 0 and axis &apos;{1}&apos; is not solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="188"/>
+        <location filename="../../calib_gui/core_notes.py" line="193"/>
         <source>axis &apos;{0}&apos; needs at least 3 enabled touches, got {1}</source>
         <translation>axis &apos;{0}&apos; needs at least 3 enabled touches, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="189"/>
+        <location filename="../../calib_gui/core_notes.py" line="194"/>
         <source>axis &apos;{0}&apos; needs touches at 3 or more different {1} values, got {2}</source>
         <translation>axis &apos;{0}&apos; needs touches at 3 or more different {1} values, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="190"/>
+        <location filename="../../calib_gui/core_notes.py" line="195"/>
         <source>axis &apos;{0}&apos;: fit &apos;circle&apos; needs 3 touches of feature &apos;{1}&apos;, got {2}</source>
         <translation>axis &apos;{0}&apos;: fit &apos;circle&apos; needs 3 touches of feature &apos;{1}&apos;, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="191"/>
+        <location filename="../../calib_gui/core_notes.py" line="196"/>
         <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
         <translation>axis {0} of {1} is not calibrated: its joint value must be 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192"/>
+        <location filename="../../calib_gui/core_notes.py" line="197"/>
         <source>fit &apos;circle&apos; has no linear axes: use known_angles</source>
         <translation>fit &apos;circle&apos; has no linear axes: use known_angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="193"/>
+        <location filename="../../calib_gui/core_notes.py" line="198"/>
         <source>positioner &apos;{0}&apos; could not be fitted: {1}</source>
         <translation>positioner &apos;{0}&apos; could not be fitted: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="195"/>
+        <location filename="../../calib_gui/core_notes.py" line="200"/>
         <source>touches of axis &apos;{0}&apos;</source>
         <translation>touches of axis &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="198"/>
+        <location filename="../../calib_gui/core_notes.py" line="203"/>
         <source>all touches of the track of robot &apos;{0}&apos; are at one track value ({1:g} {2}): the track must move between touches</source>
         <translation>all touches of the track of robot &apos;{0}&apos; are at one track value ({1:g} {2}): the track must move between touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="199"/>
+        <location filename="../../calib_gui/core_notes.py" line="204"/>
         <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
         <translation>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200"/>
+        <location filename="../../calib_gui/core_notes.py" line="205"/>
         <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
         <translation>pair {0}-{1}: a slave on a track needs method least_squares</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201"/>
+        <location filename="../../calib_gui/core_notes.py" line="206"/>
         <source>pair {0}-{1}: the slave&apos;s track is not determined: touch at 2 or more track values, or add a &apos;tracks&apos; entry for robot &apos;{1}&apos;</source>
         <translation>pair {0}-{1}: the slave&apos;s track is not determined: touch at 2 or more track values, or add a &apos;tracks&apos; entry for robot &apos;{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="202"/>
+        <location filename="../../calib_gui/core_notes.py" line="207"/>
         <source>pair {0}-{1}: the touches do not determine the slave&apos;s base and its track</source>
         <translation>pair {0}-{1}: the touches do not determine the slave&apos;s base and its track</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204"/>
+        <location filename="../../calib_gui/core_notes.py" line="209"/>
         <source>track of robot &apos;{0}&apos; needs at least {1} enabled touches, got {2}</source>
         <translation>track of robot &apos;{0}&apos; needs at least {1} enabled touches, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="314"/>
+        <location filename="../../calib_gui/core_notes.py" line="319"/>
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 lies on the normal through the centre of P1..P3: X is undefined</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315"/>
+        <location filename="../../calib_gui/core_notes.py" line="320"/>
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>master and slave point counts differ ({0} vs {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="316"/>
+        <location filename="../../calib_gui/core_notes.py" line="321"/>
         <source>the three touches</source>
         <translation>the three touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="317"/>
+        <location filename="../../calib_gui/core_notes.py" line="322"/>
         <source>the touches</source>
         <translation>the touches</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="86"/>
-        <location filename="../../calib_gui/core_notes.py" line="100"/>
-        <location filename="../../calib_gui/core_notes.py" line="318"/>
+        <location filename="../../calib_gui/core_notes.py" line="90"/>
+        <location filename="../../calib_gui/core_notes.py" line="104"/>
+        <location filename="../../calib_gui/core_notes.py" line="323"/>
         <source>touches</source>
         <translation>touches</translation>
     </message>
@@ -3649,1977 +3654,1988 @@ e.g. tilt, then turn</translation>
         <translation>{0}: {1} is the outlier, but without it the rest is still inconsistent (chi2 {2:.1f} / {3} dof, limit {4:.1f}): another touch may be off too, or touch_sigma is too small</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/core_notes.py" line="36"/>
+        <source>one more point near ({0}) in {1}&apos;s base would tell which</source>
+        <translation>one more point near ({0}) in {1}&apos;s base would tell which</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/core_notes.py" line="37"/>
+        <source>one more touch of axis &apos;{0}&apos; at {1} would tell which</source>
+        <translation>one more touch of axis &apos;{0}&apos; at {1} would tell which</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="41"/>
         <source>any size</source>
         <translation>any size</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="45"/>
+        <location filename="../../calib_gui/core_notes.py" line="49"/>
         <source>pair {0}-{1}: a slip of up to {2:.3g} {3} along {4} in a reading of {5} passes the test unseen (a tens digit typed wrong there is not found): touch a point about {6:.3g} {3} off along {4}, near ({7}) in {0}&apos;s base: then a slip hides only up to {8:.3g} {3}</source>
         <translation>pair {0}-{1}: a slip of up to {2:.3g} {3} along {4} in a reading of {5} passes the test unseen (a tens digit typed wrong there is not found): touch a point about {6:.3g} {3} off along {4}, near ({7}) in {0}&apos;s base: then a slip hides only up to {8:.3g} {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="47"/>
+        <location filename="../../calib_gui/core_notes.py" line="51"/>
         <source>up to {0:.3g} {1}</source>
         <translation>up to {0:.3g} {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="48"/>
+        <location filename="../../calib_gui/core_notes.py" line="52"/>
         <source>{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named</source>
         <translation>{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="53"/>
+        <location filename="../../calib_gui/core_notes.py" line="57"/>
         <source>{0}.tolerance.{1}: must be a positive number, got {2!r}; ignored</source>
         <translation>{0}.tolerance.{1}: must be a positive number, got {2!r}; ignored</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="54"/>
+        <location filename="../../calib_gui/core_notes.py" line="58"/>
         <source>{0}.tolerance: expected a mapping of quantity: tolerance, ignored</source>
         <translation>{0}.tolerance: expected a mapping of quantity: tolerance, ignored</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="60"/>
+        <location filename="../../calib_gui/core_notes.py" line="64"/>
         <source>the fit already leaves out {0}, and without this touch too the rest cannot be solved</source>
         <translation>the fit already leaves out {0}, and without this touch too the rest cannot be solved</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="64"/>
+        <location filename="../../calib_gui/core_notes.py" line="68"/>
         <source>error at 1 m (mm)</source>
         <translation>error at 1 m (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="67"/>
+        <location filename="../../calib_gui/core_notes.py" line="71"/>
         <source>points</source>
         <translation>points</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="68"/>
+        <location filename="../../calib_gui/core_notes.py" line="72"/>
         <source>rotation (deg)</source>
         <translation>rotation (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="69"/>
+        <location filename="../../calib_gui/core_notes.py" line="73"/>
         <source>rotation condition number</source>
         <translation>rotation condition number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="70"/>
+        <location filename="../../calib_gui/core_notes.py" line="74"/>
         <source>translation at centroid (mm)</source>
         <translation>translation at centroid (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="71"/>
+        <location filename="../../calib_gui/core_notes.py" line="75"/>
         <source>translation at working point (mm)</source>
         <translation>translation at working point (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="75"/>
+        <location filename="../../calib_gui/core_notes.py" line="79"/>
         <source>axis angle (deg)</source>
         <translation>axis angle (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="77"/>
+        <location filename="../../calib_gui/core_notes.py" line="81"/>
         <source>frame rotation (deg)</source>
         <translation>frame rotation (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="78"/>
+        <location filename="../../calib_gui/core_notes.py" line="82"/>
         <source>frame translation (mm)</source>
         <translation>frame translation (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="79"/>
+        <location filename="../../calib_gui/core_notes.py" line="83"/>
         <source>link length (mm)</source>
         <translation>link length (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="87"/>
+        <location filename="../../calib_gui/core_notes.py" line="91"/>
         <source>{0} direction (deg)</source>
         <translation>{0} direction (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="88"/>
+        <location filename="../../calib_gui/core_notes.py" line="92"/>
         <source>{0} origin across (mm)</source>
         <translation>{0} origin across (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="89"/>
+        <location filename="../../calib_gui/core_notes.py" line="93"/>
         <source>{0} origin along (mm)</source>
         <translation>{0} origin along (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="90"/>
+        <location filename="../../calib_gui/core_notes.py" line="94"/>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="73"/>
         <source>{0} radius (mm)</source>
         <translation>{0} radius (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="91"/>
+        <location filename="../../calib_gui/core_notes.py" line="95"/>
         <source>{0} scale</source>
         <translation>{0} scale</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="99"/>
+        <location filename="../../calib_gui/core_notes.py" line="103"/>
         <source>base error from the travel at {0:g} mm (mm)</source>
         <translation>base error from the travel at {0:g} mm (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="101"/>
+        <location filename="../../calib_gui/core_notes.py" line="105"/>
         <source>track direction (deg)</source>
         <translation>track direction (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="104"/>
+        <location filename="../../calib_gui/core_notes.py" line="108"/>
         <source>track scale (ppm)</source>
         <translation>track scale (ppm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="124"/>
+        <location filename="../../calib_gui/core_notes.py" line="128"/>
         <location filename="../../calib_gui/panels/verdict.py" line="41"/>
         <source>track</source>
         <translation>track</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="131"/>
+        <location filename="../../calib_gui/core_notes.py" line="135"/>
         <source>{0} {1}{2}</source>
         <translation>{0} {1}{2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="134"/>
+        <location filename="../../calib_gui/core_notes.py" line="138"/>
         <source>degrees</source>
         <translation>degrees</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="135"/>
+        <location filename="../../calib_gui/core_notes.py" line="139"/>
         <source>every joint value is within +-2*pi (arcs of a few degrees)</source>
         <translation>every joint value is within +-2*pi (arcs of a few degrees)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="136"/>
+        <location filename="../../calib_gui/core_notes.py" line="140"/>
         <source>joint values up to {0:.4g} exceed 2*pi</source>
         <translation>joint values up to {0:.4g} exceed 2*pi</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="137"/>
+        <location filename="../../calib_gui/core_notes.py" line="141"/>
         <source>lengths look like m but the session says mm: every coordinate is within {0:.3g} mm, implausible for a robot cell (a reach of less than {1:g} mm)</source>
         <translation>lengths look like m but the session says mm: every coordinate is within {0:.3g} mm, implausible for a robot cell (a reach of less than {1:g} mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="138"/>
+        <location filename="../../calib_gui/core_notes.py" line="142"/>
         <source>lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0} ({2:,.0f} m), implausible for a robot cell (&gt; {3:g} m)</source>
         <translation>lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0} ({2:,.0f} m), implausible for a robot cell (&gt; {3:g} m)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="139"/>
+        <location filename="../../calib_gui/core_notes.py" line="143"/>
         <source>lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0}, implausible for a robot cell (&gt; {2:g} m)</source>
         <translation>lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0}, implausible for a robot cell (&gt; {2:g} m)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="140"/>
+        <location filename="../../calib_gui/core_notes.py" line="144"/>
         <source>radians</source>
         <translation>radians</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="141"/>
+        <location filename="../../calib_gui/core_notes.py" line="145"/>
         <source>{0}: joint values look like {1} but the session says {2} ({3}): refit with {4} is consistent (chi2 {5:.0f} / {6})</source>
         <translation>{0}: joint values look like {1} but the session says {2} ({3}): refit with {4} is consistent (chi2 {5:.0f} / {6})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207"/>
+        <location filename="../../calib_gui/core_notes.py" line="212"/>
         <source>-name &quot;...&quot; or a SECTION: line</source>
         <translation>-name &quot;...&quot; or a SECTION: line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="208"/>
+        <location filename="../../calib_gui/core_notes.py" line="213"/>
         <source>-{0} of {1!r} is {2!r}</source>
         <translation>-{0} of {1!r} is {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="209"/>
+        <location filename="../../calib_gui/core_notes.py" line="214"/>
         <source>ROBOT: or SINGLE: instances</source>
         <translation>ROBOT: or SINGLE: instances</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210"/>
+        <location filename="../../calib_gui/core_notes.py" line="215"/>
         <source>a first line like MOC:CFG_1.0:6:0::</source>
         <translation>a first line like MOC:CFG_1.0:6:0::</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211"/>
+        <location filename="../../calib_gui/core_notes.py" line="216"/>
         <source>a number</source>
         <translation>a number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212"/>
+        <location filename="../../calib_gui/core_notes.py" line="217"/>
         <source>base frame of {0!r} has a zero quaternion</source>
         <translation>base frame of {0!r} has a zero quaternion</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213"/>
-        <location filename="../../calib_gui/core_notes.py" line="254"/>
-        <location filename="../../calib_gui/core_notes.py" line="273"/>
-        <location filename="../../calib_gui/core_notes.py" line="280"/>
+        <location filename="../../calib_gui/core_notes.py" line="218"/>
+        <location filename="../../calib_gui/core_notes.py" line="259"/>
+        <location filename="../../calib_gui/core_notes.py" line="278"/>
+        <location filename="../../calib_gui/core_notes.py" line="285"/>
         <source>cannot read {0!r}</source>
         <translation>cannot read {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="214"/>
+        <location filename="../../calib_gui/core_notes.py" line="219"/>
         <source>not a cfg file</source>
         <translation>not a cfg file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216"/>
+        <location filename="../../calib_gui/core_notes.py" line="221"/>
         <source>u0..u3 not all 0</source>
         <translation>u0..u3 not all 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217"/>
+        <location filename="../../calib_gui/core_notes.py" line="222"/>
         <source>wobjdata {0} cannot be read</source>
         <translation>wobjdata {0} cannot be read</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220"/>
+        <location filename="../../calib_gui/core_notes.py" line="225"/>
         <source>$config.dat/$machine.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</source>
         <translation>$config.dat/$machine.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221"/>
+        <location filename="../../calib_gui/core_notes.py" line="226"/>
         <source>PR[m,1..6]=value lines</source>
         <translation>PR[m,1..6]=value lines</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222"/>
+        <location filename="../../calib_gui/core_notes.py" line="227"/>
         <source>SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)</source>
         <translation>SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223"/>
+        <location filename="../../calib_gui/core_notes.py" line="228"/>
         <source>a TP program from fanuc.write_program to set the frames</source>
         <translation>a TP program from fanuc.write_program to set the frames</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224"/>
+        <location filename="../../calib_gui/core_notes.py" line="229"/>
         <source>a frame in the file</source>
         <translation>a frame in the file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225"/>
+        <location filename="../../calib_gui/core_notes.py" line="230"/>
         <source>no frame {0!r} to patch</source>
         <translation>no frame {0!r} to patch</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="226"/>
+        <location filename="../../calib_gui/core_notes.py" line="231"/>
         <source>not a controller file BaseCal reads</source>
         <translation>not a controller file BaseCal reads</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227"/>
+        <location filename="../../calib_gui/core_notes.py" line="232"/>
         <source>{0} is not set element by element; cannot patch it in place</source>
         <translation>{0} is not set element by element; cannot patch it in place</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="230"/>
+        <location filename="../../calib_gui/core_notes.py" line="235"/>
         <source>frame</source>
         <translation>frame</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="231"/>
+        <location filename="../../calib_gui/core_notes.py" line="236"/>
         <source>names that differ after the controller&apos;s rules</source>
         <translation>names that differ after the controller&apos;s rules</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="232"/>
+        <location filename="../../calib_gui/core_notes.py" line="237"/>
         <source>no frame found</source>
         <translation>no frame found</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233"/>
+        <location filename="../../calib_gui/core_notes.py" line="238"/>
         <source>no free {0} left for {1!r}</source>
         <translation>no free {0} left for {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234"/>
+        <location filename="../../calib_gui/core_notes.py" line="239"/>
         <source>one frame per {0}</source>
         <translation>one frame per {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235"/>
+        <location filename="../../calib_gui/core_notes.py" line="240"/>
         <source>one {0} per name</source>
         <translation>one {0} per name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236"/>
+        <location filename="../../calib_gui/core_notes.py" line="241"/>
         <source>{0} name {1!r} is given twice</source>
         <translation>{0} name {1!r} is given twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237"/>
+        <location filename="../../calib_gui/core_notes.py" line="242"/>
         <source>{0} {1!r} would stand for both {2!r} and {3!r}</source>
         <translation>{0} {1!r} would stand for both {2!r} and {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238"/>
+        <location filename="../../calib_gui/core_notes.py" line="243"/>
         <source>{0} {1} for {2!r} is out of range</source>
         <translation>{0} {1} for {2!r} is out of range</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="239"/>
+        <location filename="../../calib_gui/core_notes.py" line="244"/>
         <source>{0} {1} is given twice</source>
         <translation>{0} {1} is given twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240"/>
+        <location filename="../../calib_gui/core_notes.py" line="245"/>
         <source>{0} {1}..{2}</source>
         <translation>{0} {1}..{2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="243"/>
+        <location filename="../../calib_gui/core_notes.py" line="248"/>
         <source>$MNUFRAME elements with X: Y: Z: / W: P: R:</source>
         <translation>$MNUFRAME elements with X: Y: Z: / W: P: R:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244"/>
+        <location filename="../../calib_gui/core_notes.py" line="249"/>
         <source>$MNUFRAME[{0},{1}]: lines out of order</source>
         <translation>$MNUFRAME[{0},{1}]: lines out of order</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245"/>
+        <location filename="../../calib_gui/core_notes.py" line="250"/>
         <source>/PROG and /MN sections</source>
         <translation>/PROG and /MN sections</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246"/>
+        <location filename="../../calib_gui/core_notes.py" line="251"/>
         <source>PR[{0},1..6] or PR[{0}]=P[n] before it</source>
         <translation>PR[{0},1..6] or PR[{0}]=P[n] before it</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247"/>
+        <location filename="../../calib_gui/core_notes.py" line="252"/>
         <source>PR[{0},{1}] is not a Cartesian element</source>
         <translation>PR[{0},{1}] is not a Cartesian element</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="248"/>
+        <location filename="../../calib_gui/core_notes.py" line="253"/>
         <source>P[{0}] is not in /POS</source>
         <translation>P[{0}] is not in /POS</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="249"/>
+        <location filename="../../calib_gui/core_notes.py" line="254"/>
         <source>UFRAME[n]=PR[m] in /MN</source>
         <translation>UFRAME[n]=PR[m] in /MN</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="250"/>
+        <location filename="../../calib_gui/core_notes.py" line="255"/>
         <source>UFRAME[{0}] does not exist on this controller</source>
         <translation>UFRAME[{0}] does not exist on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="251"/>
+        <location filename="../../calib_gui/core_notes.py" line="256"/>
         <source>UFRAME[{0}] is set from PR[{1}], which the program does not set</source>
         <translation>UFRAME[{0}] is set from PR[{1}], which the program does not set</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252"/>
+        <location filename="../../calib_gui/core_notes.py" line="257"/>
         <source>X: Y: Z: then W: P: R:</source>
         <translation>X: Y: Z: then W: P: R:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="253"/>
+        <location filename="../../calib_gui/core_notes.py" line="258"/>
         <source>a Cartesian P[n] in /POS</source>
         <translation>a Cartesian P[n] in /POS</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="255"/>
+        <location filename="../../calib_gui/core_notes.py" line="260"/>
         <source>no $MNUFRAME array</source>
         <translation>no $MNUFRAME array</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="256"/>
+        <location filename="../../calib_gui/core_notes.py" line="261"/>
         <source>not a TP program</source>
         <translation>not a TP program</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="257"/>
-        <location filename="../../calib_gui/core_notes.py" line="269"/>
+        <location filename="../../calib_gui/core_notes.py" line="262"/>
+        <location filename="../../calib_gui/core_notes.py" line="274"/>
         <source>{0}..{1}</source>
         <translation>{0}..{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="260"/>
+        <location filename="../../calib_gui/core_notes.py" line="265"/>
         <source>MACHINE_DEF ROOT and $ETk_TA1KR</source>
         <translation>MACHINE_DEF ROOT and $ETk_TA1KR</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="261"/>
+        <location filename="../../calib_gui/core_notes.py" line="266"/>
         <source>MACHINE_DEF[{0}] is out of range</source>
         <translation>MACHINE_DEF[{0}] is out of range</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="262"/>
+        <location filename="../../calib_gui/core_notes.py" line="267"/>
         <source>missing {0}</source>
         <translation>missing {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="263"/>
+        <location filename="../../calib_gui/core_notes.py" line="268"/>
         <source>more than 6 external axes</source>
         <translation>more than 6 external axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="264"/>
+        <location filename="../../calib_gui/core_notes.py" line="269"/>
         <source>more than 6 external kinematics</source>
         <translation>more than 6 external kinematics</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="266"/>
+        <location filename="../../calib_gui/core_notes.py" line="271"/>
         <source>{0} has no ROOT frame</source>
         <translation>{0} has no ROOT frame</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="267"/>
+        <location filename="../../calib_gui/core_notes.py" line="272"/>
         <source>{0} is not a braced aggregate</source>
         <translation>{0} is not a braced aggregate</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="268"/>
+        <location filename="../../calib_gui/core_notes.py" line="273"/>
         <source>{0}, MACHINE_DEF, $ROBROOT or FRAME $ETk_.. lines</source>
         <translation>{0}, MACHINE_DEF, $ROBROOT or FRAME $ETk_.. lines</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="270"/>
+        <location filename="../../calib_gui/core_notes.py" line="275"/>
         <source>{0}: cannot read {1!r} as a frame</source>
         <translation>{0}: cannot read {1!r} as a frame</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274"/>
+        <location filename="../../calib_gui/core_notes.py" line="279"/>
         <source>pose {0} does not have six numbers</source>
         <translation>pose {0} does not have six numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="277"/>
+        <location filename="../../calib_gui/core_notes.py" line="282"/>
         <source>////BUSER x,y,z,rx,ry,rz after //UFRAME n</source>
         <translation>////BUSER x,y,z,rx,ry,rz after //UFRAME n</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="278"/>
+        <location filename="../../calib_gui/core_notes.py" line="283"/>
         <source>//UFRAME n blocks</source>
         <translation>//UFRAME n blocks</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279"/>
+        <location filename="../../calib_gui/core_notes.py" line="284"/>
         <source>//UFRAME {0} has no ////BUSER line</source>
         <translation>//UFRAME {0} has no ////BUSER line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281"/>
+        <location filename="../../calib_gui/core_notes.py" line="286"/>
         <source>no //UFRAME block</source>
         <translation>no //UFRAME block</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="284"/>
+        <location filename="../../calib_gui/core_notes.py" line="289"/>
         <source>controller files withheld: the calibration is marked FAIL ({0}); {1} file(s) not written (force writes them with the FAIL header)</source>
         <translation>controller files withheld: the calibration is marked FAIL ({0}); {1} file(s) not written (force writes them with the FAIL header)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285"/>
+        <location filename="../../calib_gui/core_notes.py" line="290"/>
         <source>report.pdf not written: no PDF renderer installed (entry point &apos;pdf&apos; in group {0}); report.html has the same record</source>
         <translation>report.pdf not written: no PDF renderer installed (entry point &apos;pdf&apos; in group {0}); report.html has the same record</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="286"/>
+        <location filename="../../calib_gui/core_notes.py" line="291"/>
         <source>report.pdf not written: the PDF renderer could not be loaded ({0}: {1})</source>
         <translation>report.pdf not written: the PDF renderer could not be loaded ({0}: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="287"/>
+        <location filename="../../calib_gui/core_notes.py" line="292"/>
         <source>report.pdf not written: the renderer produced no file</source>
         <translation>report.pdf not written: the renderer produced no file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="288"/>
+        <location filename="../../calib_gui/core_notes.py" line="293"/>
         <source>report.pdf not written: {0}: {1}</source>
         <translation>report.pdf not written: {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="289"/>
+        <location filename="../../calib_gui/core_notes.py" line="294"/>
         <source>snapshot ignored: {0}</source>
         <translation>snapshot ignored: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290"/>
+        <location filename="../../calib_gui/core_notes.py" line="295"/>
         <source>{0}: cannot create export folder: it exists and is not a folder</source>
         <translation>{0}: cannot create export folder: it exists and is not a folder</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291"/>
+        <location filename="../../calib_gui/core_notes.py" line="296"/>
         <source>{0}: cannot create export folder: it is a link to {1!r}, which does not exist (share not mounted?)</source>
         <translation>{0}: cannot create export folder: it is a link to {1!r}, which does not exist (share not mounted?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="292"/>
+        <location filename="../../calib_gui/core_notes.py" line="297"/>
         <source>{0}: cannot create export folder: {1}</source>
         <translation>{0}: cannot create export folder: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="293"/>
+        <location filename="../../calib_gui/core_notes.py" line="298"/>
         <source>{0}: cannot create export folder: {1} bundles named {2} already exist</source>
         <translation>{0}: cannot create export folder: {1} bundles named {2} already exist</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294"/>
+        <location filename="../../calib_gui/core_notes.py" line="299"/>
         <source>{0}: cannot write export: {1}</source>
         <translation>{0}: cannot write export: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="297"/>
+        <location filename="../../calib_gui/core_notes.py" line="302"/>
         <source>$config.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</source>
         <translation>$config.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="298"/>
+        <location filename="../../calib_gui/core_notes.py" line="303"/>
         <source>--map {0!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)</source>
         <translation>--map {0!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299"/>
+        <location filename="../../calib_gui/core_notes.py" line="304"/>
         <source>FANUC {0}: {1} user frames, {2} frame(s) left out: {3}</source>
         <translation>FANUC {0}: {1} user frames, {2} frame(s) left out: {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300"/>
+        <location filename="../../calib_gui/core_notes.py" line="305"/>
         <source>no controller file with frames in this folder</source>
         <translation>no controller file with frames in this folder</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301"/>
+        <location filename="../../calib_gui/core_notes.py" line="306"/>
         <source>no such file or folder</source>
         <translation>no such file or folder</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302"/>
+        <location filename="../../calib_gui/core_notes.py" line="307"/>
         <source>not patched: {0}</source>
         <translation>not patched: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303"/>
+        <location filename="../../calib_gui/core_notes.py" line="308"/>
         <source>{0}: --map {1}={2}: no frame {2!r} in the file (frames: {3})</source>
         <translation>{0}: --map {1}={2}: no frame {2!r} in the file (frames: {3})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="304"/>
+        <location filename="../../calib_gui/core_notes.py" line="309"/>
         <source>{0}: compared only (SYSFRAME.VA is a listing; load the TP program from the bundle)</source>
         <translation>{0}: compared only (SYSFRAME.VA is a listing; load the TP program from the bundle)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="305"/>
+        <location filename="../../calib_gui/core_notes.py" line="310"/>
         <source>{0}: nothing matched, not patched</source>
         <translation>{0}: nothing matched, not patched</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="306"/>
+        <location filename="../../calib_gui/core_notes.py" line="311"/>
         <source>{0}: read back {1} frames, wrote {2}</source>
         <translation>{0}: read back {1} frames, wrote {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="307"/>
+        <location filename="../../calib_gui/core_notes.py" line="312"/>
         <source>{0}: robot {1!r} has no {2} frames (robots: {3})</source>
         <translation>{0}: robot {1!r} has no {2} frames (robots: {3})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308"/>
+        <location filename="../../calib_gui/core_notes.py" line="313"/>
         <source>{0}: the calibration has no frame for a {1} {2} file</source>
         <translation>{0}: the calibration has no frame for a {1} {2} file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309"/>
+        <location filename="../../calib_gui/core_notes.py" line="314"/>
         <source>{0}: whose controller is this backup from? give --robot (robots: {1})</source>
         <translation>{0}: whose controller is this backup from? give --robot (robots: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310"/>
+        <location filename="../../calib_gui/core_notes.py" line="315"/>
         <source>{0}:{1}: {2} reads back differently from what was written</source>
         <translation>{0}:{1}: {2} reads back differently from what was written</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311"/>
+        <location filename="../../calib_gui/core_notes.py" line="316"/>
         <source>{0}:{1}: {2} {3!r} is patched with {4} (matched by number: check it is that frame, or --map another)</source>
         <translation>{0}:{1}: {2} {3!r} is patched with {4} (matched by number: check it is that frame, or --map another)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319"/>
+        <location filename="../../calib_gui/core_notes.py" line="324"/>
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="322"/>
+        <location filename="../../calib_gui/core_notes.py" line="327"/>
         <source>cannot save: {0}</source>
         <translation>cannot save: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325"/>
+        <location filename="../../calib_gui/core_notes.py" line="330"/>
         <source>no touch of the writer&apos;s form at offset {0}</source>
         <translation>no touch of the writer&apos;s form at offset {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="328"/>
+        <location filename="../../calib_gui/core_notes.py" line="333"/>
         <source>a list or mapping</source>
         <translation>a list or mapping</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="329"/>
+        <location filename="../../calib_gui/core_notes.py" line="334"/>
         <source>line {0}: &apos;{1}&apos; is not a finite number</source>
         <translation>line {0}: &apos;{1}&apos; is not a finite number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="333"/>
+        <location filename="../../calib_gui/core_notes.py" line="338"/>
         <source>&apos;{0}&apos; cannot be converted to {1}</source>
         <translation>&apos;{0}&apos; cannot be converted to {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="334"/>
+        <location filename="../../calib_gui/core_notes.py" line="339"/>
         <source>&apos;{0}&apos; is not a number (an axis letter only goes in an X, Y or Z column)</source>
         <translation>&apos;{0}&apos; is not a number (an axis letter only goes in an X, Y or Z column)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335"/>
+        <location filename="../../calib_gui/core_notes.py" line="340"/>
         <source>&apos;{0}&apos; is not part of a pose</source>
         <translation>&apos;{0}&apos; is not part of a pose</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336"/>
+        <location filename="../../calib_gui/core_notes.py" line="341"/>
         <source>&apos;{0}&apos;: typed {1} into the {2} column</source>
         <translation>&apos;{0}&apos;: typed {1} into the {2} column</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="337"/>
+        <location filename="../../calib_gui/core_notes.py" line="342"/>
         <source>mixed length units in one pose</source>
         <translation>mixed length units in one pose</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="338"/>
+        <location filename="../../calib_gui/core_notes.py" line="343"/>
         <source>no [x,y,z] in the robtarget</source>
         <translation>no [x,y,z] in the robtarget</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="339"/>
+        <location filename="../../calib_gui/core_notes.py" line="344"/>
         <source>orientation quaternion</source>
         <translation>orientation quaternion</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340"/>
+        <location filename="../../calib_gui/core_notes.py" line="345"/>
         <source>pose: unknown value &apos;{0}&apos; (expected X Y Z and rotation A B C)</source>
         <translation>pose: unknown value &apos;{0}&apos; (expected X Y Z and rotation A B C)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341"/>
+        <location filename="../../calib_gui/core_notes.py" line="346"/>
         <source>pose: {0} missing</source>
         <translation>pose: {0} missing</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="342"/>
+        <location filename="../../calib_gui/core_notes.py" line="347"/>
         <source>rotation</source>
         <translation>rotation</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="343"/>
+        <location filename="../../calib_gui/core_notes.py" line="348"/>
         <source>rotation A B C</source>
         <translation>rotation A B C</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344"/>
+        <location filename="../../calib_gui/core_notes.py" line="349"/>
         <source>the robtarget&apos;s position has {0} values, expected 3</source>
         <translation>the robtarget&apos;s position has {0} values, expected 3</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345"/>
+        <location filename="../../calib_gui/core_notes.py" line="350"/>
         <source>{0} ({1}) ignored: a touch is a position only</source>
         <translation>{0} ({1}) ignored: a touch is a position only</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="346"/>
+        <location filename="../../calib_gui/core_notes.py" line="351"/>
         <source>{0} appears twice</source>
         <translation>{0} appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="349"/>
+        <location filename="../../calib_gui/core_notes.py" line="354"/>
         <source>&apos;{0}&apos; is not a finite number</source>
         <translation>&apos;{0}&apos; is not a finite number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="350"/>
+        <location filename="../../calib_gui/core_notes.py" line="355"/>
         <source>&apos;{0}&apos; is not a number</source>
         <translation>&apos;{0}&apos; is not a number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="351"/>
+        <location filename="../../calib_gui/core_notes.py" line="356"/>
         <source>&apos;{0}&apos; is not a number (use one decimal mark, no thousands separators)</source>
         <translation>&apos;{0}&apos; is not a number (use one decimal mark, no thousands separators)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352"/>
-        <location filename="../../calib_gui/core_notes.py" line="378"/>
+        <location filename="../../calib_gui/core_notes.py" line="357"/>
+        <location filename="../../calib_gui/core_notes.py" line="383"/>
         <source>cannot read: {0}</source>
         <translation>cannot read: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353"/>
+        <location filename="../../calib_gui/core_notes.py" line="358"/>
         <source>column &apos;{0}&apos; takes no unit</source>
         <translation>column &apos;{0}&apos; takes no unit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354"/>
+        <location filename="../../calib_gui/core_notes.py" line="359"/>
         <source>expected true or false, got &apos;{0}&apos;</source>
         <translation>expected true or false, got &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355"/>
+        <location filename="../../calib_gui/core_notes.py" line="360"/>
         <source>expected {0} columns ({1!r}-separated), got {2}</source>
         <translation>expected {0} columns ({1!r}-separated), got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356"/>
+        <location filename="../../calib_gui/core_notes.py" line="361"/>
         <source>expected {0}, got &apos;{1}&apos;</source>
         <translation>expected {0}, got &apos;{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357"/>
+        <location filename="../../calib_gui/core_notes.py" line="362"/>
         <source>file is empty (expected a header line label,joint...,x,y,z)</source>
         <translation>file is empty (expected a header line label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="358"/>
+        <location filename="../../calib_gui/core_notes.py" line="363"/>
         <source>header: column &apos;{0}&apos; appears twice</source>
         <translation>header: column &apos;{0}&apos; appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="359"/>
+        <location filename="../../calib_gui/core_notes.py" line="364"/>
         <source>header: columns x, y, z not found (expected label,joint...,x,y,z)</source>
         <translation>header: columns x, y, z not found (expected label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360"/>
+        <location filename="../../calib_gui/core_notes.py" line="365"/>
         <source>header: expected {0} joint columns (one per axis), got {1} ({2})</source>
         <translation>header: expected {0} joint columns (one per axis), got {1} ({2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="361"/>
+        <location filename="../../calib_gui/core_notes.py" line="366"/>
         <source>header: joint column &apos;{0}&apos; appears twice</source>
         <translation>header: joint column &apos;{0}&apos; appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="362"/>
+        <location filename="../../calib_gui/core_notes.py" line="367"/>
         <source>header: the first column must be &apos;label&apos; (expected label,joint...,x,y,z)</source>
         <translation>header: the first column must be &apos;label&apos; (expected label,joint...,x,y,z)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="363"/>
+        <location filename="../../calib_gui/core_notes.py" line="368"/>
         <source>header: unknown column &apos;{0}&apos; after x, y, z (allowed: {1})</source>
         <translation>header: unknown column &apos;{0}&apos; after x, y, z (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="364"/>
+        <location filename="../../calib_gui/core_notes.py" line="369"/>
         <source>is a folder, not a point file</source>
         <translation>is a folder, not a point file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="365"/>
+        <location filename="../../calib_gui/core_notes.py" line="370"/>
         <source>missing value</source>
         <translation>missing value</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366"/>
-        <location filename="../../calib_gui/core_notes.py" line="385"/>
+        <location filename="../../calib_gui/core_notes.py" line="371"/>
+        <location filename="../../calib_gui/core_notes.py" line="390"/>
         <source>no such file</source>
         <translation>no such file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="367"/>
+        <location filename="../../calib_gui/core_notes.py" line="372"/>
         <source>no touches after the header</source>
         <translation>no touches after the header</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="368"/>
+        <location filename="../../calib_gui/core_notes.py" line="373"/>
         <source>unit &apos;{0}&apos; contradicts the header&apos;s &apos;{1}&apos;</source>
         <translation>unit &apos;{0}&apos; contradicts the header&apos;s &apos;{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="369"/>
+        <location filename="../../calib_gui/core_notes.py" line="374"/>
         <source>unknown angle unit &apos;{0}&apos; (use {1})</source>
         <translation>unknown angle unit &apos;{0}&apos; (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="370"/>
+        <location filename="../../calib_gui/core_notes.py" line="375"/>
         <source>unknown length unit &apos;{0}&apos; (use {1})</source>
         <translation>unknown length unit &apos;{0}&apos; (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="373"/>
+        <location filename="../../calib_gui/core_notes.py" line="378"/>
         <source>UTF-16 text (byte order mark at the start): save the session as UTF-8</source>
         <translation>UTF-16 text (byte order mark at the start): save the session as UTF-8</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="374"/>
+        <location filename="../../calib_gui/core_notes.py" line="379"/>
         <source>a FIFO</source>
         <translation>a FIFO</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="375"/>
+        <location filename="../../calib_gui/core_notes.py" line="380"/>
         <source>a device</source>
         <translation>a device</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="376"/>
+        <location filename="../../calib_gui/core_notes.py" line="381"/>
         <source>a socket or other special file</source>
         <translation>a socket or other special file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="377"/>
+        <location filename="../../calib_gui/core_notes.py" line="382"/>
         <source>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</source>
         <translation>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="379"/>
+        <location filename="../../calib_gui/core_notes.py" line="384"/>
         <source>document is larger than the limit of {0} ({1})</source>
         <translation>document is larger than the limit of {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="380"/>
+        <location filename="../../calib_gui/core_notes.py" line="385"/>
         <source>file is larger than the limit of {0}</source>
         <translation>file is larger than the limit of {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="381"/>
+        <location filename="../../calib_gui/core_notes.py" line="386"/>
         <source>file is larger than the limit of {0} ({1})</source>
         <translation>file is larger than the limit of {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="382"/>
+        <location filename="../../calib_gui/core_notes.py" line="387"/>
         <source>is a folder, not a session file</source>
         <translation>is a folder, not a session file</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="383"/>
+        <location filename="../../calib_gui/core_notes.py" line="388"/>
         <source>nested more than {0} levels deep in brackets ([ and {{), the limit</source>
         <translation>nested more than {0} levels deep in brackets ([ and {{), the limit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="384"/>
+        <location filename="../../calib_gui/core_notes.py" line="389"/>
         <source>nested more than {0} levels deep in indentation, the limit</source>
         <translation>nested more than {0} levels deep in indentation, the limit</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="386"/>
+        <location filename="../../calib_gui/core_notes.py" line="391"/>
         <source>no such file: it is a link to &apos;{0}&apos;, which does not exist (share not mounted?)</source>
         <translation>no such file: it is a link to &apos;{0}&apos;, which does not exist (share not mounted?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="387"/>
+        <location filename="../../calib_gui/core_notes.py" line="392"/>
         <source>not UTF-8 text (byte {0})</source>
         <translation>not UTF-8 text (byte {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="388"/>
+        <location filename="../../calib_gui/core_notes.py" line="393"/>
         <source>not a regular file ({0}): read sessions from ordinary files</source>
         <translation>not a regular file ({0}): read sessions from ordinary files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="391"/>
+        <location filename="../../calib_gui/core_notes.py" line="396"/>
         <source>anchors and aliases (&amp;, *) are not allowed in session files</source>
         <translation>anchors and aliases (&amp;, *) are not allowed in session files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="392"/>
+        <location filename="../../calib_gui/core_notes.py" line="397"/>
         <source>file is empty (expected a BaseCal session)</source>
         <translation>file is empty (expected a BaseCal session)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="393"/>
+        <location filename="../../calib_gui/core_notes.py" line="398"/>
         <source>file is empty (expected {0})</source>
         <translation>file is empty (expected {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="394"/>
+        <location filename="../../calib_gui/core_notes.py" line="399"/>
         <source>invalid YAML: nested too deeply</source>
         <translation>invalid YAML: nested too deeply</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="395"/>
+        <location filename="../../calib_gui/core_notes.py" line="400"/>
         <source>invalid YAML: {0}</source>
         <translation>invalid YAML: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="396"/>
+        <location filename="../../calib_gui/core_notes.py" line="401"/>
         <source>no migration from version {0}</source>
         <translation>no migration from version {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="399"/>
+        <location filename="../../calib_gui/core_notes.py" line="404"/>
         <source>duplicate key</source>
         <translation>duplicate key</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="400"/>
+        <location filename="../../calib_gui/core_notes.py" line="405"/>
         <source>expected a list of {0}, got {1}</source>
         <translation>expected a list of {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="401"/>
+        <location filename="../../calib_gui/core_notes.py" line="406"/>
         <source>expected a list, got {0}</source>
         <translation>expected a list, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="402"/>
+        <location filename="../../calib_gui/core_notes.py" line="407"/>
         <source>expected a mapping (key: value), got {0}</source>
         <translation>expected a mapping (key: value), got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="403"/>
+        <location filename="../../calib_gui/core_notes.py" line="408"/>
         <source>expected a number, got {0}</source>
         <translation>expected a number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="404"/>
+        <location filename="../../calib_gui/core_notes.py" line="409"/>
         <source>expected a whole number &gt;= 1, got {0}</source>
         <translation>expected a whole number &gt;= 1, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="405"/>
+        <location filename="../../calib_gui/core_notes.py" line="410"/>
         <source>expected one of {0}, got &apos;{1}&apos;</source>
         <translation>expected one of {0}, got &apos;{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="406"/>
+        <location filename="../../calib_gui/core_notes.py" line="411"/>
         <source>expected text, got {0}</source>
         <translation>expected text, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="407"/>
+        <location filename="../../calib_gui/core_notes.py" line="412"/>
         <source>expected true or false, got {0}</source>
         <translation>expected true or false, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="408"/>
+        <location filename="../../calib_gui/core_notes.py" line="413"/>
         <source>expected {0} {1}, got {2}</source>
         <translation>expected {0} {1}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="409"/>
+        <location filename="../../calib_gui/core_notes.py" line="414"/>
         <source>expected {0}, got {1}</source>
         <translation>expected {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="410"/>
+        <location filename="../../calib_gui/core_notes.py" line="415"/>
         <source>give exactly one of {0}, got {1}</source>
         <translation>give exactly one of {0}, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="411"/>
+        <location filename="../../calib_gui/core_notes.py" line="416"/>
         <source>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</source>
         <translation>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="412"/>
+        <location filename="../../calib_gui/core_notes.py" line="417"/>
         <source>joint values</source>
         <translation>joint values</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="413"/>
+        <location filename="../../calib_gui/core_notes.py" line="418"/>
         <source>keys must be plain names</source>
         <translation>keys must be plain names</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="414"/>
+        <location filename="../../calib_gui/core_notes.py" line="419"/>
         <source>missing required key &apos;version&apos;</source>
         <translation>missing required key &apos;version&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="415"/>
+        <location filename="../../calib_gui/core_notes.py" line="420"/>
         <source>missing required key &apos;{0}&apos;</source>
         <translation>missing required key &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="416"/>
+        <location filename="../../calib_gui/core_notes.py" line="421"/>
         <source>must be a finite number, got {0}</source>
         <translation>must be a finite number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="417"/>
+        <location filename="../../calib_gui/core_notes.py" line="422"/>
         <source>must be a positive number, got {0}</source>
         <translation>must be a positive number, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="418"/>
+        <location filename="../../calib_gui/core_notes.py" line="423"/>
         <source>must not be empty</source>
         <translation>must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="419"/>
+        <location filename="../../calib_gui/core_notes.py" line="424"/>
         <source>not a BaseCal session (expected &apos;format: {0}&apos;)</source>
         <translation>not a BaseCal session (expected &apos;format: {0}&apos;)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="420"/>
+        <location filename="../../calib_gui/core_notes.py" line="425"/>
         <source>numbers</source>
         <translation>numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="422"/>
+        <location filename="../../calib_gui/core_notes.py" line="427"/>
         <source>unknown rotation convention &apos;{0}&apos; (use one of {1})</source>
         <translation>unknown rotation convention &apos;{0}&apos; (use one of {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="423"/>
+        <location filename="../../calib_gui/core_notes.py" line="428"/>
         <source>unknown unit kind (units has length and angle)</source>
         <translation>unknown unit kind (units has length and angle)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="424"/>
+        <location filename="../../calib_gui/core_notes.py" line="429"/>
         <source>value {0} must be a finite number, got {1}</source>
         <translation>value {0} must be a finite number, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="425"/>
+        <location filename="../../calib_gui/core_notes.py" line="430"/>
         <source>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</source>
         <translation>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="428"/>
+        <location filename="../../calib_gui/core_notes.py" line="433"/>
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>Tolerance {0}: must be a positive number, got {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="429"/>
+        <location filename="../../calib_gui/core_notes.py" line="434"/>
         <source>a pair needs two robots: add a robot first</source>
         <translation>a pair needs two robots: add a robot first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="430"/>
+        <location filename="../../calib_gui/core_notes.py" line="435"/>
         <source>a positioner has at most {0} axes</source>
         <translation>a positioner has at most {0} axes</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="431"/>
+        <location filename="../../calib_gui/core_notes.py" line="436"/>
         <source>a positioner needs at least one axis</source>
         <translation>a positioner needs at least one axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="432"/>
-        <location filename="../../calib_gui/core_notes.py" line="518"/>
+        <location filename="../../calib_gui/core_notes.py" line="437"/>
+        <location filename="../../calib_gui/core_notes.py" line="523"/>
         <source>axis</source>
         <translation>axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="433"/>
+        <location filename="../../calib_gui/core_notes.py" line="438"/>
         <source>every robot is already paired with {0}</source>
         <translation>every robot is already paired with {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="434"/>
+        <location filename="../../calib_gui/core_notes.py" line="439"/>
         <source>master and slave must be different robots</source>
         <translation>master and slave must be different robots</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215"/>
-        <location filename="../../calib_gui/core_notes.py" line="265"/>
-        <location filename="../../calib_gui/core_notes.py" line="435"/>
+        <location filename="../../calib_gui/core_notes.py" line="220"/>
+        <location filename="../../calib_gui/core_notes.py" line="270"/>
+        <location filename="../../calib_gui/core_notes.py" line="440"/>
         <source>positioner</source>
         <translation>positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="436"/>
+        <location filename="../../calib_gui/core_notes.py" line="441"/>
         <source>robot</source>
         <translation>robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="437"/>
+        <location filename="../../calib_gui/core_notes.py" line="442"/>
         <source>robot &apos;{0}&apos; is used by {1}: change or remove that first</source>
         <translation>robot &apos;{0}&apos; is used by {1}: change or remove that first</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="438"/>
+        <location filename="../../calib_gui/core_notes.py" line="443"/>
         <source>the {0} name must not be empty</source>
         <translation>the {0} name must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="439"/>
+        <location filename="../../calib_gui/core_notes.py" line="444"/>
         <source>there is already a {0} (or robot) named &apos;{1}&apos;</source>
         <translation>there is already a {0} (or robot) named &apos;{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="440"/>
+        <location filename="../../calib_gui/core_notes.py" line="445"/>
         <source>unknown fit &apos;{0}&apos;</source>
         <translation>unknown fit &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="441"/>
+        <location filename="../../calib_gui/core_notes.py" line="446"/>
         <source>unknown method &apos;{0}&apos;</source>
         <translation>unknown method &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="442"/>
+        <location filename="../../calib_gui/core_notes.py" line="447"/>
         <source>unknown robot &apos;{0}&apos;</source>
         <translation>unknown robot &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="445"/>
+        <location filename="../../calib_gui/core_notes.py" line="450"/>
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>a name must be one line of visible text, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="446"/>
+        <location filename="../../calib_gui/core_notes.py" line="451"/>
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>a positioner has 1 to {0} axes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="447"/>
+        <location filename="../../calib_gui/core_notes.py" line="452"/>
         <source>duplicate axis name &apos;{0}&apos;</source>
         <translation>duplicate axis name &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="448"/>
+        <location filename="../../calib_gui/core_notes.py" line="453"/>
         <source>duplicate positioner &apos;{0}&apos; measured by &apos;{1}&apos;</source>
         <translation>duplicate positioner &apos;{0}&apos; measured by &apos;{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="449"/>
+        <location filename="../../calib_gui/core_notes.py" line="454"/>
         <source>duplicate robot name &apos;{0}&apos;</source>
         <translation>duplicate robot name &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="450"/>
+        <location filename="../../calib_gui/core_notes.py" line="455"/>
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>expected {0} joint values (one per axis), got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="451"/>
+        <location filename="../../calib_gui/core_notes.py" line="456"/>
         <source>expected {0} joint values, got {1}</source>
         <translation>expected {0} joint values, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="452"/>
+        <location filename="../../calib_gui/core_notes.py" line="457"/>
         <source>master and slave are the same robot &apos;{0}&apos;</source>
         <translation>master and slave are the same robot &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="453"/>
+        <location filename="../../calib_gui/core_notes.py" line="458"/>
         <source>must be a positive number, got {0!r}</source>
         <translation>must be a positive number, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="455"/>
+        <location filename="../../calib_gui/core_notes.py" line="460"/>
         <source>positioner name &apos;{0}&apos; is also a robot name</source>
         <translation>positioner name &apos;{0}&apos; is also a robot name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="456"/>
+        <location filename="../../calib_gui/core_notes.py" line="461"/>
         <source>robot &apos;{0}&apos; is on two tracks</source>
         <translation>robot &apos;{0}&apos; is on two tracks</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="457"/>
+        <location filename="../../calib_gui/core_notes.py" line="462"/>
         <source>robot &apos;{0}&apos; rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>robot &apos;{0}&apos; rides a track: make it the slave of the pair (track values are recorded for the slave)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="421"/>
-        <location filename="../../calib_gui/core_notes.py" line="458"/>
+        <location filename="../../calib_gui/core_notes.py" line="426"/>
+        <location filename="../../calib_gui/core_notes.py" line="463"/>
         <source>unknown alignment method &apos;{0}&apos; (use laser or visual)</source>
         <translation>unknown alignment method &apos;{0}&apos; (use laser or visual)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="38"/>
+        <location filename="../../calib_gui/core_notes.py" line="42"/>
         <source>axis &apos;{0}&apos;: a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them</source>
         <translation>axis &apos;{0}&apos;: a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="459"/>
+        <location filename="../../calib_gui/core_notes.py" line="464"/>
         <source>unknown angle unit &apos;{0}&apos; (use deg or rad)</source>
         <translation>unknown angle unit &apos;{0}&apos; (use deg or rad)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="460"/>
+        <location filename="../../calib_gui/core_notes.py" line="465"/>
         <source>unknown axis type &apos;{0}&apos; (use rotary or linear)</source>
         <translation>unknown axis type &apos;{0}&apos; (use rotary or linear)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="461"/>
+        <location filename="../../calib_gui/core_notes.py" line="466"/>
         <source>unknown fit &apos;{0}&apos; (use {1})</source>
         <translation>unknown fit &apos;{0}&apos; (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="462"/>
+        <location filename="../../calib_gui/core_notes.py" line="467"/>
         <source>unknown length unit &apos;{0}&apos; (use mm or m)</source>
         <translation>unknown length unit &apos;{0}&apos; (use mm or m)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="463"/>
+        <location filename="../../calib_gui/core_notes.py" line="468"/>
         <source>unknown method &apos;{0}&apos; (use {1})</source>
         <translation>unknown method &apos;{0}&apos; (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="464"/>
+        <location filename="../../calib_gui/core_notes.py" line="469"/>
         <source>unknown robot &apos;{0}&apos; ({1}; robots are: {2})</source>
         <translation>unknown robot &apos;{0}&apos; ({1}; robots are: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="467"/>
+        <location filename="../../calib_gui/core_notes.py" line="472"/>
         <source>Broken pipe</source>
         <translation>Broken pipe</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="468"/>
+        <location filename="../../calib_gui/core_notes.py" line="473"/>
         <source>Connection refused</source>
         <translation>Connection refused</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="469"/>
+        <location filename="../../calib_gui/core_notes.py" line="474"/>
         <source>Connection reset by peer</source>
         <translation>Connection reset by peer</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="470"/>
+        <location filename="../../calib_gui/core_notes.py" line="475"/>
         <source>Connection timed out</source>
         <translation>Connection timed out</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="471"/>
+        <location filename="../../calib_gui/core_notes.py" line="476"/>
         <source>Device or resource busy</source>
         <translation>Device or resource busy</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="472"/>
+        <location filename="../../calib_gui/core_notes.py" line="477"/>
         <source>File exists</source>
         <translation>File exists</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="473"/>
+        <location filename="../../calib_gui/core_notes.py" line="478"/>
         <source>File name too long</source>
         <translation>File name too long</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="474"/>
+        <location filename="../../calib_gui/core_notes.py" line="479"/>
         <source>Is a directory</source>
         <translation>Is a directory</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="475"/>
+        <location filename="../../calib_gui/core_notes.py" line="480"/>
         <source>Network is unreachable</source>
         <translation>Network is unreachable</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="476"/>
+        <location filename="../../calib_gui/core_notes.py" line="481"/>
         <source>No route to host</source>
         <translation>No route to host</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="477"/>
+        <location filename="../../calib_gui/core_notes.py" line="482"/>
         <source>No space left on device</source>
         <translation>No space left on device</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="478"/>
+        <location filename="../../calib_gui/core_notes.py" line="483"/>
         <source>No such file or directory</source>
         <translation>No such file or directory</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="479"/>
+        <location filename="../../calib_gui/core_notes.py" line="484"/>
         <source>Not a directory</source>
         <translation>Not a directory</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="480"/>
+        <location filename="../../calib_gui/core_notes.py" line="485"/>
         <source>Operation not permitted</source>
         <translation>Operation not permitted</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="481"/>
+        <location filename="../../calib_gui/core_notes.py" line="486"/>
         <source>Permission denied</source>
         <translation>Permission denied</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="482"/>
+        <location filename="../../calib_gui/core_notes.py" line="487"/>
         <source>Read-only file system</source>
         <translation>Read-only file system</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="483"/>
+        <location filename="../../calib_gui/core_notes.py" line="488"/>
         <source>{0} or {1}</source>
         <translation>{0} or {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="484"/>
+        <location filename="../../calib_gui/core_notes.py" line="489"/>
         <source>{0}, {1}</source>
         <translation>{0}, {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="485"/>
+        <location filename="../../calib_gui/core_notes.py" line="155"/>
+        <location filename="../../calib_gui/core_notes.py" line="490"/>
         <source>{0}; {1}</source>
         <translation>{0}; {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="488"/>
+        <location filename="../../calib_gui/core_notes.py" line="493"/>
         <source>RWS connection lost ({0})</source>
         <translation>RWS connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="489"/>
+        <location filename="../../calib_gui/core_notes.py" line="494"/>
         <source>RWS error {0}: {1}</source>
         <translation>RWS error {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="490"/>
+        <location filename="../../calib_gui/core_notes.py" line="495"/>
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS refused the login (user/password?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="491"/>
+        <location filename="../../calib_gui/core_notes.py" line="496"/>
         <source>RWS: {0}</source>
         <translation>RWS: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="492"/>
+        <location filename="../../calib_gui/core_notes.py" line="497"/>
         <source>expected an abb:// URL</source>
         <translation>expected an abb:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="493"/>
+        <location filename="../../calib_gui/core_notes.py" line="498"/>
         <source>expected an ms-robtargets answer, got {0!r}</source>
         <translation>expected an ms-robtargets answer, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="494"/>
+        <location filename="../../calib_gui/core_notes.py" line="499"/>
         <source>external axes: expected 6 finite numbers, got {0}</source>
         <translation>external axes: expected 6 finite numbers, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="495"/>
+        <location filename="../../calib_gui/core_notes.py" line="500"/>
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>is Robot Web Services reachable (WAN port)?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="496"/>
+        <location filename="../../calib_gui/core_notes.py" line="501"/>
         <source>malformed robtarget answer: {0}</source>
         <translation>malformed robtarget answer: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="497"/>
+        <location filename="../../calib_gui/core_notes.py" line="502"/>
         <source>malformed robtarget: {0}</source>
         <translation>malformed robtarget: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="498"/>
+        <location filename="../../calib_gui/core_notes.py" line="503"/>
         <source>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499"/>
+        <location filename="../../calib_gui/core_notes.py" line="504"/>
         <source>orientation: expected 4 finite numbers q1..q4, got {0}</source>
         <translation>orientation: expected 4 finite numbers q1..q4, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500"/>
+        <location filename="../../calib_gui/core_notes.py" line="505"/>
         <source>orientation: quaternion norm is {0:.6f}, not 1</source>
         <translation>orientation: quaternion norm is {0:.6f}, not 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="501"/>
+        <location filename="../../calib_gui/core_notes.py" line="506"/>
         <source>position: expected 3 finite numbers, got {0}</source>
         <translation>position: expected 3 finite numbers, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="502"/>
+        <location filename="../../calib_gui/core_notes.py" line="507"/>
         <source>robtarget answer lacks &apos;{0}&apos;</source>
         <translation>robtarget answer lacks &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="505"/>
-        <location filename="../../calib_gui/core_notes.py" line="616"/>
+        <location filename="../../calib_gui/core_notes.py" line="510"/>
+        <location filename="../../calib_gui/core_notes.py" line="621"/>
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="506"/>
+        <location filename="../../calib_gui/core_notes.py" line="511"/>
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>no answer for {0:g} s (controller hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="507"/>
+        <location filename="../../calib_gui/core_notes.py" line="512"/>
         <source>no reading within {0:g} s (state {1})</source>
         <translation>no reading within {0:g} s (state {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="508"/>
-        <location filename="../../calib_gui/core_notes.py" line="577"/>
+        <location filename="../../calib_gui/core_notes.py" line="513"/>
+        <location filename="../../calib_gui/core_notes.py" line="582"/>
         <source>robot URL must not be empty</source>
         <translation>robot URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="511"/>
+        <location filename="../../calib_gui/core_notes.py" line="516"/>
         <source>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</source>
         <translation>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="514"/>
+        <location filename="../../calib_gui/core_notes.py" line="519"/>
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY closed the connection</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="515"/>
+        <location filename="../../calib_gui/core_notes.py" line="520"/>
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY closed the connection at once</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="516"/>
+        <location filename="../../calib_gui/core_notes.py" line="521"/>
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="517"/>
+        <location filename="../../calib_gui/core_notes.py" line="522"/>
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="519"/>
+        <location filename="../../calib_gui/core_notes.py" line="524"/>
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="520"/>
+        <location filename="../../calib_gui/core_notes.py" line="525"/>
         <source>cannot read field {0!r} (expected NAME number)</source>
         <translation>cannot read field {0!r} (expected NAME number)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="521"/>
+        <location filename="../../calib_gui/core_notes.py" line="526"/>
         <source>expected a KRL structure in braces, got {0!r}</source>
         <translation>expected a KRL structure in braces, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="522"/>
+        <location filename="../../calib_gui/core_notes.py" line="527"/>
         <source>expected a kuka:// URL</source>
         <translation>expected a kuka:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="523"/>
+        <location filename="../../calib_gui/core_notes.py" line="528"/>
         <source>field {0} appears twice</source>
         <translation>field {0} appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="524"/>
+        <location filename="../../calib_gui/core_notes.py" line="529"/>
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="525"/>
+        <location filename="../../calib_gui/core_notes.py" line="530"/>
         <source>no {0} in the pose (fields: {1})</source>
         <translation>no {0} in the pose (fields: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="527"/>
+        <location filename="../../calib_gui/core_notes.py" line="532"/>
         <source>option &apos;var&apos;: not a KRL variable name: {0!r}</source>
         <translation>option &apos;var&apos;: not a KRL variable name: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="528"/>
+        <location filename="../../calib_gui/core_notes.py" line="533"/>
         <source>pose values must be finite</source>
         <translation>pose values must be finite</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="529"/>
+        <location filename="../../calib_gui/core_notes.py" line="534"/>
         <source>the structure has no fields</source>
         <translation>the structure has no fields</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="530"/>
+        <location filename="../../calib_gui/core_notes.py" line="535"/>
         <source>{0} is a joint value ({1}), not a pose; read $POS_ACT</source>
         <translation>{0} is a joint value ({1}), not a pose; read $POS_ACT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="531"/>
+        <location filename="../../calib_gui/core_notes.py" line="536"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="534"/>
+        <location filename="../../calib_gui/core_notes.py" line="539"/>
         <source>cannot connect to port {0} ({1})</source>
         <translation>cannot connect to port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="535"/>
-        <location filename="../../calib_gui/core_notes.py" line="564"/>
+        <location filename="../../calib_gui/core_notes.py" line="540"/>
+        <location filename="../../calib_gui/core_notes.py" line="569"/>
         <source>connection refused on port {0}</source>
         <translation>connection refused on port {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="536"/>
+        <location filename="../../calib_gui/core_notes.py" line="541"/>
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="537"/>
+        <location filename="../../calib_gui/core_notes.py" line="542"/>
         <source>unknown host name</source>
         <translation>unknown host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="541"/>
+        <location filename="../../calib_gui/core_notes.py" line="546"/>
         <source>cell &apos;{0}&apos; already exists with {1}={2:g}</source>
         <translation>cell &apos;{0}&apos; already exists with {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="542"/>
+        <location filename="../../calib_gui/core_notes.py" line="547"/>
         <source>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</source>
         <translation>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="543"/>
+        <location filename="../../calib_gui/core_notes.py" line="548"/>
         <source>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</source>
         <translation>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="544"/>
+        <location filename="../../calib_gui/core_notes.py" line="549"/>
         <source>connection lost (simulated)</source>
         <translation>connection lost (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="545"/>
+        <location filename="../../calib_gui/core_notes.py" line="550"/>
         <source>connection refused (simulated)</source>
         <translation>connection refused (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="546"/>
+        <location filename="../../calib_gui/core_notes.py" line="551"/>
         <source>expected 2 finite joint values (tilt, turn), got {0}</source>
         <translation>expected 2 finite joint values (tilt, turn), got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="547"/>
+        <location filename="../../calib_gui/core_notes.py" line="552"/>
         <source>expected a sim:// URL</source>
         <translation>expected a sim:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="548"/>
+        <location filename="../../calib_gui/core_notes.py" line="553"/>
         <source>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</source>
         <translation>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="549"/>
+        <location filename="../../calib_gui/core_notes.py" line="554"/>
         <source>option &apos;seed&apos;: must be a whole number</source>
         <translation>option &apos;seed&apos;: must be a whole number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="550"/>
+        <location filename="../../calib_gui/core_notes.py" line="555"/>
         <source>option &apos;tol&apos;: must be &gt; 0</source>
         <translation>option &apos;tol&apos;: must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="551"/>
+        <location filename="../../calib_gui/core_notes.py" line="556"/>
         <source>unknown fault {0!r} (use {1})</source>
         <translation>unknown fault {0!r} (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="554"/>
+        <location filename="../../calib_gui/core_notes.py" line="559"/>
         <source>external axis {0} is not in use on this controller</source>
         <translation>external axis {0} is not in use on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="555"/>
+        <location filename="../../calib_gui/core_notes.py" line="560"/>
         <source>no external axis &apos;{0}&apos; (the controller reports {1})</source>
         <translation>no external axis &apos;{0}&apos; (the controller reports {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="556"/>
+        <location filename="../../calib_gui/core_notes.py" line="561"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos;</source>
         <translation>the controller reports no external axes, so there is no &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="557"/>
+        <location filename="../../calib_gui/core_notes.py" line="562"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</source>
         <translation>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="560"/>
+        <location filename="../../calib_gui/core_notes.py" line="565"/>
         <source>RTDE connection lost</source>
         <translation>RTDE connection lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="561"/>
+        <location filename="../../calib_gui/core_notes.py" line="566"/>
         <source>RTDE read failed ({0})</source>
         <translation>RTDE read failed ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="562"/>
+        <location filename="../../calib_gui/core_notes.py" line="567"/>
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="563"/>
+        <location filename="../../calib_gui/core_notes.py" line="568"/>
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>cannot connect to RTDE port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="565"/>
+        <location filename="../../calib_gui/core_notes.py" line="570"/>
         <source>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</source>
         <translation>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="566"/>
+        <location filename="../../calib_gui/core_notes.py" line="571"/>
         <source>expected a ur:// URL</source>
         <translation>expected a ur:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="567"/>
+        <location filename="../../calib_gui/core_notes.py" line="572"/>
         <source>is the controller on and RTDE reachable?</source>
         <translation>is the controller on and RTDE reachable?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="568"/>
+        <location filename="../../calib_gui/core_notes.py" line="573"/>
         <source>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</source>
         <translation>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="571"/>
+        <location filename="../../calib_gui/core_notes.py" line="576"/>
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>host name {0!r}: expected one word of visible characters</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="572"/>
+        <location filename="../../calib_gui/core_notes.py" line="577"/>
         <source>missing host name</source>
         <translation>missing host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="573"/>
+        <location filename="../../calib_gui/core_notes.py" line="578"/>
         <source>option &apos;{0}&apos;: expected a number, got {1!r}</source>
         <translation>option &apos;{0}&apos;: expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="574"/>
+        <location filename="../../calib_gui/core_notes.py" line="579"/>
         <source>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</source>
         <translation>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="575"/>
+        <location filename="../../calib_gui/core_notes.py" line="580"/>
         <source>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</source>
         <translation>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="576"/>
+        <location filename="../../calib_gui/core_notes.py" line="581"/>
         <source>port must be a number 0-65535</source>
         <translation>port must be a number 0-65535</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="578"/>
+        <location filename="../../calib_gui/core_notes.py" line="583"/>
         <source>unknown controller scheme &apos;{0}&apos; (use {1})</source>
         <translation>unknown controller scheme &apos;{0}&apos; (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="579"/>
+        <location filename="../../calib_gui/core_notes.py" line="584"/>
         <source>unknown option &apos;{0}&apos; (allowed: {1})</source>
         <translation>unknown option &apos;{0}&apos; (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="582"/>
+        <location filename="../../calib_gui/core_notes.py" line="587"/>
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="583"/>
+        <location filename="../../calib_gui/core_notes.py" line="588"/>
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 instance {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="584"/>
+        <location filename="../../calib_gui/core_notes.py" line="589"/>
         <source>answer has {0} data bytes, its header says {1}</source>
         <translation>answer has {0} data bytes, its header says {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="585"/>
+        <location filename="../../calib_gui/core_notes.py" line="590"/>
         <source>answer of {0} bytes is shorter than the 32-byte header</source>
         <translation>answer of {0} bytes is shorter than the 32-byte header</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="586"/>
+        <location filename="../../calib_gui/core_notes.py" line="591"/>
         <source>answer to request {0}, expected {1}</source>
         <translation>answer to request {0}, expected {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="587"/>
+        <location filename="../../calib_gui/core_notes.py" line="592"/>
         <source>answer to service 0x{0:02x}, expected 0x{1:02x}</source>
         <translation>answer to service 0x{0:02x}, expected 0x{1:02x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="588"/>
+        <location filename="../../calib_gui/core_notes.py" line="593"/>
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>cannot reach UDP port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="589"/>
+        <location filename="../../calib_gui/core_notes.py" line="594"/>
         <source>controller error: status 0x{0:02x}, added status 0x{1:04x}</source>
         <translation>controller error: status 0x{0:02x}, added status 0x{1:04x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="590"/>
+        <location filename="../../calib_gui/core_notes.py" line="595"/>
         <source>expected a yaskawa:// URL</source>
         <translation>expected a yaskawa:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="591"/>
+        <location filename="../../calib_gui/core_notes.py" line="596"/>
         <source>expected at least 6 axis values, got {0}</source>
         <translation>expected at least 6 axis values, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="592"/>
+        <location filename="../../calib_gui/core_notes.py" line="597"/>
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="593"/>
+        <location filename="../../calib_gui/core_notes.py" line="598"/>
         <source>not a robot-control answer (ACK {0}, division {1})</source>
         <translation>not a robot-control answer (ACK {0}, division {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="594"/>
+        <location filename="../../calib_gui/core_notes.py" line="599"/>
         <source>not an HSES answer (starts with {0!r})</source>
         <translation>not an HSES answer (starts with {0!r})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="595"/>
+        <location filename="../../calib_gui/core_notes.py" line="600"/>
         <source>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</source>
         <translation>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="596"/>
+        <location filename="../../calib_gui/core_notes.py" line="601"/>
         <source>option &apos;ppu&apos;: 1 to 8 positive numbers</source>
         <translation>option &apos;ppu&apos;: 1 to 8 positive numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="597"/>
+        <location filename="../../calib_gui/core_notes.py" line="602"/>
         <source>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</source>
         <translation>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="598"/>
+        <location filename="../../calib_gui/core_notes.py" line="603"/>
         <source>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</source>
         <translation>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="599"/>
+        <location filename="../../calib_gui/core_notes.py" line="604"/>
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="600"/>
+        <location filename="../../calib_gui/core_notes.py" line="605"/>
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="603"/>
+        <location filename="../../calib_gui/core_notes.py" line="608"/>
         <source>sensor URL must not be empty</source>
         <translation>sensor URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="606"/>
+        <location filename="../../calib_gui/core_notes.py" line="611"/>
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="607"/>
+        <location filename="../../calib_gui/core_notes.py" line="612"/>
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="608"/>
+        <location filename="../../calib_gui/core_notes.py" line="613"/>
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="609"/>
+        <location filename="../../calib_gui/core_notes.py" line="614"/>
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="610"/>
+        <location filename="../../calib_gui/core_notes.py" line="615"/>
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="611"/>
+        <location filename="../../calib_gui/core_notes.py" line="616"/>
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="614"/>
+        <location filename="../../calib_gui/core_notes.py" line="619"/>
         <source>dead_after ({0}) must be &gt;= stale_after ({1})</source>
         <translation>dead_after ({0}) must be &gt;= stale_after ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="615"/>
+        <location filename="../../calib_gui/core_notes.py" line="620"/>
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="617"/>
+        <location filename="../../calib_gui/core_notes.py" line="622"/>
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="618"/>
+        <location filename="../../calib_gui/core_notes.py" line="623"/>
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="619"/>
+        <location filename="../../calib_gui/core_notes.py" line="624"/>
         <source>{0} must be &gt; 0, got {1!r}</source>
         <translation>{0} must be &gt; 0, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="622"/>
+        <location filename="../../calib_gui/core_notes.py" line="627"/>
         <source>ERR needs a numeric code, got {0!r}</source>
         <translation>ERR needs a numeric code, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="623"/>
+        <location filename="../../calib_gui/core_notes.py" line="628"/>
         <source>LEVEL must be 0-100, got {0}</source>
         <translation>LEVEL must be 0-100, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="624"/>
+        <location filename="../../calib_gui/core_notes.py" line="629"/>
         <source>LEVEL needs an integer, got {0!r}</source>
         <translation>LEVEL needs an integer, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="625"/>
+        <location filename="../../calib_gui/core_notes.py" line="630"/>
         <source>bad protocol version {0!r} in {1!r}</source>
         <translation>bad protocol version {0!r} in {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="626"/>
+        <location filename="../../calib_gui/core_notes.py" line="631"/>
         <source>empty line</source>
         <translation>empty line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="627"/>
+        <location filename="../../calib_gui/core_notes.py" line="632"/>
         <source>expected 0 or 1, got {0!r} in {1!r}</source>
         <translation>expected 0 or 1, got {0!r} in {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="628"/>
+        <location filename="../../calib_gui/core_notes.py" line="633"/>
         <source>line is {0} bytes, at most {1} allowed</source>
         <translation>line is {0} bytes, at most {1} allowed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="629"/>
+        <location filename="../../calib_gui/core_notes.py" line="634"/>
         <source>line must not contain a line break: {0!r}</source>
         <translation>line must not contain a line break: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="630"/>
+        <location filename="../../calib_gui/core_notes.py" line="635"/>
         <source>not a LaserBuzz greeting: {0!r}</source>
         <translation>not a LaserBuzz greeting: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="631"/>
+        <location filename="../../calib_gui/core_notes.py" line="636"/>
         <source>unknown command {0!r}</source>
         <translation>unknown command {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="632"/>
+        <location filename="../../calib_gui/core_notes.py" line="637"/>
         <source>unknown message {0!r}</source>
         <translation>unknown message {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="633"/>
+        <location filename="../../calib_gui/core_notes.py" line="638"/>
         <source>{0} needs an argument 0 or 1</source>
         <translation>{0} needs an argument 0 or 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="634"/>
+        <location filename="../../calib_gui/core_notes.py" line="639"/>
         <source>{0} needs one argument 0 or 1, got {1!r}</source>
         <translation>{0} needs one argument 0 or 1, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="635"/>
+        <location filename="../../calib_gui/core_notes.py" line="640"/>
         <source>{0} takes no argument, got {1!r}</source>
         <translation>{0} takes no argument, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="638"/>
+        <location filename="../../calib_gui/core_notes.py" line="643"/>
         <source>expected a sim:// URL, got {0!r}</source>
         <translation>expected a sim:// URL, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="639"/>
+        <location filename="../../calib_gui/core_notes.py" line="644"/>
         <source>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</source>
         <translation>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="640"/>
+        <location filename="../../calib_gui/core_notes.py" line="645"/>
         <source>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
         <translation>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="641"/>
+        <location filename="../../calib_gui/core_notes.py" line="646"/>
         <source>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</source>
         <translation>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="642"/>
+        <location filename="../../calib_gui/core_notes.py" line="647"/>
         <source>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</source>
         <translation>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="643"/>
+        <location filename="../../calib_gui/core_notes.py" line="648"/>
         <source>sim option &apos;tol&apos;: must be &gt; 0</source>
         <translation>sim option &apos;tol&apos;: must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="644"/>
+        <location filename="../../calib_gui/core_notes.py" line="649"/>
         <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
         <translation>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="645"/>
+        <location filename="../../calib_gui/core_notes.py" line="650"/>
         <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
         <translation>sim option {0!r}: expected 3 numbers, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="646"/>
+        <location filename="../../calib_gui/core_notes.py" line="651"/>
         <source>sim option {0!r}: expected a finite number, got {1!r}</source>
         <translation>sim option {0!r}: expected a finite number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="647"/>
+        <location filename="../../calib_gui/core_notes.py" line="652"/>
         <source>sim option {0!r}: expected a number, got {1!r}</source>
         <translation>sim option {0!r}: expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="648"/>
+        <location filename="../../calib_gui/core_notes.py" line="653"/>
         <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
         <translation>sim option {0!r}: expected x,y,z, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="649"/>
+        <location filename="../../calib_gui/core_notes.py" line="654"/>
         <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
         <translation>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="650"/>
+        <location filename="../../calib_gui/core_notes.py" line="655"/>
         <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
         <translation>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="651"/>
+        <location filename="../../calib_gui/core_notes.py" line="656"/>
         <source>unknown sim option {0!r}</source>
         <translation>unknown sim option {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="654"/>
+        <location filename="../../calib_gui/core_notes.py" line="659"/>
         <source>hole axis direction must not be zero</source>
         <translation>hole axis direction must not be zero</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="657"/>
+        <location filename="../../calib_gui/core_notes.py" line="662"/>
         <source>capture range must be &gt; 0 mm, got {0!r}</source>
         <translation>capture range must be &gt; 0 mm, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="660"/>
+        <location filename="../../calib_gui/core_notes.py" line="665"/>
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
     </message>
@@ -5664,7 +5680,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>Exported {0} files to {1}, controller files marked FAIL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="115"/>
+        <location filename="../../calib_gui/core_notes.py" line="119"/>
         <location filename="../../calib_gui/session/document.py" line="110"/>
         <source>track of {0}</source>
         <translation>track of {0}</translation>
@@ -5873,7 +5889,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation> (in {0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="330"/>
+        <location filename="../../calib_gui/core_notes.py" line="335"/>
         <location filename="../../calib_gui/models/paste.py" line="128"/>
         <source>line {0}: {1}</source>
         <translation>line {0}: {1}</translation>
@@ -5985,14 +6001,14 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>Recovery copy could not be written: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="67"/>
-        <source>Add a point there</source>
-        <translation>Add a point there</translation>
-    </message>
-    <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="69"/>
+        <location filename="../../calib_gui/panels/point_advice.py" line="76"/>
         <source>A new row for that point: jog both robots to it and type what their pendants read</source>
         <translation>A new row for that point: jog both robots to it and type what their pendants read</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/point_advice.py" line="92"/>
+        <source>Add a point near ({0})</source>
+        <translation>Add a point near ({0})</translation>
     </message>
 </context>
 </TS>

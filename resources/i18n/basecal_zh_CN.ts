@@ -1220,7 +1220,7 @@ and guide the touches one by one</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="538"/>
+        <location filename="../../calib_gui/core_notes.py" line="543"/>
         <location filename="../../calib_gui/panels/device_dock.py" line="154"/>
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1755,37 +1755,42 @@ and guide the touches one by one</source>
         <translation>稍后再做此触碰点，转到下一个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="214"/>
+        <location filename="../../calib_gui/panels/guide.py" line="215"/>
         <source>Guided mode: no touches planned yet</source>
         <translation>引导模式：尚未规划触碰点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="215"/>
+        <location filename="../../calib_gui/panels/guide.py" line="216"/>
         <source>Plan touches… → Use this plan creates the rows</source>
         <translation>规划触碰点… → “使用此计划”会创建表格行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="222"/>
+        <location filename="../../calib_gui/panels/guide.py" line="223"/>
         <source>  ⚠ does not fit the others</source>
         <translation>  ⚠ 与其他触点不一致</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="226"/>
+        <location filename="../../calib_gui/panels/guide.py" line="227"/>
         <source>All {0} touches recorded. </source>
         <translation>全部 {0} 个触点已记录。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="227"/>
+        <location filename="../../calib_gui/panels/guide.py" line="228"/>
         <source>{0} of {1} recorded. </source>
         <translation>已记录 {0} / {1}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="230"/>
+        <location filename="../../calib_gui/panels/guide.py" line="231"/>
+        <source>One more {0} touch at {1} would tell which</source>
+        <translation>在 {1} 处再触碰一次 {0} 即可确定是哪一个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/guide.py" line="233"/>
         <source>{0}. {1}</source>
         <translation>{0}。{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/guide.py" line="235"/>
+        <location filename="../../calib_gui/panels/guide.py" line="238"/>
         <source>Add a {0} touch at {1}</source>
         <translation>在 {1} 处添加一个 {0} 触点</translation>
     </message>
@@ -1957,9 +1962,9 @@ and guide the touches one by one</source>
         <translation>名义值与公差保存在会话中；导出给出相同的判定。无公差时：|偏差| ≤ 3σ。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="153"/>
-        <location filename="../../calib_gui/core_notes.py" line="454"/>
-        <location filename="../../calib_gui/core_notes.py" line="526"/>
+        <location filename="../../calib_gui/core_notes.py" line="158"/>
+        <location filename="../../calib_gui/core_notes.py" line="459"/>
+        <location filename="../../calib_gui/core_notes.py" line="531"/>
         <location filename="../../calib_gui/panels/results.py" line="160"/>
         <source>none</source>
         <extracomment>PASS / FAIL / &quot;&quot; per quantity, as shown (for tests and reports).</extracomment>
@@ -2192,28 +2197,28 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation> 按 {0} 的测量：相差 {1} {2}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="37"/>
         <source>&amp;Guided mode</source>
         <translation>引导模式(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="39"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="40"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>以大字显示下一个要做的触碰点（{0}：跳过，{1}：返回）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="80"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="81"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>未采用规划：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="98"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="99"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="187"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="195"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}：在 {1} 处再触碰一次；表格上方的面板会说明位置</translation>
     </message>
@@ -2994,7 +2999,7 @@ e.g. tilt, then turn</source>
         <translation>无法检验</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="107"/>
+        <location filename="../../calib_gui/core_notes.py" line="111"/>
         <location filename="../../calib_gui/core_text.py" line="39"/>
         <source>consistent</source>
         <translation>一致</translation>
@@ -3020,13 +3025,13 @@ e.g. tilt, then turn</source>
         <translation>目视</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="120"/>
+        <location filename="../../calib_gui/core_notes.py" line="124"/>
         <location filename="../../calib_gui/core_text.py" line="44"/>
         <source>master</source>
         <translation>主机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="123"/>
+        <location filename="../../calib_gui/core_notes.py" line="127"/>
         <location filename="../../calib_gui/core_text.py" line="45"/>
         <source>slave</source>
         <translation>从机器人</translation>
@@ -3140,10 +3145,10 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="21"/>
-        <location filename="../../calib_gui/core_notes.py" line="59"/>
         <location filename="../../calib_gui/core_notes.py" line="63"/>
-        <location filename="../../calib_gui/core_notes.py" line="76"/>
-        <location filename="../../calib_gui/core_notes.py" line="114"/>
+        <location filename="../../calib_gui/core_notes.py" line="67"/>
+        <location filename="../../calib_gui/core_notes.py" line="80"/>
+        <location filename="../../calib_gui/core_notes.py" line="118"/>
         <source>cannot be solved</source>
         <translation>无法求解</translation>
     </message>
@@ -3188,453 +3193,453 @@ e.g. tilt, then turn</source>
         <translation>{0}：{1}：请重新触碰其中之一</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="36"/>
+        <location filename="../../calib_gui/core_notes.py" line="40"/>
         <source>(not predictable)</source>
         <translation>（无法预测）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="39"/>
+        <location filename="../../calib_gui/core_notes.py" line="43"/>
         <source>axis &apos;{0}&apos;: feature &apos;{1}&apos; is only {2:.3g} {3} from the axis: use a feature about {4:.3g} {3} out: the direction sigma drops from {5} to {6} {7}</source>
         <translation>轴“{0}”：特征“{1}”距轴仅 {2:.3g} {3}：请用距轴约 {4:.3g} {3} 的特征：方向 σ 由 {5} 降至 {6} {7}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="40"/>
+        <location filename="../../calib_gui/core_notes.py" line="44"/>
         <source>axis &apos;{0}&apos;: its touches span only {1:.3g} {2} of its travel: touch at {3:.3g} {2} too (if the axis reaches it): the direction sigma drops from {4} to {5} {6}</source>
         <translation>轴“{0}”：触点只覆盖行程的 {1:.3g} {2}：请再在 {3:.3g} {2} 处触碰（若轴能到达）：方向 σ 由 {4} 降至 {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="41"/>
+        <location filename="../../calib_gui/core_notes.py" line="45"/>
         <source>axis &apos;{0}&apos;: its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma across the axis drops from {3} to {4} {5}</source>
         <translation>轴“{0}”：触点只覆盖 {1}：请再在 {2} 处触碰（若轴能到达）：原点垂直于轴的 σ 由 {3} 降至 {4} {5}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="42"/>
+        <location filename="../../calib_gui/core_notes.py" line="46"/>
         <source>axis &apos;{0}&apos;: touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the origin sigma across the axis goes from {4} to {5} {6}</source>
         <translation>轴“{0}”：{1} 与 {2} 处的触点关节值几乎相同：把 {2} 处的移到 {3}：原点垂直于轴的 σ 由 {4} 变为 {5} {6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="43"/>
+        <location filename="../../calib_gui/core_notes.py" line="47"/>
         <source>badly spread</source>
         <translation>分布不佳</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="44"/>
+        <location filename="../../calib_gui/core_notes.py" line="48"/>
         <source>nearly on one line</source>
         <translation>几乎共线</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="46"/>
+        <location filename="../../calib_gui/core_notes.py" line="50"/>
         <source>pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about {4:.3g} {5} off the line, near ({6}) in {0}&apos;s base: the rotation sigma drops from {7} to {8} {9}</source>
         <translation>机器人对 {0}-{1}：触碰点{2}（旋转条件数 {3:.3g}）：请在偏离该直线约 {4:.3g} {5} 处再触碰一点，靠近 {0} 基坐标中的 ({6})：旋转 σ 由 {7} 降至 {8} {9}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="51"/>
+        <location filename="../../calib_gui/core_notes.py" line="55"/>
         <source>no tolerance and no sigma</source>
         <translation>无公差且无 σ</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="52"/>
+        <location filename="../../calib_gui/core_notes.py" line="56"/>
         <source>not computed</source>
         <translation>未计算</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="55"/>
+        <location filename="../../calib_gui/core_notes.py" line="59"/>
         <source>|deviation| &lt;= 3 sigma (no tolerance given)</source>
         <translation>|偏差| &lt;= 3σ（未给公差）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="56"/>
+        <location filename="../../calib_gui/core_notes.py" line="60"/>
         <source>|deviation| &lt;= {0:g} (tolerance)</source>
         <translation>|偏差| &lt;= {0:g}（公差）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="65"/>
-        <location filename="../../calib_gui/core_notes.py" line="84"/>
+        <location filename="../../calib_gui/core_notes.py" line="69"/>
+        <location filename="../../calib_gui/core_notes.py" line="88"/>
         <source>plan &apos;{0}&apos;: touch sigma must be positive, got {1:g}</source>
         <translation>规划“{0}”：触点 σ 必须为正，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="66"/>
-        <location filename="../../calib_gui/core_notes.py" line="85"/>
+        <location filename="../../calib_gui/core_notes.py" line="70"/>
+        <location filename="../../calib_gui/core_notes.py" line="89"/>
         <source>plan &apos;{0}&apos;: {1}</source>
         <translation>规划“{0}”：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="72"/>
+        <location filename="../../calib_gui/core_notes.py" line="76"/>
         <source>unknown point pattern &apos;{0}&apos; (use paper, box, plane or line)</source>
         <translation>未知点位样式“{0}”（可用 paper、box、plane 或 line）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="80"/>
+        <location filename="../../calib_gui/core_notes.py" line="84"/>
         <source>plan &apos;{0}&apos; has {1} axis entries, the layout has {2} axes</source>
         <translation>规划“{0}”有 {1} 个轴条目，而布局有 {2} 个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="81"/>
+        <location filename="../../calib_gui/core_notes.py" line="85"/>
         <source>plan &apos;{0}&apos;: axis &apos;{1}&apos; feature radius must be positive, got {2:g}</source>
         <translation>规划“{0}”：轴“{1}”的特征半径必须为正，输入为 {2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="82"/>
+        <location filename="../../calib_gui/core_notes.py" line="86"/>
         <source>plan &apos;{0}&apos;: fit &apos;{1}&apos; reports no uncertainty</source>
         <translation>规划“{0}”：拟合“{1}”不给出不确定度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="83"/>
+        <location filename="../../calib_gui/core_notes.py" line="87"/>
         <source>plan &apos;{0}&apos;: only {1} of {2} axes can be solved</source>
         <translation>规划“{0}”：{2} 个轴中只有 {1} 个可求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="94"/>
+        <location filename="../../calib_gui/core_notes.py" line="98"/>
         <source>angles: expected numbers like -30,0,30,60 or a range like -30..60:4, got &apos;{0}&apos;</source>
         <translation>角度：应为 -30,0,30,60 这样的数值或 -30..60:4 这样的范围，输入为“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="95"/>
+        <location filename="../../calib_gui/core_notes.py" line="99"/>
         <source>plan &apos;{0}&apos;: expected {1} angle lists separated by &apos;/&apos;, got {2}</source>
         <translation>规划“{0}”：应有 {1} 组用“/”分隔的角度，实际 {2} 组</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="96"/>
+        <location filename="../../calib_gui/core_notes.py" line="100"/>
         <source>plan &apos;{0}&apos;: radius after &apos;@&apos; must be a number, got &apos;{1}&apos;</source>
         <translation>规划“{0}”：“@”后的半径必须是数字，输入为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="102"/>
+        <location filename="../../calib_gui/core_notes.py" line="106"/>
         <source>track plan &apos;{0}&apos;: touch sigma must be positive, got {1:g}</source>
         <translation>导轨规划“{0}”：触点 σ 必须为正，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="103"/>
+        <location filename="../../calib_gui/core_notes.py" line="107"/>
         <source>track plan &apos;{0}&apos;: {1}</source>
         <translation>导轨规划“{0}”：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="108"/>
+        <location filename="../../calib_gui/core_notes.py" line="112"/>
         <source>residuals too large</source>
         <translation>残差过大</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="109"/>
+        <location filename="../../calib_gui/core_notes.py" line="113"/>
         <source>residuals too small</source>
         <translation>残差过小</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="110"/>
+        <location filename="../../calib_gui/core_notes.py" line="114"/>
         <source>too few redundant touches</source>
         <translation>冗余触点太少</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="111"/>
+        <location filename="../../calib_gui/core_notes.py" line="115"/>
         <source>too few redundant touches ({0} at dof {1})</source>
         <translation>冗余触点太少（自由度 {1} 时{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="118"/>
+        <location filename="../../calib_gui/core_notes.py" line="122"/>
         <source>columns swapped</source>
         <translation>列填反</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="119"/>
+        <location filename="../../calib_gui/core_notes.py" line="123"/>
         <source>decimal point shifted</source>
         <translation>小数点错位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="121"/>
+        <location filename="../../calib_gui/core_notes.py" line="125"/>
         <source>one digit off</source>
         <translation>一位数字输错</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="122"/>
+        <location filename="../../calib_gui/core_notes.py" line="126"/>
         <source>sign slip</source>
         <translation>符号输错</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="125"/>
+        <location filename="../../calib_gui/core_notes.py" line="129"/>
         <source>two digits swapped</source>
         <translation>两位数字颠倒</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="126"/>
+        <location filename="../../calib_gui/core_notes.py" line="130"/>
         <source>{0} (or {1})</source>
         <translation>{0}（或 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="127"/>
+        <location filename="../../calib_gui/core_notes.py" line="131"/>
         <source>{0} +- {1}</source>
         <translation>{0} ± {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="128"/>
+        <location filename="../../calib_gui/core_notes.py" line="132"/>
         <source>{0} {1}</source>
         <translation>{0} {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="129"/>
+        <location filename="../../calib_gui/core_notes.py" line="133"/>
         <source>{0} {1}: typed {2} {3}, the touched point fits {4} {3}: {5}?</source>
         <translation>{0} {1}：输入为 {2} {3}，触碰点符合 {4} {3}：{5}？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="130"/>
+        <location filename="../../calib_gui/core_notes.py" line="134"/>
         <source>{0} {1}: typed {2}, the other touches say {3}: {4}?</source>
         <translation>{0} {1}：输入为 {2}，其他触点表明应为 {3}：{4}？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="144"/>
+        <location filename="../../calib_gui/core_notes.py" line="148"/>
         <source>inconsistent: loop misses by {0} {1} against {2} expected; do not load</source>
         <translation>不一致：闭环偏差 {0} {1}，预期 {2}；请勿载入控制器</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="145"/>
+        <location filename="../../calib_gui/core_notes.py" line="149"/>
         <source>inconsistent: residuals {0} {1} against {2} expected; do not load</source>
         <translation>不一致：残差 {0} {1}，预期 {2}；请勿载入控制器</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="146"/>
+        <location filename="../../calib_gui/core_notes.py" line="150"/>
         <source>inconsistent: {0}; do not load</source>
         <translation>不一致：{0}；请勿载入控制器</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="147"/>
+        <location filename="../../calib_gui/core_notes.py" line="151"/>
         <source>loop {0} does not close: {1} {2} at the working point (expected {3}; chi2 {4:.1f} / {5} dof)</source>
         <translation>闭环 {0} 不闭合：工作点处 {1} {2}（预期 {3}；卡方 {4:.1f} / 自由度 {5}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="148"/>
+        <location filename="../../calib_gui/core_notes.py" line="152"/>
         <source>{0}: failed: {1}</source>
         <translation>{0}：失败：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="149"/>
+        <location filename="../../calib_gui/core_notes.py" line="153"/>
         <source>{0}; did you mean: {1}</source>
         <translation>{0}；是否应为：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="150"/>
+        <location filename="../../calib_gui/core_notes.py" line="154"/>
         <source>{0}; nominal check failed: {1}</source>
         <translation>{0}；名义值检查不合格：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="154"/>
+        <location filename="../../calib_gui/core_notes.py" line="159"/>
         <source>point: expected 3 finite numbers X Y Z</source>
         <translation>点：应为 3 个有限数值 X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="155"/>
+        <location filename="../../calib_gui/core_notes.py" line="160"/>
         <source>positioner &apos;{0}&apos; has no solved measurement by &apos;{1}&apos; (measured by: {2})</source>
         <translation>变位机“{0}”没有由“{1}”完成的已求解测量（测量者：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="156"/>
+        <location filename="../../calib_gui/core_notes.py" line="161"/>
         <source>positioner &apos;{0}&apos; has {1} axes, got {2} joint values</source>
         <translation>变位机“{0}”有 {1} 个轴，输入了 {2} 个关节值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="157"/>
+        <location filename="../../calib_gui/core_notes.py" line="162"/>
         <source>positioner &apos;{0}&apos; is measured by {1}, not connected to the world &apos;{2}&apos; by any solved pair</source>
         <translation>变位机“{0}”由 {1} 测量，未通过任何已求解的机器人对与世界坐标系“{2}”相连</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="158"/>
+        <location filename="../../calib_gui/core_notes.py" line="163"/>
         <source>positioner &apos;{0}&apos; is not in the session (positioners: {1})</source>
         <translation>会话中没有变位机“{0}”（现有变位机：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="159"/>
+        <location filename="../../calib_gui/core_notes.py" line="164"/>
         <source>positioner &apos;{0}&apos; is not solved</source>
         <translation>变位机“{0}”未求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="160"/>
+        <location filename="../../calib_gui/core_notes.py" line="165"/>
         <source>positioner &apos;{0}&apos; is not solved ({1})</source>
         <translation>变位机“{0}”未求解（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="161"/>
+        <location filename="../../calib_gui/core_notes.py" line="166"/>
         <source>positioner &apos;{0}&apos;: joint values must be finite numbers</source>
         <translation>变位机“{0}”：关节值必须是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="162"/>
+        <location filename="../../calib_gui/core_notes.py" line="167"/>
         <source>positioner &apos;{0}&apos;: {1}</source>
         <translation>变位机“{0}”：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="163"/>
+        <location filename="../../calib_gui/core_notes.py" line="168"/>
         <source>robot &apos;{0}&apos; is not connected to the world &apos;{1}&apos; by any solved pair</source>
         <translation>机器人“{0}”未通过任何已求解的机器人对与世界坐标系“{1}”相连</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="164"/>
+        <location filename="../../calib_gui/core_notes.py" line="169"/>
         <source>robot &apos;{0}&apos; is not on a solved track: it has no track value</source>
         <translation>机器人“{0}”不在已求解的导轨上：没有导轨位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="165"/>
+        <location filename="../../calib_gui/core_notes.py" line="170"/>
         <source>robot TCP: expected 3 finite numbers X Y Z</source>
         <translation>机器人 TCP：应为 3 个有限数值 X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="166"/>
+        <location filename="../../calib_gui/core_notes.py" line="171"/>
         <source>unknown robot &apos;{0}&apos; (robots are: {1})</source>
         <translation>未知机器人“{0}”（现有机器人：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="169"/>
+        <location filename="../../calib_gui/core_notes.py" line="174"/>
         <source>loop {0} does not close: {1:.3g} {2} at the working point, {3:.3g} {2} expected (chi2 {4:.1f}, {5} dof){6}</source>
         <translation>闭环 {0} 不闭合：工作点处 {1:.3g} {2}，预期 {3:.3g} {2}（卡方 {4:.1f}，自由度 {5}）{6}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="170"/>
+        <location filename="../../calib_gui/core_notes.py" line="175"/>
         <source>robot &apos;{0}&apos; is not connected to the world &apos;{1}&apos; by any solved pair: its base is unknown</source>
         <translation>机器人“{0}”未通过任何已求解的机器人对与世界坐标系“{1}”相连：其基坐标未知</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="173"/>
+        <location filename="../../calib_gui/core_notes.py" line="178"/>
         <source>positioner &apos;{0}&apos; measured by {1} has no covariance (fit &apos;{2}&apos;): left out of the network fit (use fit known_angles)</source>
         <translation>由 {1} 测量的变位机“{0}”没有协方差（拟合“{2}”）：不参与网络拟合（请用 known_angles 拟合）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="174"/>
+        <location filename="../../calib_gui/core_notes.py" line="179"/>
         <source>positioner &apos;{0}&apos; measured by {1}: axis &apos;{2}&apos; is built on feature &apos;{3}&apos;, the measurement by {4} on &apos;{5}&apos;: their axis-1 frames differ, so it is left out of the network fit</source>
         <translation>由 {1} 测量的变位机“{0}”：轴“{2}”基于特征“{3}”，而 {4} 的测量基于“{5}”：两者的轴 1 坐标系不同，因此不参与网络拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="175"/>
+        <location filename="../../calib_gui/core_notes.py" line="180"/>
         <source>positioner &apos;{0}&apos; measured by {1}: its first solved axis differs from the measurement by {2}: left out of the network fit</source>
         <translation>由 {1} 测量的变位机“{0}”：其第一个已求解轴与 {2} 的测量不同：不参与网络拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="178"/>
+        <location filename="../../calib_gui/core_notes.py" line="183"/>
         <source>a rigid transform needs 3 non-collinear points</source>
         <translation>刚体变换需要 3 个不共线的点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="179"/>
+        <location filename="../../calib_gui/core_notes.py" line="184"/>
         <source>pair {0}-{1} needs at least {2} enabled touches, got {3} ({4})</source>
         <translation>机器人对 {0}-{1} 至少需要 {2} 个启用的触点，实际 {3} 个（{4}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="180"/>
+        <location filename="../../calib_gui/core_notes.py" line="185"/>
         <source>the paper&apos;s method needs P1..P4</source>
         <translation>论文方法需要 P1..P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="181"/>
+        <location filename="../../calib_gui/core_notes.py" line="186"/>
         <source>the paper&apos;s method uses only the first 4 touches ({0}); least_squares would use all {1}</source>
         <translation>论文方法只用前 4 个触点（{0}）；least_squares 会用全部 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="182"/>
-        <location filename="../../calib_gui/core_notes.py" line="194"/>
-        <location filename="../../calib_gui/core_notes.py" line="203"/>
+        <location filename="../../calib_gui/core_notes.py" line="187"/>
+        <location filename="../../calib_gui/core_notes.py" line="199"/>
+        <location filename="../../calib_gui/core_notes.py" line="208"/>
         <source>touch is incomplete and was left out of the fit</source>
         <translation>触点不完整，未参与拟合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="185"/>
+        <location filename="../../calib_gui/core_notes.py" line="190"/>
         <source>all touches of axis &apos;{0}&apos; are at one {1} value ({2:g} {3}): the axis must turn between touches</source>
         <translation>轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须转动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="186"/>
+        <location filename="../../calib_gui/core_notes.py" line="191"/>
         <source>all touches of linear axis &apos;{0}&apos; are at one {1} value ({2:g} {3}): the axis must move between touches</source>
         <translation>直线轴“{0}”的所有触点都在同一 {1} 值（{2:g} {3}）：两次触碰之间轴必须移动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="187"/>
+        <location filename="../../calib_gui/core_notes.py" line="192"/>
         <source>axis &apos;{0}&apos; cannot be placed at home: its touches are at {1} != 0 and axis &apos;{1}&apos; is not solved</source>
         <translation>轴“{0}”无法放到零位：其触点在 {1} != 0 处，而轴“{1}”未求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="188"/>
+        <location filename="../../calib_gui/core_notes.py" line="193"/>
         <source>axis &apos;{0}&apos; needs at least 3 enabled touches, got {1}</source>
         <translation>轴“{0}”至少需要 3 个启用的触点，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="189"/>
+        <location filename="../../calib_gui/core_notes.py" line="194"/>
         <source>axis &apos;{0}&apos; needs touches at 3 or more different {1} values, got {2}</source>
         <translation>轴“{0}”需要在 3 个或更多不同的 {1} 值处触碰，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="190"/>
+        <location filename="../../calib_gui/core_notes.py" line="195"/>
         <source>axis &apos;{0}&apos;: fit &apos;circle&apos; needs 3 touches of feature &apos;{1}&apos;, got {2}</source>
         <translation>轴“{0}”：circle 拟合需要特征“{1}”的 3 个触点，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="191"/>
+        <location filename="../../calib_gui/core_notes.py" line="196"/>
         <source>axis {0} of {1} is not calibrated: its joint value must be 0</source>
         <translation>{1} 的轴 {0} 未标定：其关节值必须为 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="192"/>
+        <location filename="../../calib_gui/core_notes.py" line="197"/>
         <source>fit &apos;circle&apos; has no linear axes: use known_angles</source>
         <translation>circle 拟合不支持直线轴：请用 known_angles</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="193"/>
+        <location filename="../../calib_gui/core_notes.py" line="198"/>
         <source>positioner &apos;{0}&apos; could not be fitted: {1}</source>
         <translation>变位机“{0}”无法拟合：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="195"/>
+        <location filename="../../calib_gui/core_notes.py" line="200"/>
         <source>touches of axis &apos;{0}&apos;</source>
         <translation>轴“{0}”的触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="198"/>
+        <location filename="../../calib_gui/core_notes.py" line="203"/>
         <source>all touches of the track of robot &apos;{0}&apos; are at one track value ({1:g} {2}): the track must move between touches</source>
         <translation>机器人“{0}”导轨的所有触点都在同一导轨位置（{1:g} {2}）：两次触碰之间导轨必须移动</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="199"/>
+        <location filename="../../calib_gui/core_notes.py" line="204"/>
         <source>pair {0}-{1} needs at least 3 enabled touches, got {2} (a rigid transform needs 3 non-collinear points)</source>
         <translation>机器人对 {0}-{1} 至少需要 3 个启用的触点，实际 {2} 个（刚体变换需要 3 个不共线的点）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="200"/>
+        <location filename="../../calib_gui/core_notes.py" line="205"/>
         <source>pair {0}-{1}: a slave on a track needs method least_squares</source>
         <translation>机器人对 {0}-{1}：在导轨上的从机器人需要 least_squares 方法</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="201"/>
+        <location filename="../../calib_gui/core_notes.py" line="206"/>
         <source>pair {0}-{1}: the slave&apos;s track is not determined: touch at 2 or more track values, or add a &apos;tracks&apos; entry for robot &apos;{1}&apos;</source>
         <translation>机器人对 {0}-{1}：从机器人的导轨无法确定：请在 2 个或更多导轨位置触碰，或为机器人“{1}”添加 tracks 条目</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="202"/>
+        <location filename="../../calib_gui/core_notes.py" line="207"/>
         <source>pair {0}-{1}: the touches do not determine the slave&apos;s base and its track</source>
         <translation>机器人对 {0}-{1}：这些触点无法确定从机器人的基坐标及其导轨</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="204"/>
+        <location filename="../../calib_gui/core_notes.py" line="209"/>
         <source>track of robot &apos;{0}&apos; needs at least {1} enabled touches, got {2}</source>
         <translation>机器人“{0}”的导轨至少需要 {1} 个启用的触点，实际 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="314"/>
+        <location filename="../../calib_gui/core_notes.py" line="319"/>
         <source>P4 lies on the normal through the centre of P1..P3: X is undefined</source>
         <translation>P4 位于过 P1..P3 圆心的法线上：X 方向无法确定</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="315"/>
+        <location filename="../../calib_gui/core_notes.py" line="320"/>
         <source>master and slave point counts differ ({0} vs {1})</source>
         <translation>主、从机器人点数不同（{0} 对 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="316"/>
+        <location filename="../../calib_gui/core_notes.py" line="321"/>
         <source>the three touches</source>
         <translation>这三个触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="317"/>
+        <location filename="../../calib_gui/core_notes.py" line="322"/>
         <source>the touches</source>
         <translation>这些触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="86"/>
-        <location filename="../../calib_gui/core_notes.py" line="100"/>
-        <location filename="../../calib_gui/core_notes.py" line="318"/>
+        <location filename="../../calib_gui/core_notes.py" line="90"/>
+        <location filename="../../calib_gui/core_notes.py" line="104"/>
+        <location filename="../../calib_gui/core_notes.py" line="323"/>
         <source>touches</source>
         <translation>触点</translation>
     </message>
@@ -3649,1977 +3654,1988 @@ e.g. tilt, then turn</source>
         <translation>{0}：{1} 是离群点，但去掉它后其余触点仍不一致（卡方 {2:.1f} / 自由度 {3}，限值 {4:.1f}）：可能还有别的触点有误，或 touch_sigma 设得太小</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/core_notes.py" line="36"/>
+        <source>one more point near ({0}) in {1}&apos;s base would tell which</source>
+        <translation>在 {1} 基座坐标系中 ({0}) 附近再触碰一个点即可确定是哪一个</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/core_notes.py" line="37"/>
+        <source>one more touch of axis &apos;{0}&apos; at {1} would tell which</source>
+        <translation>在 {1} 处再触碰一次轴“{0}”即可确定是哪一个</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="41"/>
         <source>any size</source>
         <translation>任意大小</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="45"/>
+        <location filename="../../calib_gui/core_notes.py" line="49"/>
         <source>pair {0}-{1}: a slip of up to {2:.3g} {3} along {4} in a reading of {5} passes the test unseen (a tens digit typed wrong there is not found): touch a point about {6:.3g} {3} off along {4}, near ({7}) in {0}&apos;s base: then a slip hides only up to {8:.3g} {3}</source>
         <translation>机器人对 {0}-{1}：{5} 的读数沿 {4} 方向至多 {2:.3g} {3} 的输错可通过检验而不被发现（此处十位数字输错无法查出）：请沿 {4} 方向偏离约 {6:.3g} {3} 再触碰一点，靠近 {0} 基坐标中的 ({7})：之后隐藏的输错至多 {8:.3g} {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="47"/>
+        <location filename="../../calib_gui/core_notes.py" line="51"/>
         <source>up to {0:.3g} {1}</source>
         <translation>至多 {0:.3g} {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="48"/>
+        <location filename="../../calib_gui/core_notes.py" line="52"/>
         <source>{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named</source>
         <translation>{0}；请再在 {1} 处触碰（若轴能到达）：之后 {2:.2g} {3} 及以上的输错都能被指认</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="53"/>
+        <location filename="../../calib_gui/core_notes.py" line="57"/>
         <source>{0}.tolerance.{1}: must be a positive number, got {2!r}; ignored</source>
         <translation>{0}.tolerance.{1}：必须为正数，实际为 {2!r}；已忽略</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="54"/>
+        <location filename="../../calib_gui/core_notes.py" line="58"/>
         <source>{0}.tolerance: expected a mapping of quantity: tolerance, ignored</source>
         <translation>{0}.tolerance：应为“量: 公差”的映射，已忽略</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="60"/>
+        <location filename="../../calib_gui/core_notes.py" line="64"/>
         <source>the fit already leaves out {0}, and without this touch too the rest cannot be solved</source>
         <translation>拟合已排除 {0}，再去掉此触点，其余触点无法求解</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="64"/>
+        <location filename="../../calib_gui/core_notes.py" line="68"/>
         <source>error at 1 m (mm)</source>
         <translation>1 m 处误差 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="67"/>
+        <location filename="../../calib_gui/core_notes.py" line="71"/>
         <source>points</source>
         <translation>点数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="68"/>
+        <location filename="../../calib_gui/core_notes.py" line="72"/>
         <source>rotation (deg)</source>
         <translation>旋转 (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="69"/>
+        <location filename="../../calib_gui/core_notes.py" line="73"/>
         <source>rotation condition number</source>
         <translation>旋转条件数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="70"/>
+        <location filename="../../calib_gui/core_notes.py" line="74"/>
         <source>translation at centroid (mm)</source>
         <translation>质心处平移 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="71"/>
+        <location filename="../../calib_gui/core_notes.py" line="75"/>
         <source>translation at working point (mm)</source>
         <translation>工作点处平移 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="75"/>
+        <location filename="../../calib_gui/core_notes.py" line="79"/>
         <source>axis angle (deg)</source>
         <translation>轴夹角 (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="77"/>
+        <location filename="../../calib_gui/core_notes.py" line="81"/>
         <source>frame rotation (deg)</source>
         <translation>坐标系旋转 (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="78"/>
+        <location filename="../../calib_gui/core_notes.py" line="82"/>
         <source>frame translation (mm)</source>
         <translation>坐标系平移 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="79"/>
+        <location filename="../../calib_gui/core_notes.py" line="83"/>
         <source>link length (mm)</source>
         <translation>连杆长度 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="87"/>
+        <location filename="../../calib_gui/core_notes.py" line="91"/>
         <source>{0} direction (deg)</source>
         <translation>{0} 方向 (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="88"/>
+        <location filename="../../calib_gui/core_notes.py" line="92"/>
         <source>{0} origin across (mm)</source>
         <translation>{0} 原点横向 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="89"/>
+        <location filename="../../calib_gui/core_notes.py" line="93"/>
         <source>{0} origin along (mm)</source>
         <translation>{0} 原点沿轴 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="90"/>
+        <location filename="../../calib_gui/core_notes.py" line="94"/>
         <location filename="../../calib_gui/dialogs/plan_pages.py" line="73"/>
         <source>{0} radius (mm)</source>
         <translation>{0} 半径 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="91"/>
+        <location filename="../../calib_gui/core_notes.py" line="95"/>
         <source>{0} scale</source>
         <translation>{0} 比例</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="99"/>
+        <location filename="../../calib_gui/core_notes.py" line="103"/>
         <source>base error from the travel at {0:g} mm (mm)</source>
         <translation>行程 {0:g} mm 处的基座误差 (mm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="101"/>
+        <location filename="../../calib_gui/core_notes.py" line="105"/>
         <source>track direction (deg)</source>
         <translation>导轨方向 (deg)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="104"/>
+        <location filename="../../calib_gui/core_notes.py" line="108"/>
         <source>track scale (ppm)</source>
         <translation>导轨比例 (ppm)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="124"/>
+        <location filename="../../calib_gui/core_notes.py" line="128"/>
         <location filename="../../calib_gui/panels/verdict.py" line="41"/>
         <source>track</source>
         <translation>导轨位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="131"/>
+        <location filename="../../calib_gui/core_notes.py" line="135"/>
         <source>{0} {1}{2}</source>
         <translation>{0} {1}{2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="134"/>
+        <location filename="../../calib_gui/core_notes.py" line="138"/>
         <source>degrees</source>
         <translation>度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="135"/>
+        <location filename="../../calib_gui/core_notes.py" line="139"/>
         <source>every joint value is within +-2*pi (arcs of a few degrees)</source>
         <translation>所有关节值都在 ±2*pi 以内（只有几度的圆弧）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="136"/>
+        <location filename="../../calib_gui/core_notes.py" line="140"/>
         <source>joint values up to {0:.4g} exceed 2*pi</source>
         <translation>关节值最大 {0:.4g}，超过 2*pi</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="137"/>
+        <location filename="../../calib_gui/core_notes.py" line="141"/>
         <source>lengths look like m but the session says mm: every coordinate is within {0:.3g} mm, implausible for a robot cell (a reach of less than {1:g} mm)</source>
         <translation>长度看起来是 m，但会话单位是 mm：所有坐标都在 {0:.3g} mm 以内，对机器人工作站不合理（工作范围小于 {1:g} mm）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="138"/>
+        <location filename="../../calib_gui/core_notes.py" line="142"/>
         <source>lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0} ({2:,.0f} m), implausible for a robot cell (&gt; {3:g} m)</source>
         <translation>长度看起来是 mm，但会话单位是 {0}：坐标达到 {1:,.0f} {0}（{2:,.0f} m），对机器人工作站不合理（&gt; {3:g} m）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="139"/>
+        <location filename="../../calib_gui/core_notes.py" line="143"/>
         <source>lengths look like mm but the session says {0}: coordinates reach {1:,.0f} {0}, implausible for a robot cell (&gt; {2:g} m)</source>
         <translation>长度看起来是 mm，但会话单位是 {0}：坐标达到 {1:,.0f} {0}，对机器人工作站不合理（&gt; {2:g} m）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="140"/>
+        <location filename="../../calib_gui/core_notes.py" line="144"/>
         <source>radians</source>
         <translation>弧度</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="141"/>
+        <location filename="../../calib_gui/core_notes.py" line="145"/>
         <source>{0}: joint values look like {1} but the session says {2} ({3}): refit with {4} is consistent (chi2 {5:.0f} / {6})</source>
         <translation>{0}：关节值看起来是{1}，但会话单位是 {2}（{3}）：按 {4} 重新拟合是一致的（卡方 {5:.0f} / {6}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="207"/>
+        <location filename="../../calib_gui/core_notes.py" line="212"/>
         <source>-name &quot;...&quot; or a SECTION: line</source>
         <translation>-name &quot;...&quot; 或 SECTION: 行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="208"/>
+        <location filename="../../calib_gui/core_notes.py" line="213"/>
         <source>-{0} of {1!r} is {2!r}</source>
         <translation>{1!r} 的 -{0} 为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="209"/>
+        <location filename="../../calib_gui/core_notes.py" line="214"/>
         <source>ROBOT: or SINGLE: instances</source>
         <translation>ROBOT: 或 SINGLE: 实例</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="210"/>
+        <location filename="../../calib_gui/core_notes.py" line="215"/>
         <source>a first line like MOC:CFG_1.0:6:0::</source>
         <translation>形如 MOC:CFG_1.0:6:0:: 的首行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="211"/>
+        <location filename="../../calib_gui/core_notes.py" line="216"/>
         <source>a number</source>
         <translation>一个数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="212"/>
+        <location filename="../../calib_gui/core_notes.py" line="217"/>
         <source>base frame of {0!r} has a zero quaternion</source>
         <translation>{0!r} 的基坐标系四元数为零</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="213"/>
-        <location filename="../../calib_gui/core_notes.py" line="254"/>
-        <location filename="../../calib_gui/core_notes.py" line="273"/>
-        <location filename="../../calib_gui/core_notes.py" line="280"/>
+        <location filename="../../calib_gui/core_notes.py" line="218"/>
+        <location filename="../../calib_gui/core_notes.py" line="259"/>
+        <location filename="../../calib_gui/core_notes.py" line="278"/>
+        <location filename="../../calib_gui/core_notes.py" line="285"/>
         <source>cannot read {0!r}</source>
         <translation>无法读取 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="214"/>
+        <location filename="../../calib_gui/core_notes.py" line="219"/>
         <source>not a cfg file</source>
         <translation>不是 cfg 文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="216"/>
+        <location filename="../../calib_gui/core_notes.py" line="221"/>
         <source>u0..u3 not all 0</source>
         <translation>u0..u3 不全为 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="217"/>
+        <location filename="../../calib_gui/core_notes.py" line="222"/>
         <source>wobjdata {0} cannot be read</source>
         <translation>无法读取 wobjdata {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="220"/>
+        <location filename="../../calib_gui/core_notes.py" line="225"/>
         <source>$config.dat/$machine.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</source>
         <translation>$config.dat/$machine.dat、MOC.cfg、RAPID 模块、TP .LS、UFRAME.CND 或 .script</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="221"/>
+        <location filename="../../calib_gui/core_notes.py" line="226"/>
         <source>PR[m,1..6]=value lines</source>
         <translation>PR[m,1..6]=值 的行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="222"/>
+        <location filename="../../calib_gui/core_notes.py" line="227"/>
         <source>SYSFRAME.VA is a listing the controller does not load (it loads SYSFRAME.SV)</source>
         <translation>SYSFRAME.VA 是控制器不会载入的列表文件（控制器载入 SYSFRAME.SV）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="223"/>
+        <location filename="../../calib_gui/core_notes.py" line="228"/>
         <source>a TP program from fanuc.write_program to set the frames</source>
         <translation>由 fanuc.write_program 生成的设置坐标系的 TP 程序</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="224"/>
+        <location filename="../../calib_gui/core_notes.py" line="229"/>
         <source>a frame in the file</source>
         <translation>文件中的一个坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="225"/>
+        <location filename="../../calib_gui/core_notes.py" line="230"/>
         <source>no frame {0!r} to patch</source>
         <translation>没有可修补的坐标系 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="226"/>
+        <location filename="../../calib_gui/core_notes.py" line="231"/>
         <source>not a controller file BaseCal reads</source>
         <translation>不是 BaseCal 可读取的控制器文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="227"/>
+        <location filename="../../calib_gui/core_notes.py" line="232"/>
         <source>{0} is not set element by element; cannot patch it in place</source>
         <translation>{0} 不是逐元素设置的；无法原位修补</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="230"/>
+        <location filename="../../calib_gui/core_notes.py" line="235"/>
         <source>frame</source>
         <translation>坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="231"/>
+        <location filename="../../calib_gui/core_notes.py" line="236"/>
         <source>names that differ after the controller&apos;s rules</source>
         <translation>按控制器规则转换后仍互不相同的名称</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="232"/>
+        <location filename="../../calib_gui/core_notes.py" line="237"/>
         <source>no frame found</source>
         <translation>未找到坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="233"/>
+        <location filename="../../calib_gui/core_notes.py" line="238"/>
         <source>no free {0} left for {1!r}</source>
         <translation>没有空闲的 {0} 可分配给 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="234"/>
+        <location filename="../../calib_gui/core_notes.py" line="239"/>
         <source>one frame per {0}</source>
         <translation>每个 {0} 一个坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="235"/>
+        <location filename="../../calib_gui/core_notes.py" line="240"/>
         <source>one {0} per name</source>
         <translation>每个名称一个{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="236"/>
+        <location filename="../../calib_gui/core_notes.py" line="241"/>
         <source>{0} name {1!r} is given twice</source>
         <translation>{0} 名称 {1!r} 重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="237"/>
+        <location filename="../../calib_gui/core_notes.py" line="242"/>
         <source>{0} {1!r} would stand for both {2!r} and {3!r}</source>
         <translation>{0} {1!r} 会同时对应 {2!r} 和 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="238"/>
+        <location filename="../../calib_gui/core_notes.py" line="243"/>
         <source>{0} {1} for {2!r} is out of range</source>
         <translation>{2!r} 的 {0} {1} 超出范围</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="239"/>
+        <location filename="../../calib_gui/core_notes.py" line="244"/>
         <source>{0} {1} is given twice</source>
         <translation>{0} {1} 重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="240"/>
+        <location filename="../../calib_gui/core_notes.py" line="245"/>
         <source>{0} {1}..{2}</source>
         <translation>{0} {1}..{2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="243"/>
+        <location filename="../../calib_gui/core_notes.py" line="248"/>
         <source>$MNUFRAME elements with X: Y: Z: / W: P: R:</source>
         <translation>含 X: Y: Z: / W: P: R: 的 $MNUFRAME 元素</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="244"/>
+        <location filename="../../calib_gui/core_notes.py" line="249"/>
         <source>$MNUFRAME[{0},{1}]: lines out of order</source>
         <translation>$MNUFRAME[{0},{1}]：行顺序错乱</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="245"/>
+        <location filename="../../calib_gui/core_notes.py" line="250"/>
         <source>/PROG and /MN sections</source>
         <translation>/PROG 和 /MN 段</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="246"/>
+        <location filename="../../calib_gui/core_notes.py" line="251"/>
         <source>PR[{0},1..6] or PR[{0}]=P[n] before it</source>
         <translation>在其之前的 PR[{0},1..6] 或 PR[{0}]=P[n]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="247"/>
+        <location filename="../../calib_gui/core_notes.py" line="252"/>
         <source>PR[{0},{1}] is not a Cartesian element</source>
         <translation>PR[{0},{1}] 不是笛卡尔元素</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="248"/>
+        <location filename="../../calib_gui/core_notes.py" line="253"/>
         <source>P[{0}] is not in /POS</source>
         <translation>P[{0}] 不在 /POS 中</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="249"/>
+        <location filename="../../calib_gui/core_notes.py" line="254"/>
         <source>UFRAME[n]=PR[m] in /MN</source>
         <translation>/MN 中的 UFRAME[n]=PR[m]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="250"/>
+        <location filename="../../calib_gui/core_notes.py" line="255"/>
         <source>UFRAME[{0}] does not exist on this controller</source>
         <translation>该控制器上不存在 UFRAME[{0}]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="251"/>
+        <location filename="../../calib_gui/core_notes.py" line="256"/>
         <source>UFRAME[{0}] is set from PR[{1}], which the program does not set</source>
         <translation>UFRAME[{0}] 取自 PR[{1}]，但程序未设置该 PR</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="252"/>
+        <location filename="../../calib_gui/core_notes.py" line="257"/>
         <source>X: Y: Z: then W: P: R:</source>
         <translation>先 X: Y: Z: 后 W: P: R:</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="253"/>
+        <location filename="../../calib_gui/core_notes.py" line="258"/>
         <source>a Cartesian P[n] in /POS</source>
         <translation>/POS 中的笛卡尔 P[n]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="255"/>
+        <location filename="../../calib_gui/core_notes.py" line="260"/>
         <source>no $MNUFRAME array</source>
         <translation>没有 $MNUFRAME 数组</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="256"/>
+        <location filename="../../calib_gui/core_notes.py" line="261"/>
         <source>not a TP program</source>
         <translation>不是 TP 程序</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="257"/>
-        <location filename="../../calib_gui/core_notes.py" line="269"/>
+        <location filename="../../calib_gui/core_notes.py" line="262"/>
+        <location filename="../../calib_gui/core_notes.py" line="274"/>
         <source>{0}..{1}</source>
         <translation>{0}..{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="260"/>
+        <location filename="../../calib_gui/core_notes.py" line="265"/>
         <source>MACHINE_DEF ROOT and $ETk_TA1KR</source>
         <translation>MACHINE_DEF ROOT 和 $ETk_TA1KR</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="261"/>
+        <location filename="../../calib_gui/core_notes.py" line="266"/>
         <source>MACHINE_DEF[{0}] is out of range</source>
         <translation>MACHINE_DEF[{0}] 超出范围</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="262"/>
+        <location filename="../../calib_gui/core_notes.py" line="267"/>
         <source>missing {0}</source>
         <translation>缺少 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="263"/>
+        <location filename="../../calib_gui/core_notes.py" line="268"/>
         <source>more than 6 external axes</source>
         <translation>外部轴超过 6 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="264"/>
+        <location filename="../../calib_gui/core_notes.py" line="269"/>
         <source>more than 6 external kinematics</source>
         <translation>外部运动学超过 6 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="266"/>
+        <location filename="../../calib_gui/core_notes.py" line="271"/>
         <source>{0} has no ROOT frame</source>
         <translation>{0} 没有 ROOT 坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="267"/>
+        <location filename="../../calib_gui/core_notes.py" line="272"/>
         <source>{0} is not a braced aggregate</source>
         <translation>{0} 不是花括号聚合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="268"/>
+        <location filename="../../calib_gui/core_notes.py" line="273"/>
         <source>{0}, MACHINE_DEF, $ROBROOT or FRAME $ETk_.. lines</source>
         <translation>{0}、MACHINE_DEF、$ROBROOT 或 FRAME $ETk_.. 行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="270"/>
+        <location filename="../../calib_gui/core_notes.py" line="275"/>
         <source>{0}: cannot read {1!r} as a frame</source>
         <translation>{0}：无法把 {1!r} 读作坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="274"/>
+        <location filename="../../calib_gui/core_notes.py" line="279"/>
         <source>pose {0} does not have six numbers</source>
         <translation>位姿 {0} 不是六个数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="277"/>
+        <location filename="../../calib_gui/core_notes.py" line="282"/>
         <source>////BUSER x,y,z,rx,ry,rz after //UFRAME n</source>
         <translation>//UFRAME n 之后的 ////BUSER x,y,z,rx,ry,rz</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="278"/>
+        <location filename="../../calib_gui/core_notes.py" line="283"/>
         <source>//UFRAME n blocks</source>
         <translation>//UFRAME n 块</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="279"/>
+        <location filename="../../calib_gui/core_notes.py" line="284"/>
         <source>//UFRAME {0} has no ////BUSER line</source>
         <translation>//UFRAME {0} 没有 ////BUSER 行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="281"/>
+        <location filename="../../calib_gui/core_notes.py" line="286"/>
         <source>no //UFRAME block</source>
         <translation>没有 //UFRAME 块</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="284"/>
+        <location filename="../../calib_gui/core_notes.py" line="289"/>
         <source>controller files withheld: the calibration is marked FAIL ({0}); {1} file(s) not written (force writes them with the FAIL header)</source>
         <translation>控制器文件未写出：标定判为不合格（{0}）；{1} 个文件未写入（强制导出时会带 FAIL 文件头写入）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="285"/>
+        <location filename="../../calib_gui/core_notes.py" line="290"/>
         <source>report.pdf not written: no PDF renderer installed (entry point &apos;pdf&apos; in group {0}); report.html has the same record</source>
         <translation>未写入 report.pdf：未安装 PDF 渲染器（{0} 组中的入口点 pdf）；report.html 含相同记录</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="286"/>
+        <location filename="../../calib_gui/core_notes.py" line="291"/>
         <source>report.pdf not written: the PDF renderer could not be loaded ({0}: {1})</source>
         <translation>未写入 report.pdf：无法加载 PDF 渲染器（{0}：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="287"/>
+        <location filename="../../calib_gui/core_notes.py" line="292"/>
         <source>report.pdf not written: the renderer produced no file</source>
         <translation>未写入 report.pdf：渲染器未生成文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="288"/>
+        <location filename="../../calib_gui/core_notes.py" line="293"/>
         <source>report.pdf not written: {0}: {1}</source>
         <translation>未写入 report.pdf：{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="289"/>
+        <location filename="../../calib_gui/core_notes.py" line="294"/>
         <source>snapshot ignored: {0}</source>
         <translation>已忽略截图：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="290"/>
+        <location filename="../../calib_gui/core_notes.py" line="295"/>
         <source>{0}: cannot create export folder: it exists and is not a folder</source>
         <translation>{0}：无法创建导出文件夹：同名对象已存在且不是文件夹</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="291"/>
+        <location filename="../../calib_gui/core_notes.py" line="296"/>
         <source>{0}: cannot create export folder: it is a link to {1!r}, which does not exist (share not mounted?)</source>
         <translation>{0}：无法创建导出文件夹：它是指向 {1!r} 的链接，而目标不存在（共享未挂载？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="292"/>
+        <location filename="../../calib_gui/core_notes.py" line="297"/>
         <source>{0}: cannot create export folder: {1}</source>
         <translation>{0}：无法创建导出文件夹：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="293"/>
+        <location filename="../../calib_gui/core_notes.py" line="298"/>
         <source>{0}: cannot create export folder: {1} bundles named {2} already exist</source>
         <translation>{0}：无法创建导出文件夹：已有 {1} 个名为 {2} 的结果包</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="294"/>
+        <location filename="../../calib_gui/core_notes.py" line="299"/>
         <source>{0}: cannot write export: {1}</source>
         <translation>{0}：无法写入导出：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="297"/>
+        <location filename="../../calib_gui/core_notes.py" line="302"/>
         <source>$config.dat, MOC.cfg, a RAPID module, a TP .LS, UFRAME.CND or a .script</source>
         <translation>$config.dat、MOC.cfg、RAPID 模块、TP .LS、UFRAME.CND 或 .script</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="298"/>
+        <location filename="../../calib_gui/core_notes.py" line="303"/>
         <source>--map {0!r}: expected NEW=OLD (a frame name or key of the calibration = a key or name in the backup)</source>
         <translation>--map {0!r}：应为 NEW=OLD（标定中的坐标系名或键 = 备份中的键或名称）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="299"/>
+        <location filename="../../calib_gui/core_notes.py" line="304"/>
         <source>FANUC {0}: {1} user frames, {2} frame(s) left out: {3}</source>
         <translation>FANUC {0}：只有 {1} 个用户坐标系，{2} 个坐标系未写入：{3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="300"/>
+        <location filename="../../calib_gui/core_notes.py" line="305"/>
         <source>no controller file with frames in this folder</source>
         <translation>此文件夹中没有含坐标系的控制器文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="301"/>
+        <location filename="../../calib_gui/core_notes.py" line="306"/>
         <source>no such file or folder</source>
         <translation>文件或文件夹不存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="302"/>
+        <location filename="../../calib_gui/core_notes.py" line="307"/>
         <source>not patched: {0}</source>
         <translation>未修补：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="303"/>
+        <location filename="../../calib_gui/core_notes.py" line="308"/>
         <source>{0}: --map {1}={2}: no frame {2!r} in the file (frames: {3})</source>
         <translation>{0}：--map {1}={2}：文件中没有坐标系 {2!r}（现有：{3}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="304"/>
+        <location filename="../../calib_gui/core_notes.py" line="309"/>
         <source>{0}: compared only (SYSFRAME.VA is a listing; load the TP program from the bundle)</source>
         <translation>{0}：仅作比对（SYSFRAME.VA 是列表文件；请载入结果包中的 TP 程序）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="305"/>
+        <location filename="../../calib_gui/core_notes.py" line="310"/>
         <source>{0}: nothing matched, not patched</source>
         <translation>{0}：没有匹配项，未修补</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="306"/>
+        <location filename="../../calib_gui/core_notes.py" line="311"/>
         <source>{0}: read back {1} frames, wrote {2}</source>
         <translation>{0}：回读 {1} 个坐标系，写入的是 {2} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="307"/>
+        <location filename="../../calib_gui/core_notes.py" line="312"/>
         <source>{0}: robot {1!r} has no {2} frames (robots: {3})</source>
         <translation>{0}：机器人 {1!r} 没有 {2} 坐标系（机器人：{3}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="308"/>
+        <location filename="../../calib_gui/core_notes.py" line="313"/>
         <source>{0}: the calibration has no frame for a {1} {2} file</source>
         <translation>{0}：标定结果中没有适用于 {1} {2} 文件的坐标系</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="309"/>
+        <location filename="../../calib_gui/core_notes.py" line="314"/>
         <source>{0}: whose controller is this backup from? give --robot (robots: {1})</source>
         <translation>{0}：这是哪台机器人控制器的备份？请给出 --robot（机器人：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="310"/>
+        <location filename="../../calib_gui/core_notes.py" line="315"/>
         <source>{0}:{1}: {2} reads back differently from what was written</source>
         <translation>{0}:{1}：{2} 回读结果与写入不符</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="311"/>
+        <location filename="../../calib_gui/core_notes.py" line="316"/>
         <source>{0}:{1}: {2} {3!r} is patched with {4} (matched by number: check it is that frame, or --map another)</source>
         <translation>{0}:{1}：{2} {3!r} 用 {4} 修补（按编号匹配：请确认是该坐标系，或用 --map 指定其他）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="319"/>
+        <location filename="../../calib_gui/core_notes.py" line="324"/>
         <source>{0} are collinear (spread {1:.3g} across a line {2:.3g} long): a circle or frame needs points off the line</source>
         <translation>{0}共线（在长 {2:.3g} 的直线两侧仅离散 {1:.3g}）：圆或坐标系需要不在直线上的点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="322"/>
+        <location filename="../../calib_gui/core_notes.py" line="327"/>
         <source>cannot save: {0}</source>
         <translation>无法保存：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="325"/>
+        <location filename="../../calib_gui/core_notes.py" line="330"/>
         <source>no touch of the writer&apos;s form at offset {0}</source>
         <translation>偏移 {0} 处没有写入格式的触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="328"/>
+        <location filename="../../calib_gui/core_notes.py" line="333"/>
         <source>a list or mapping</source>
         <translation>列表或映射</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="329"/>
+        <location filename="../../calib_gui/core_notes.py" line="334"/>
         <source>line {0}: &apos;{1}&apos; is not a finite number</source>
         <translation>第 {0} 行：“{1}”不是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="333"/>
+        <location filename="../../calib_gui/core_notes.py" line="338"/>
         <source>&apos;{0}&apos; cannot be converted to {1}</source>
         <translation>“{0}”无法换算为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="334"/>
+        <location filename="../../calib_gui/core_notes.py" line="339"/>
         <source>&apos;{0}&apos; is not a number (an axis letter only goes in an X, Y or Z column)</source>
         <translation>“{0}”不是数字（轴字母只能填在 X、Y 或 Z 列）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="335"/>
+        <location filename="../../calib_gui/core_notes.py" line="340"/>
         <source>&apos;{0}&apos; is not part of a pose</source>
         <translation>“{0}”不属于位姿</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="336"/>
+        <location filename="../../calib_gui/core_notes.py" line="341"/>
         <source>&apos;{0}&apos;: typed {1} into the {2} column</source>
         <translation>“{0}”：把 {1} 输入到了 {2} 列</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="337"/>
+        <location filename="../../calib_gui/core_notes.py" line="342"/>
         <source>mixed length units in one pose</source>
         <translation>同一位姿中混用了长度单位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="338"/>
+        <location filename="../../calib_gui/core_notes.py" line="343"/>
         <source>no [x,y,z] in the robtarget</source>
         <translation>robtarget 中没有 [x,y,z]</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="339"/>
+        <location filename="../../calib_gui/core_notes.py" line="344"/>
         <source>orientation quaternion</source>
         <translation>姿态四元数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="340"/>
+        <location filename="../../calib_gui/core_notes.py" line="345"/>
         <source>pose: unknown value &apos;{0}&apos; (expected X Y Z and rotation A B C)</source>
         <translation>位姿：未知值“{0}”（应为 X Y Z 及旋转 A B C）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="341"/>
+        <location filename="../../calib_gui/core_notes.py" line="346"/>
         <source>pose: {0} missing</source>
         <translation>位姿：缺少 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="342"/>
+        <location filename="../../calib_gui/core_notes.py" line="347"/>
         <source>rotation</source>
         <translation>旋转</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="343"/>
+        <location filename="../../calib_gui/core_notes.py" line="348"/>
         <source>rotation A B C</source>
         <translation>旋转 A B C</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="344"/>
+        <location filename="../../calib_gui/core_notes.py" line="349"/>
         <source>the robtarget&apos;s position has {0} values, expected 3</source>
         <translation>robtarget 的位置有 {0} 个值，应为 3 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="345"/>
+        <location filename="../../calib_gui/core_notes.py" line="350"/>
         <source>{0} ({1}) ignored: a touch is a position only</source>
         <translation>已忽略{0}（{1}）：触点只记录位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="346"/>
+        <location filename="../../calib_gui/core_notes.py" line="351"/>
         <source>{0} appears twice</source>
         <translation>{0} 出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="349"/>
+        <location filename="../../calib_gui/core_notes.py" line="354"/>
         <source>&apos;{0}&apos; is not a finite number</source>
         <translation>“{0}”不是有限数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="350"/>
+        <location filename="../../calib_gui/core_notes.py" line="355"/>
         <source>&apos;{0}&apos; is not a number</source>
         <translation>“{0}”不是数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="351"/>
+        <location filename="../../calib_gui/core_notes.py" line="356"/>
         <source>&apos;{0}&apos; is not a number (use one decimal mark, no thousands separators)</source>
         <translation>“{0}”不是数字（只用一个小数点，不要千位分隔符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="352"/>
-        <location filename="../../calib_gui/core_notes.py" line="378"/>
+        <location filename="../../calib_gui/core_notes.py" line="357"/>
+        <location filename="../../calib_gui/core_notes.py" line="383"/>
         <source>cannot read: {0}</source>
         <translation>无法读取：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="353"/>
+        <location filename="../../calib_gui/core_notes.py" line="358"/>
         <source>column &apos;{0}&apos; takes no unit</source>
         <translation>列“{0}”不带单位</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="354"/>
+        <location filename="../../calib_gui/core_notes.py" line="359"/>
         <source>expected true or false, got &apos;{0}&apos;</source>
         <translation>应为 true 或 false，输入为“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="355"/>
+        <location filename="../../calib_gui/core_notes.py" line="360"/>
         <source>expected {0} columns ({1!r}-separated), got {2}</source>
         <translation>应有 {0} 列（以 {1!r} 分隔），实际 {2} 列</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="356"/>
+        <location filename="../../calib_gui/core_notes.py" line="361"/>
         <source>expected {0}, got &apos;{1}&apos;</source>
         <translation>应为 {0}，输入为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="357"/>
+        <location filename="../../calib_gui/core_notes.py" line="362"/>
         <source>file is empty (expected a header line label,joint...,x,y,z)</source>
         <translation>文件为空（应有表头行 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="358"/>
+        <location filename="../../calib_gui/core_notes.py" line="363"/>
         <source>header: column &apos;{0}&apos; appears twice</source>
         <translation>表头：列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="359"/>
+        <location filename="../../calib_gui/core_notes.py" line="364"/>
         <source>header: columns x, y, z not found (expected label,joint...,x,y,z)</source>
         <translation>表头：找不到 x、y、z 列（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="360"/>
+        <location filename="../../calib_gui/core_notes.py" line="365"/>
         <source>header: expected {0} joint columns (one per axis), got {1} ({2})</source>
         <translation>表头：应有 {0} 个关节列（每轴一列），实际 {1} 个（{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="361"/>
+        <location filename="../../calib_gui/core_notes.py" line="366"/>
         <source>header: joint column &apos;{0}&apos; appears twice</source>
         <translation>表头：关节列“{0}”出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="362"/>
+        <location filename="../../calib_gui/core_notes.py" line="367"/>
         <source>header: the first column must be &apos;label&apos; (expected label,joint...,x,y,z)</source>
         <translation>表头：第一列必须是 label（应为 label,joint...,x,y,z）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="363"/>
+        <location filename="../../calib_gui/core_notes.py" line="368"/>
         <source>header: unknown column &apos;{0}&apos; after x, y, z (allowed: {1})</source>
         <translation>表头：x、y、z 之后有未知列“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="364"/>
+        <location filename="../../calib_gui/core_notes.py" line="369"/>
         <source>is a folder, not a point file</source>
         <translation>是文件夹，不是点位文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="365"/>
+        <location filename="../../calib_gui/core_notes.py" line="370"/>
         <source>missing value</source>
         <translation>缺少数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="366"/>
-        <location filename="../../calib_gui/core_notes.py" line="385"/>
+        <location filename="../../calib_gui/core_notes.py" line="371"/>
+        <location filename="../../calib_gui/core_notes.py" line="390"/>
         <source>no such file</source>
         <translation>文件不存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="367"/>
+        <location filename="../../calib_gui/core_notes.py" line="372"/>
         <source>no touches after the header</source>
         <translation>表头之后没有触点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="368"/>
+        <location filename="../../calib_gui/core_notes.py" line="373"/>
         <source>unit &apos;{0}&apos; contradicts the header&apos;s &apos;{1}&apos;</source>
         <translation>单位“{0}”与表头的“{1}”矛盾</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="369"/>
+        <location filename="../../calib_gui/core_notes.py" line="374"/>
         <source>unknown angle unit &apos;{0}&apos; (use {1})</source>
         <translation>未知角度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="370"/>
+        <location filename="../../calib_gui/core_notes.py" line="375"/>
         <source>unknown length unit &apos;{0}&apos; (use {1})</source>
         <translation>未知长度单位“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="373"/>
+        <location filename="../../calib_gui/core_notes.py" line="378"/>
         <source>UTF-16 text (byte order mark at the start): save the session as UTF-8</source>
         <translation>UTF-16 文本（开头有字节顺序标记）：请将会话另存为 UTF-8</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="374"/>
+        <location filename="../../calib_gui/core_notes.py" line="379"/>
         <source>a FIFO</source>
         <translation>一个 FIFO（命名管道）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="375"/>
+        <location filename="../../calib_gui/core_notes.py" line="380"/>
         <source>a device</source>
         <translation>一个设备</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="376"/>
+        <location filename="../../calib_gui/core_notes.py" line="381"/>
         <source>a socket or other special file</source>
         <translation>一个套接字或其他特殊文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="377"/>
+        <location filename="../../calib_gui/core_notes.py" line="382"/>
         <source>binary data, not text (NUL byte at byte {0}; UTF-16 text also has them): save the session as UTF-8 text</source>
         <translation>是二进制数据而非文本（第 {0} 字节为 NUL；UTF-16 文本也有）：请将会话另存为 UTF-8 文本</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="379"/>
+        <location filename="../../calib_gui/core_notes.py" line="384"/>
         <source>document is larger than the limit of {0} ({1})</source>
         <translation>文档超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="380"/>
+        <location filename="../../calib_gui/core_notes.py" line="385"/>
         <source>file is larger than the limit of {0}</source>
         <translation>文件超过 {0} 的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="381"/>
+        <location filename="../../calib_gui/core_notes.py" line="386"/>
         <source>file is larger than the limit of {0} ({1})</source>
         <translation>文件超过 {0} 的上限（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="382"/>
+        <location filename="../../calib_gui/core_notes.py" line="387"/>
         <source>is a folder, not a session file</source>
         <translation>是文件夹，不是会话文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="383"/>
+        <location filename="../../calib_gui/core_notes.py" line="388"/>
         <source>nested more than {0} levels deep in brackets ([ and {{), the limit</source>
         <translation>嵌套超过 {0} 层括号（[ 和 {{）的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="384"/>
+        <location filename="../../calib_gui/core_notes.py" line="389"/>
         <source>nested more than {0} levels deep in indentation, the limit</source>
         <translation>缩进嵌套超过 {0} 层的上限</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="386"/>
+        <location filename="../../calib_gui/core_notes.py" line="391"/>
         <source>no such file: it is a link to &apos;{0}&apos;, which does not exist (share not mounted?)</source>
         <translation>没有此文件：它是指向“{0}”的链接，而目标不存在（共享未挂载？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="387"/>
+        <location filename="../../calib_gui/core_notes.py" line="392"/>
         <source>not UTF-8 text (byte {0})</source>
         <translation>不是 UTF-8 文本（第 {0} 字节）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="388"/>
+        <location filename="../../calib_gui/core_notes.py" line="393"/>
         <source>not a regular file ({0}): read sessions from ordinary files</source>
         <translation>不是普通文件（{0}）：请从普通文件读取会话</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="391"/>
+        <location filename="../../calib_gui/core_notes.py" line="396"/>
         <source>anchors and aliases (&amp;, *) are not allowed in session files</source>
         <translation>会话文件中不允许使用锚点和别名（&amp;、*）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="392"/>
+        <location filename="../../calib_gui/core_notes.py" line="397"/>
         <source>file is empty (expected a BaseCal session)</source>
         <translation>文件为空（应为 BaseCal 会话）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="393"/>
+        <location filename="../../calib_gui/core_notes.py" line="398"/>
         <source>file is empty (expected {0})</source>
         <translation>文件为空（应为 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="394"/>
+        <location filename="../../calib_gui/core_notes.py" line="399"/>
         <source>invalid YAML: nested too deeply</source>
         <translation>YAML 无效：嵌套过深</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="395"/>
+        <location filename="../../calib_gui/core_notes.py" line="400"/>
         <source>invalid YAML: {0}</source>
         <translation>YAML 无效：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="396"/>
+        <location filename="../../calib_gui/core_notes.py" line="401"/>
         <source>no migration from version {0}</source>
         <translation>无法从版本 {0} 迁移</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="399"/>
+        <location filename="../../calib_gui/core_notes.py" line="404"/>
         <source>duplicate key</source>
         <translation>键重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="400"/>
+        <location filename="../../calib_gui/core_notes.py" line="405"/>
         <source>expected a list of {0}, got {1}</source>
         <translation>应为由{0}组成的列表，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="401"/>
+        <location filename="../../calib_gui/core_notes.py" line="406"/>
         <source>expected a list, got {0}</source>
         <translation>应为列表，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="402"/>
+        <location filename="../../calib_gui/core_notes.py" line="407"/>
         <source>expected a mapping (key: value), got {0}</source>
         <translation>应为映射（键: 值），实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="403"/>
+        <location filename="../../calib_gui/core_notes.py" line="408"/>
         <source>expected a number, got {0}</source>
         <translation>应为数字，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="404"/>
+        <location filename="../../calib_gui/core_notes.py" line="409"/>
         <source>expected a whole number &gt;= 1, got {0}</source>
         <translation>应为 &gt;= 1 的整数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="405"/>
+        <location filename="../../calib_gui/core_notes.py" line="410"/>
         <source>expected one of {0}, got &apos;{1}&apos;</source>
         <translation>应为 {0} 之一，实际为“{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="406"/>
+        <location filename="../../calib_gui/core_notes.py" line="411"/>
         <source>expected text, got {0}</source>
         <translation>应为文本，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="407"/>
+        <location filename="../../calib_gui/core_notes.py" line="412"/>
         <source>expected true or false, got {0}</source>
         <translation>应为 true 或 false，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="408"/>
+        <location filename="../../calib_gui/core_notes.py" line="413"/>
         <source>expected {0} {1}, got {2}</source>
         <translation>应为 {0} 个{1}，实际为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="409"/>
+        <location filename="../../calib_gui/core_notes.py" line="414"/>
         <source>expected {0}, got {1}</source>
         <translation>应为{0}，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="410"/>
+        <location filename="../../calib_gui/core_notes.py" line="415"/>
         <source>give exactly one of {0}, got {1}</source>
         <translation>请恰好给出 {0} 之一，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="411"/>
+        <location filename="../../calib_gui/core_notes.py" line="416"/>
         <source>invalid text: lone surrogate \u{0:04x} (not a Unicode character)</source>
         <translation>无效文本：孤立代理项 \u{0:04x}（不是 Unicode 字符）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="412"/>
+        <location filename="../../calib_gui/core_notes.py" line="417"/>
         <source>joint values</source>
         <translation>关节值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="413"/>
+        <location filename="../../calib_gui/core_notes.py" line="418"/>
         <source>keys must be plain names</source>
         <translation>键必须是普通名称</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="414"/>
+        <location filename="../../calib_gui/core_notes.py" line="419"/>
         <source>missing required key &apos;version&apos;</source>
         <translation>缺少必需的键 version</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="415"/>
+        <location filename="../../calib_gui/core_notes.py" line="420"/>
         <source>missing required key &apos;{0}&apos;</source>
         <translation>缺少必需的键“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="416"/>
+        <location filename="../../calib_gui/core_notes.py" line="421"/>
         <source>must be a finite number, got {0}</source>
         <translation>必须是有限数值，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="417"/>
+        <location filename="../../calib_gui/core_notes.py" line="422"/>
         <source>must be a positive number, got {0}</source>
         <translation>必须为正数，实际为 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="418"/>
+        <location filename="../../calib_gui/core_notes.py" line="423"/>
         <source>must not be empty</source>
         <translation>不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="419"/>
+        <location filename="../../calib_gui/core_notes.py" line="424"/>
         <source>not a BaseCal session (expected &apos;format: {0}&apos;)</source>
         <translation>不是 BaseCal 会话（应有 format: {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="420"/>
+        <location filename="../../calib_gui/core_notes.py" line="425"/>
         <source>numbers</source>
         <translation>数值</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="422"/>
+        <location filename="../../calib_gui/core_notes.py" line="427"/>
         <source>unknown rotation convention &apos;{0}&apos; (use one of {1})</source>
         <translation>未知旋转约定“{0}”（可用 {1} 之一）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="423"/>
+        <location filename="../../calib_gui/core_notes.py" line="428"/>
         <source>unknown unit kind (units has length and angle)</source>
         <translation>未知单位类别（units 只有 length 和 angle）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="424"/>
+        <location filename="../../calib_gui/core_notes.py" line="429"/>
         <source>value {0} must be a finite number, got {1}</source>
         <translation>第 {0} 个值必须是有限数值，实际为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="425"/>
+        <location filename="../../calib_gui/core_notes.py" line="430"/>
         <source>version {0} was made by a newer BaseCal (this one reads up to {1}); please update BaseCal</source>
         <translation>版本 {0} 由更新的 BaseCal 生成（本程序最高读取 {1}）；请升级 BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="428"/>
+        <location filename="../../calib_gui/core_notes.py" line="433"/>
         <source>Tolerance {0}: must be a positive number, got {1:g}</source>
         <translation>公差 {0}：必须为正数，输入为 {1:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="429"/>
+        <location filename="../../calib_gui/core_notes.py" line="434"/>
         <source>a pair needs two robots: add a robot first</source>
         <translation>机器人对需要两台机器人：请先添加机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="430"/>
+        <location filename="../../calib_gui/core_notes.py" line="435"/>
         <source>a positioner has at most {0} axes</source>
         <translation>变位机最多有 {0} 个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="431"/>
+        <location filename="../../calib_gui/core_notes.py" line="436"/>
         <source>a positioner needs at least one axis</source>
         <translation>变位机至少需要一个轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="432"/>
-        <location filename="../../calib_gui/core_notes.py" line="518"/>
+        <location filename="../../calib_gui/core_notes.py" line="437"/>
+        <location filename="../../calib_gui/core_notes.py" line="523"/>
         <source>axis</source>
         <translation>轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="433"/>
+        <location filename="../../calib_gui/core_notes.py" line="438"/>
         <source>every robot is already paired with {0}</source>
         <translation>每台机器人都已与 {0} 组成机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="434"/>
+        <location filename="../../calib_gui/core_notes.py" line="439"/>
         <source>master and slave must be different robots</source>
         <translation>主、从机器人必须不同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="215"/>
-        <location filename="../../calib_gui/core_notes.py" line="265"/>
-        <location filename="../../calib_gui/core_notes.py" line="435"/>
+        <location filename="../../calib_gui/core_notes.py" line="220"/>
+        <location filename="../../calib_gui/core_notes.py" line="270"/>
+        <location filename="../../calib_gui/core_notes.py" line="440"/>
         <source>positioner</source>
         <translation>变位机</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="436"/>
+        <location filename="../../calib_gui/core_notes.py" line="441"/>
         <source>robot</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="437"/>
+        <location filename="../../calib_gui/core_notes.py" line="442"/>
         <source>robot &apos;{0}&apos; is used by {1}: change or remove that first</source>
         <translation>机器人“{0}”被 {1} 使用：请先修改或删除</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="438"/>
+        <location filename="../../calib_gui/core_notes.py" line="443"/>
         <source>the {0} name must not be empty</source>
         <translation>{0}名称不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="439"/>
+        <location filename="../../calib_gui/core_notes.py" line="444"/>
         <source>there is already a {0} (or robot) named &apos;{1}&apos;</source>
         <translation>已有名为“{1}”的{0}（或机器人）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="440"/>
+        <location filename="../../calib_gui/core_notes.py" line="445"/>
         <source>unknown fit &apos;{0}&apos;</source>
         <translation>未知拟合“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="441"/>
+        <location filename="../../calib_gui/core_notes.py" line="446"/>
         <source>unknown method &apos;{0}&apos;</source>
         <translation>未知方法“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="442"/>
+        <location filename="../../calib_gui/core_notes.py" line="447"/>
         <source>unknown robot &apos;{0}&apos;</source>
         <translation>未知机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="445"/>
+        <location filename="../../calib_gui/core_notes.py" line="450"/>
         <source>a name must be one line of visible text, got {0!r}</source>
         <translation>名称必须是一行可见文字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="446"/>
+        <location filename="../../calib_gui/core_notes.py" line="451"/>
         <source>a positioner has 1 to {0} axes, got {1}</source>
         <translation>变位机有 1 到 {0} 个轴，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="447"/>
+        <location filename="../../calib_gui/core_notes.py" line="452"/>
         <source>duplicate axis name &apos;{0}&apos;</source>
         <translation>轴名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="448"/>
+        <location filename="../../calib_gui/core_notes.py" line="453"/>
         <source>duplicate positioner &apos;{0}&apos; measured by &apos;{1}&apos;</source>
         <translation>由“{1}”测量的变位机“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="449"/>
+        <location filename="../../calib_gui/core_notes.py" line="454"/>
         <source>duplicate robot name &apos;{0}&apos;</source>
         <translation>机器人名称“{0}”重复</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="450"/>
+        <location filename="../../calib_gui/core_notes.py" line="455"/>
         <source>expected {0} joint values (one per axis), got {1}</source>
         <translation>应有 {0} 个关节值（每轴一个），实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="451"/>
+        <location filename="../../calib_gui/core_notes.py" line="456"/>
         <source>expected {0} joint values, got {1}</source>
         <translation>应有 {0} 个关节值，实际 {1} 个</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="452"/>
+        <location filename="../../calib_gui/core_notes.py" line="457"/>
         <source>master and slave are the same robot &apos;{0}&apos;</source>
         <translation>主、从机器人是同一台机器人“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="453"/>
+        <location filename="../../calib_gui/core_notes.py" line="458"/>
         <source>must be a positive number, got {0!r}</source>
         <translation>必须为正数，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="455"/>
+        <location filename="../../calib_gui/core_notes.py" line="460"/>
         <source>positioner name &apos;{0}&apos; is also a robot name</source>
         <translation>变位机名称“{0}”与机器人名称相同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="456"/>
+        <location filename="../../calib_gui/core_notes.py" line="461"/>
         <source>robot &apos;{0}&apos; is on two tracks</source>
         <translation>机器人“{0}”在两条导轨上</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="457"/>
+        <location filename="../../calib_gui/core_notes.py" line="462"/>
         <source>robot &apos;{0}&apos; rides a track: make it the slave of the pair (track values are recorded for the slave)</source>
         <translation>机器人“{0}”在导轨上：请将其设为该机器人对的从机器人（导轨位置按从机器人记录）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="421"/>
-        <location filename="../../calib_gui/core_notes.py" line="458"/>
+        <location filename="../../calib_gui/core_notes.py" line="426"/>
+        <location filename="../../calib_gui/core_notes.py" line="463"/>
         <source>unknown alignment method &apos;{0}&apos; (use laser or visual)</source>
         <translation>未知对准方式“{0}”（可用 laser 或 visual）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="38"/>
+        <location filename="../../calib_gui/core_notes.py" line="42"/>
         <source>axis &apos;{0}&apos;: a slip of {1} in the {2} of {3} (a tens or hundreds digit) is found but cannot be named: the rest fit as well without any one of them</source>
         <translation>轴“{0}”：{3} 的 {2} 中{1}的输错（十位或百位数字）能被发现但无法指认：去掉其中任何一个，其余触点都同样吻合</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="459"/>
+        <location filename="../../calib_gui/core_notes.py" line="464"/>
         <source>unknown angle unit &apos;{0}&apos; (use deg or rad)</source>
         <translation>未知角度单位“{0}”（可用 deg 或 rad）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="460"/>
+        <location filename="../../calib_gui/core_notes.py" line="465"/>
         <source>unknown axis type &apos;{0}&apos; (use rotary or linear)</source>
         <translation>未知轴类型“{0}”（可用 rotary 或 linear）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="461"/>
+        <location filename="../../calib_gui/core_notes.py" line="466"/>
         <source>unknown fit &apos;{0}&apos; (use {1})</source>
         <translation>未知拟合“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="462"/>
+        <location filename="../../calib_gui/core_notes.py" line="467"/>
         <source>unknown length unit &apos;{0}&apos; (use mm or m)</source>
         <translation>未知长度单位“{0}”（可用 mm 或 m）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="463"/>
+        <location filename="../../calib_gui/core_notes.py" line="468"/>
         <source>unknown method &apos;{0}&apos; (use {1})</source>
         <translation>未知方法“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="464"/>
+        <location filename="../../calib_gui/core_notes.py" line="469"/>
         <source>unknown robot &apos;{0}&apos; ({1}; robots are: {2})</source>
         <translation>未知机器人“{0}”（{1}；现有机器人：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="467"/>
+        <location filename="../../calib_gui/core_notes.py" line="472"/>
         <source>Broken pipe</source>
         <translation>管道已断开</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="468"/>
+        <location filename="../../calib_gui/core_notes.py" line="473"/>
         <source>Connection refused</source>
         <translation>连接被拒绝</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="469"/>
+        <location filename="../../calib_gui/core_notes.py" line="474"/>
         <source>Connection reset by peer</source>
         <translation>连接被对方重置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="470"/>
+        <location filename="../../calib_gui/core_notes.py" line="475"/>
         <source>Connection timed out</source>
         <translation>连接超时</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="471"/>
+        <location filename="../../calib_gui/core_notes.py" line="476"/>
         <source>Device or resource busy</source>
         <translation>设备或资源忙</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="472"/>
+        <location filename="../../calib_gui/core_notes.py" line="477"/>
         <source>File exists</source>
         <translation>文件已存在</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="473"/>
+        <location filename="../../calib_gui/core_notes.py" line="478"/>
         <source>File name too long</source>
         <translation>文件名过长</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="474"/>
+        <location filename="../../calib_gui/core_notes.py" line="479"/>
         <source>Is a directory</source>
         <translation>是一个目录</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="475"/>
+        <location filename="../../calib_gui/core_notes.py" line="480"/>
         <source>Network is unreachable</source>
         <translation>网络不可达</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="476"/>
+        <location filename="../../calib_gui/core_notes.py" line="481"/>
         <source>No route to host</source>
         <translation>没有到主机的路由</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="477"/>
+        <location filename="../../calib_gui/core_notes.py" line="482"/>
         <source>No space left on device</source>
         <translation>设备上没有空间</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="478"/>
+        <location filename="../../calib_gui/core_notes.py" line="483"/>
         <source>No such file or directory</source>
         <translation>没有那个文件或目录</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="479"/>
+        <location filename="../../calib_gui/core_notes.py" line="484"/>
         <source>Not a directory</source>
         <translation>不是目录</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="480"/>
+        <location filename="../../calib_gui/core_notes.py" line="485"/>
         <source>Operation not permitted</source>
         <translation>不允许的操作</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="481"/>
+        <location filename="../../calib_gui/core_notes.py" line="486"/>
         <source>Permission denied</source>
         <translation>权限不够</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="482"/>
+        <location filename="../../calib_gui/core_notes.py" line="487"/>
         <source>Read-only file system</source>
         <translation>只读文件系统</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="483"/>
+        <location filename="../../calib_gui/core_notes.py" line="488"/>
         <source>{0} or {1}</source>
         <translation>{0} 或 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="484"/>
+        <location filename="../../calib_gui/core_notes.py" line="489"/>
         <source>{0}, {1}</source>
         <translation>{0}，{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="485"/>
+        <location filename="../../calib_gui/core_notes.py" line="155"/>
+        <location filename="../../calib_gui/core_notes.py" line="490"/>
         <source>{0}; {1}</source>
         <translation>{0}；{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="488"/>
+        <location filename="../../calib_gui/core_notes.py" line="493"/>
         <source>RWS connection lost ({0})</source>
         <translation>RWS 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="489"/>
+        <location filename="../../calib_gui/core_notes.py" line="494"/>
         <source>RWS error {0}: {1}</source>
         <translation>RWS 错误 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="490"/>
+        <location filename="../../calib_gui/core_notes.py" line="495"/>
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS 拒绝登录（用户名/密码？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="491"/>
+        <location filename="../../calib_gui/core_notes.py" line="496"/>
         <source>RWS: {0}</source>
         <translation>RWS：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="492"/>
+        <location filename="../../calib_gui/core_notes.py" line="497"/>
         <source>expected an abb:// URL</source>
         <translation>应为 abb:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="493"/>
+        <location filename="../../calib_gui/core_notes.py" line="498"/>
         <source>expected an ms-robtargets answer, got {0!r}</source>
         <translation>应为 ms-robtargets 应答，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="494"/>
+        <location filename="../../calib_gui/core_notes.py" line="499"/>
         <source>external axes: expected 6 finite numbers, got {0}</source>
         <translation>外部轴：应为 6 个有限数值，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="495"/>
+        <location filename="../../calib_gui/core_notes.py" line="500"/>
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>Robot Web Services 是否可达（WAN 口）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="496"/>
+        <location filename="../../calib_gui/core_notes.py" line="501"/>
         <source>malformed robtarget answer: {0}</source>
         <translation>robtarget 应答格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="497"/>
+        <location filename="../../calib_gui/core_notes.py" line="502"/>
         <source>malformed robtarget: {0}</source>
         <translation>robtarget 格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="498"/>
+        <location filename="../../calib_gui/core_notes.py" line="503"/>
         <source>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499"/>
+        <location filename="../../calib_gui/core_notes.py" line="504"/>
         <source>orientation: expected 4 finite numbers q1..q4, got {0}</source>
         <translation>姿态：应为 4 个有限数值 q1..q4，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500"/>
+        <location filename="../../calib_gui/core_notes.py" line="505"/>
         <source>orientation: quaternion norm is {0:.6f}, not 1</source>
         <translation>姿态：四元数模长为 {0:.6f}，不是 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="501"/>
+        <location filename="../../calib_gui/core_notes.py" line="506"/>
         <source>position: expected 3 finite numbers, got {0}</source>
         <translation>位置：应为 3 个有限数值，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="502"/>
+        <location filename="../../calib_gui/core_notes.py" line="507"/>
         <source>robtarget answer lacks &apos;{0}&apos;</source>
         <translation>robtarget 应答缺少“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="505"/>
-        <location filename="../../calib_gui/core_notes.py" line="616"/>
+        <location filename="../../calib_gui/core_notes.py" line="510"/>
+        <location filename="../../calib_gui/core_notes.py" line="621"/>
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="506"/>
+        <location filename="../../calib_gui/core_notes.py" line="511"/>
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>{0:g} s 无应答（控制器死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="507"/>
+        <location filename="../../calib_gui/core_notes.py" line="512"/>
         <source>no reading within {0:g} s (state {1})</source>
         <translation>{0:g} s 内无读数（状态 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="508"/>
-        <location filename="../../calib_gui/core_notes.py" line="577"/>
+        <location filename="../../calib_gui/core_notes.py" line="513"/>
+        <location filename="../../calib_gui/core_notes.py" line="582"/>
         <source>robot URL must not be empty</source>
         <translation>机器人地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="511"/>
+        <location filename="../../calib_gui/core_notes.py" line="516"/>
         <source>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</source>
         <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install &apos;basecal[{2}]&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="514"/>
+        <location filename="../../calib_gui/core_notes.py" line="519"/>
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY 关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="515"/>
+        <location filename="../../calib_gui/core_notes.py" line="520"/>
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY 立即关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="516"/>
+        <location filename="../../calib_gui/core_notes.py" line="521"/>
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="517"/>
+        <location filename="../../calib_gui/core_notes.py" line="522"/>
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="519"/>
+        <location filename="../../calib_gui/core_notes.py" line="524"/>
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="520"/>
+        <location filename="../../calib_gui/core_notes.py" line="525"/>
         <source>cannot read field {0!r} (expected NAME number)</source>
         <translation>无法读取字段 {0!r}（应为 名称 数值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="521"/>
+        <location filename="../../calib_gui/core_notes.py" line="526"/>
         <source>expected a KRL structure in braces, got {0!r}</source>
         <translation>应为花括号中的 KRL 结构，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="522"/>
+        <location filename="../../calib_gui/core_notes.py" line="527"/>
         <source>expected a kuka:// URL</source>
         <translation>应为 kuka:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="523"/>
+        <location filename="../../calib_gui/core_notes.py" line="528"/>
         <source>field {0} appears twice</source>
         <translation>字段 {0} 出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="524"/>
+        <location filename="../../calib_gui/core_notes.py" line="529"/>
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="525"/>
+        <location filename="../../calib_gui/core_notes.py" line="530"/>
         <source>no {0} in the pose (fields: {1})</source>
         <translation>位姿中没有 {0}（字段：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="527"/>
+        <location filename="../../calib_gui/core_notes.py" line="532"/>
         <source>option &apos;var&apos;: not a KRL variable name: {0!r}</source>
         <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="528"/>
+        <location filename="../../calib_gui/core_notes.py" line="533"/>
         <source>pose values must be finite</source>
         <translation>位姿数值必须是有限数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="529"/>
+        <location filename="../../calib_gui/core_notes.py" line="534"/>
         <source>the structure has no fields</source>
         <translation>该结构没有字段</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="530"/>
+        <location filename="../../calib_gui/core_notes.py" line="535"/>
         <source>{0} is a joint value ({1}), not a pose; read $POS_ACT</source>
         <translation>{0} 是关节值（{1}），不是位姿；请读取 $POS_ACT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="531"/>
+        <location filename="../../calib_gui/core_notes.py" line="536"/>
         <source>{0}: {1}</source>
         <translation>{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="534"/>
+        <location filename="../../calib_gui/core_notes.py" line="539"/>
         <source>cannot connect to port {0} ({1})</source>
         <translation>无法连接端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="535"/>
-        <location filename="../../calib_gui/core_notes.py" line="564"/>
+        <location filename="../../calib_gui/core_notes.py" line="540"/>
+        <location filename="../../calib_gui/core_notes.py" line="569"/>
         <source>connection refused on port {0}</source>
         <translation>端口 {0} 拒绝连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="536"/>
+        <location filename="../../calib_gui/core_notes.py" line="541"/>
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="537"/>
+        <location filename="../../calib_gui/core_notes.py" line="542"/>
         <source>unknown host name</source>
         <translation>未知主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="541"/>
+        <location filename="../../calib_gui/core_notes.py" line="546"/>
         <source>cell &apos;{0}&apos; already exists with {1}={2:g}</source>
         <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="542"/>
+        <location filename="../../calib_gui/core_notes.py" line="547"/>
         <source>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</source>
         <translation>工作站“{0}”没有特征“{1}”（特征：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="543"/>
+        <location filename="../../calib_gui/core_notes.py" line="548"/>
         <source>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</source>
         <translation>工作站“{0}”没有机器人“{1}”（机器人：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="544"/>
+        <location filename="../../calib_gui/core_notes.py" line="549"/>
         <source>connection lost (simulated)</source>
         <translation>连接中断（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="545"/>
+        <location filename="../../calib_gui/core_notes.py" line="550"/>
         <source>connection refused (simulated)</source>
         <translation>拒绝连接（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="546"/>
+        <location filename="../../calib_gui/core_notes.py" line="551"/>
         <source>expected 2 finite joint values (tilt, turn), got {0}</source>
         <translation>应为 2 个有限关节值（tilt, turn），收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="547"/>
+        <location filename="../../calib_gui/core_notes.py" line="552"/>
         <source>expected a sim:// URL</source>
         <translation>应为 sim:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="548"/>
+        <location filename="../../calib_gui/core_notes.py" line="553"/>
         <source>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</source>
         <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="549"/>
+        <location filename="../../calib_gui/core_notes.py" line="554"/>
         <source>option &apos;seed&apos;: must be a whole number</source>
         <translation>选项 seed：必须为整数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="550"/>
+        <location filename="../../calib_gui/core_notes.py" line="555"/>
         <source>option &apos;tol&apos;: must be &gt; 0</source>
         <translation>选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="551"/>
+        <location filename="../../calib_gui/core_notes.py" line="556"/>
         <source>unknown fault {0!r} (use {1})</source>
         <translation>未知故障 {0!r}（可用：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="554"/>
+        <location filename="../../calib_gui/core_notes.py" line="559"/>
         <source>external axis {0} is not in use on this controller</source>
         <translation>该控制器未使用外部轴 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="555"/>
+        <location filename="../../calib_gui/core_notes.py" line="560"/>
         <source>no external axis &apos;{0}&apos; (the controller reports {1})</source>
         <translation>没有外部轴“{0}”（控制器报告的是 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="556"/>
+        <location filename="../../calib_gui/core_notes.py" line="561"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos;</source>
         <translation>控制器未报告外部轴，因此没有“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="557"/>
+        <location filename="../../calib_gui/core_notes.py" line="562"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</source>
         <translation>控制器未报告外部轴，因此没有“{0}”（UR 机械臂没有外部轴：请手动输入变位机关节值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="560"/>
+        <location filename="../../calib_gui/core_notes.py" line="565"/>
         <source>RTDE connection lost</source>
         <translation>RTDE 连接中断</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="561"/>
+        <location filename="../../calib_gui/core_notes.py" line="566"/>
         <source>RTDE read failed ({0})</source>
         <translation>RTDE 读取失败（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="562"/>
+        <location filename="../../calib_gui/core_notes.py" line="567"/>
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="563"/>
+        <location filename="../../calib_gui/core_notes.py" line="568"/>
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="565"/>
+        <location filename="../../calib_gui/core_notes.py" line="570"/>
         <source>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</source>
         <translation>应为 6 个有限数值 [x,y,z,rx,ry,rz]，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="566"/>
+        <location filename="../../calib_gui/core_notes.py" line="571"/>
         <source>expected a ur:// URL</source>
         <translation>应为 ur:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="567"/>
+        <location filename="../../calib_gui/core_notes.py" line="572"/>
         <source>is the controller on and RTDE reachable?</source>
         <translation>控制器是否开机，RTDE 是否可达？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="568"/>
+        <location filename="../../calib_gui/core_notes.py" line="573"/>
         <source>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</source>
         <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="571"/>
+        <location filename="../../calib_gui/core_notes.py" line="576"/>
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="572"/>
+        <location filename="../../calib_gui/core_notes.py" line="577"/>
         <source>missing host name</source>
         <translation>缺少主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="573"/>
+        <location filename="../../calib_gui/core_notes.py" line="578"/>
         <source>option &apos;{0}&apos;: expected a number, got {1!r}</source>
         <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="574"/>
+        <location filename="../../calib_gui/core_notes.py" line="579"/>
         <source>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</source>
         <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="575"/>
+        <location filename="../../calib_gui/core_notes.py" line="580"/>
         <source>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</source>
         <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="576"/>
+        <location filename="../../calib_gui/core_notes.py" line="581"/>
         <source>port must be a number 0-65535</source>
         <translation>端口必须是 0-65535 的数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="578"/>
+        <location filename="../../calib_gui/core_notes.py" line="583"/>
         <source>unknown controller scheme &apos;{0}&apos; (use {1})</source>
         <translation>未知控制器协议“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="579"/>
+        <location filename="../../calib_gui/core_notes.py" line="584"/>
         <source>unknown option &apos;{0}&apos; (allowed: {1})</source>
         <translation>未知选项“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="582"/>
+        <location filename="../../calib_gui/core_notes.py" line="587"/>
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="583"/>
+        <location filename="../../calib_gui/core_notes.py" line="588"/>
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 实例 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="584"/>
+        <location filename="../../calib_gui/core_notes.py" line="589"/>
         <source>answer has {0} data bytes, its header says {1}</source>
         <translation>应答有 {0} 个数据字节，其报头写的是 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="585"/>
+        <location filename="../../calib_gui/core_notes.py" line="590"/>
         <source>answer of {0} bytes is shorter than the 32-byte header</source>
         <translation>{0} 字节的应答比 32 字节的报头还短</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="586"/>
+        <location filename="../../calib_gui/core_notes.py" line="591"/>
         <source>answer to request {0}, expected {1}</source>
         <translation>是对请求 {0} 的应答，应为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="587"/>
+        <location filename="../../calib_gui/core_notes.py" line="592"/>
         <source>answer to service 0x{0:02x}, expected 0x{1:02x}</source>
         <translation>是对服务 0x{0:02x} 的应答，应为 0x{1:02x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="588"/>
+        <location filename="../../calib_gui/core_notes.py" line="593"/>
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>无法访问 UDP 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="589"/>
+        <location filename="../../calib_gui/core_notes.py" line="594"/>
         <source>controller error: status 0x{0:02x}, added status 0x{1:04x}</source>
         <translation>控制器错误：状态 0x{0:02x}，附加状态 0x{1:04x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="590"/>
+        <location filename="../../calib_gui/core_notes.py" line="595"/>
         <source>expected a yaskawa:// URL</source>
         <translation>应为 yaskawa:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="591"/>
+        <location filename="../../calib_gui/core_notes.py" line="596"/>
         <source>expected at least 6 axis values, got {0}</source>
         <translation>应至少有 6 个轴值，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="592"/>
+        <location filename="../../calib_gui/core_notes.py" line="597"/>
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="593"/>
+        <location filename="../../calib_gui/core_notes.py" line="598"/>
         <source>not a robot-control answer (ACK {0}, division {1})</source>
         <translation>不是机器人控制应答（ACK {0}，division {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="594"/>
+        <location filename="../../calib_gui/core_notes.py" line="599"/>
         <source>not an HSES answer (starts with {0!r})</source>
         <translation>不是 HSES 应答（以 {0!r} 开头）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="595"/>
+        <location filename="../../calib_gui/core_notes.py" line="600"/>
         <source>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</source>
         <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="596"/>
+        <location filename="../../calib_gui/core_notes.py" line="601"/>
         <source>option &apos;ppu&apos;: 1 to 8 positive numbers</source>
         <translation>选项 ppu：1 到 8 个正数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="597"/>
+        <location filename="../../calib_gui/core_notes.py" line="602"/>
         <source>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</source>
         <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="598"/>
+        <location filename="../../calib_gui/core_notes.py" line="603"/>
         <source>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</source>
         <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="599"/>
+        <location filename="../../calib_gui/core_notes.py" line="604"/>
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="600"/>
+        <location filename="../../calib_gui/core_notes.py" line="605"/>
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="603"/>
+        <location filename="../../calib_gui/core_notes.py" line="608"/>
         <source>sensor URL must not be empty</source>
         <translation>传感器地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="606"/>
+        <location filename="../../calib_gui/core_notes.py" line="611"/>
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="607"/>
+        <location filename="../../calib_gui/core_notes.py" line="612"/>
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="608"/>
+        <location filename="../../calib_gui/core_notes.py" line="613"/>
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="609"/>
+        <location filename="../../calib_gui/core_notes.py" line="614"/>
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="610"/>
+        <location filename="../../calib_gui/core_notes.py" line="615"/>
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="611"/>
+        <location filename="../../calib_gui/core_notes.py" line="616"/>
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="614"/>
+        <location filename="../../calib_gui/core_notes.py" line="619"/>
         <source>dead_after ({0}) must be &gt;= stale_after ({1})</source>
         <translation>dead_after（{0}）必须 &gt;= stale_after（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="615"/>
+        <location filename="../../calib_gui/core_notes.py" line="620"/>
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="617"/>
+        <location filename="../../calib_gui/core_notes.py" line="622"/>
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="618"/>
+        <location filename="../../calib_gui/core_notes.py" line="623"/>
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="619"/>
+        <location filename="../../calib_gui/core_notes.py" line="624"/>
         <source>{0} must be &gt; 0, got {1!r}</source>
         <translation>{0} 必须 &gt; 0，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="622"/>
+        <location filename="../../calib_gui/core_notes.py" line="627"/>
         <source>ERR needs a numeric code, got {0!r}</source>
         <translation>ERR 需要数字代码，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="623"/>
+        <location filename="../../calib_gui/core_notes.py" line="628"/>
         <source>LEVEL must be 0-100, got {0}</source>
         <translation>LEVEL 必须为 0-100，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="624"/>
+        <location filename="../../calib_gui/core_notes.py" line="629"/>
         <source>LEVEL needs an integer, got {0!r}</source>
         <translation>LEVEL 需要整数，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="625"/>
+        <location filename="../../calib_gui/core_notes.py" line="630"/>
         <source>bad protocol version {0!r} in {1!r}</source>
         <translation>{1!r} 中的协议版本 {0!r} 无效</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="626"/>
+        <location filename="../../calib_gui/core_notes.py" line="631"/>
         <source>empty line</source>
         <translation>空行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="627"/>
+        <location filename="../../calib_gui/core_notes.py" line="632"/>
         <source>expected 0 or 1, got {0!r} in {1!r}</source>
         <translation>应为 0 或 1，{1!r} 中为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="628"/>
+        <location filename="../../calib_gui/core_notes.py" line="633"/>
         <source>line is {0} bytes, at most {1} allowed</source>
         <translation>该行有 {0} 字节，最多允许 {1} 字节</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="629"/>
+        <location filename="../../calib_gui/core_notes.py" line="634"/>
         <source>line must not contain a line break: {0!r}</source>
         <translation>行中不得含有换行符：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="630"/>
+        <location filename="../../calib_gui/core_notes.py" line="635"/>
         <source>not a LaserBuzz greeting: {0!r}</source>
         <translation>不是 LaserBuzz 握手：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="631"/>
+        <location filename="../../calib_gui/core_notes.py" line="636"/>
         <source>unknown command {0!r}</source>
         <translation>未知命令 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="632"/>
+        <location filename="../../calib_gui/core_notes.py" line="637"/>
         <source>unknown message {0!r}</source>
         <translation>未知消息 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="633"/>
+        <location filename="../../calib_gui/core_notes.py" line="638"/>
         <source>{0} needs an argument 0 or 1</source>
         <translation>{0} 需要参数 0 或 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="634"/>
+        <location filename="../../calib_gui/core_notes.py" line="639"/>
         <source>{0} needs one argument 0 or 1, got {1!r}</source>
         <translation>{0} 需要一个参数 0 或 1，收到 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="635"/>
+        <location filename="../../calib_gui/core_notes.py" line="640"/>
         <source>{0} takes no argument, got {1!r}</source>
         <translation>{0} 不带参数，收到 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="638"/>
+        <location filename="../../calib_gui/core_notes.py" line="643"/>
         <source>expected a sim:// URL, got {0!r}</source>
         <translation>应为 sim:// 地址，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="639"/>
+        <location filename="../../calib_gui/core_notes.py" line="644"/>
         <source>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</source>
         <translation>模拟选项 beam：应为 0 或 1，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="640"/>
+        <location filename="../../calib_gui/core_notes.py" line="645"/>
         <source>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
         <translation>模拟选项 capture：必须 &gt; 0 mm（超过此偏移便收不到光），输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="641"/>
+        <location filename="../../calib_gui/core_notes.py" line="646"/>
         <source>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</source>
         <translation>模拟选项 fault：应为 {0} 之一，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="642"/>
+        <location filename="../../calib_gui/core_notes.py" line="647"/>
         <source>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</source>
         <translation>模拟选项 fw：应为 1-32 个字母、数字或 . _ + -，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="643"/>
+        <location filename="../../calib_gui/core_notes.py" line="648"/>
         <source>sim option &apos;tol&apos;: must be &gt; 0</source>
         <translation>模拟选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="644"/>
+        <location filename="../../calib_gui/core_notes.py" line="649"/>
         <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
         <translation>模拟选项 {0!r}：应为 ±{1:g} mm 以内的 3 个有限数值，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="645"/>
+        <location filename="../../calib_gui/core_notes.py" line="650"/>
         <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为 3 个数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="646"/>
+        <location filename="../../calib_gui/core_notes.py" line="651"/>
         <source>sim option {0!r}: expected a finite number, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为有限数值，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="647"/>
+        <location filename="../../calib_gui/core_notes.py" line="652"/>
         <source>sim option {0!r}: expected a number, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="648"/>
+        <location filename="../../calib_gui/core_notes.py" line="653"/>
         <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为 x,y,z，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="649"/>
+        <location filename="../../calib_gui/core_notes.py" line="654"/>
         <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
         <translation>模拟选项 {0!r}：必须 &gt;= {1:g}，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="650"/>
+        <location filename="../../calib_gui/core_notes.py" line="655"/>
         <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
         <translation>模拟选项 {0!r}：孔轴方向不能为零，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="651"/>
+        <location filename="../../calib_gui/core_notes.py" line="656"/>
         <source>unknown sim option {0!r}</source>
         <translation>未知模拟选项 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="654"/>
+        <location filename="../../calib_gui/core_notes.py" line="659"/>
         <source>hole axis direction must not be zero</source>
         <translation>孔轴线方向不能为零</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="657"/>
+        <location filename="../../calib_gui/core_notes.py" line="662"/>
         <source>capture range must be &gt; 0 mm, got {0!r}</source>
         <translation>捕获范围必须 &gt; 0 mm，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="660"/>
+        <location filename="../../calib_gui/core_notes.py" line="665"/>
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>
@@ -5664,7 +5680,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>已导出 {0} 个文件到 {1}，控制器文件标明 FAIL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="115"/>
+        <location filename="../../calib_gui/core_notes.py" line="119"/>
         <location filename="../../calib_gui/session/document.py" line="110"/>
         <source>track of {0}</source>
         <translation>{0} 的导轨</translation>
@@ -5873,7 +5889,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>（单位 {0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="330"/>
+        <location filename="../../calib_gui/core_notes.py" line="335"/>
         <location filename="../../calib_gui/models/paste.py" line="128"/>
         <source>line {0}: {1}</source>
         <translation>第 {0} 行：{1}</translation>
@@ -5985,14 +6001,14 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>无法写入恢复副本：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="67"/>
-        <source>Add a point there</source>
-        <translation>在该处添加一个点</translation>
-    </message>
-    <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="69"/>
+        <location filename="../../calib_gui/panels/point_advice.py" line="76"/>
         <source>A new row for that point: jog both robots to it and type what their pendants read</source>
         <translation>为该点新建一行：将两台机器人点动到该点，并输入其示教器的读数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/point_advice.py" line="92"/>
+        <source>Add a point near ({0})</source>
+        <translation>在 ({0}) 附近添加一个点</translation>
     </message>
 </context>
 </TS>

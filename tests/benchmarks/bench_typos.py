@@ -187,9 +187,10 @@ def mistype(v: float, kind: str, rng: np.random.Generator) -> float | None:
     raise ValueError(kind)
 
 
-def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
-    clean = make_clean(layout, rng)
-    slots = touch_slots(clean)
+def place_typo(clean, kind: str, rng: np.random.Generator, slots: list | None = None):
+    """``clean`` with one slip of ``kind`` in one value of a touch drawn from ``slots`` (default: every typed one):
+    (the session with it, its session path, touch key, field, the values typed)."""
+    slots = touch_slots(clean) if slots is None else slots
     for _ in range(50):
         where, key, field = slots[rng.integers(len(slots))]
         bad = copy.deepcopy(clean)
@@ -208,9 +209,13 @@ def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
                 continue
             vals[comp] = typed
         set_values(t, field, vals)
-        break
-    else:
-        raise RuntimeError("no typo could be placed")
+        return bad, where, key, field, vals
+    raise RuntimeError("no typo could be placed")
+
+
+def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
+    clean = make_clean(layout, rng)
+    bad, where, key, field, vals = place_typo(clean, kind, rng)
     original = values(get_touch(clean, key), field)
     size = float(np.linalg.norm(np.asarray(vals) - np.asarray(original)))
     sigma = clean.sigma(get_touch(clean, key).alignment)

@@ -268,3 +268,33 @@ def test_the_guide_offers_the_touch_that_lets_a_typo_be_named(main_window, qtbot
     assert not tab.guide.add_button.isVisible()  # a touch is still to make: nothing more is offered
     w.ctl.undo_stack.undo()
     assert len(tilt_touches) == 4
+
+
+def test_when_any_of_four_touches_could_be_the_typo_the_guide_offers_the_touch_that_tells_which(main_window, qtbot):
+    """B1's Y typed 10 mm high on the paper's 4 tilt touches: along the tilt axis any 3 of them fit, so the verdict
+    names all four.  The guide says which touch would tell, one click adds it, and once it is typed (where the clean
+    sample's fit puts it) the red line names B1 alone."""
+    clean = core.solve(load_session(SAMPLES / "hbs150_paper.yaml")).positioners[0][1]
+    s = load_session(SAMPLES / "hbs150_paper.yaml")
+    b1 = s.positioners[0].axes[0].touches[0]
+    b1.xyz = [b1.xyz[0], round(b1.xyz[1] + 10.0, 3), b1.xyz[2]]
+    w = main_window(None, session=s)
+    activate(qtbot, w)
+    tab = w.positioner_tab
+    tab.views[0].setFocus()
+    key(qtbot, Qt.Key.Key_G, CTRL | SHIFT)
+    w.ctl.wait_idle(30_000)
+    assert tab.guide.text().endswith("One of B1 or B2 or B3 or B4 does not fit the other touches: check what was typed, or touch "
+                                     "them again. One more tilt touch at 15 deg would tell which")
+    assert tab.guide.add_button.isVisible() and tab.guide.add_button.text() == "Add a tilt touch at 15 deg"
+    qtbot.mouseClick(tab.guide.add_button, Qt.MouseButton.LeftButton)
+    tilt = w.ctl.session.positioners[0].axes[0].touches
+    assert len(tilt) == 5 and tilt[4].joints == [15.0, 0.0] and tab.guide_at == (0, 4)
+    home = np.eye(4)
+    home[:3, 3] = clean.features["B"]
+    p = clean.forward_kinematics(np.radians([15.0, 0.0]), tcp=home)[:3, 3]
+    type_cells(qtbot, [f"{v:.3f}" for v in p])
+    w.ctl.wait_idle(30_000)
+    assert tilt[4].xyz == pytest.approx([round(float(v), 3) for v in p])
+    assert "B1 does not fit the other touches: check what was typed, or touch it again" in tab.guide.text()
+    assert not tab.guide.add_button.isVisible()  # named: nothing more to offer

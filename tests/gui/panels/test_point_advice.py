@@ -38,7 +38,7 @@ def test_the_pair_offers_the_point_that_finds_a_hidden_typo_and_one_click_adds_i
     assert advice.isVisibleTo(w) and not tab.results.verdict_banner.isVisibleTo(w)
     near = ", ".join(f"{v:.0f}" for v in expected.further_point)
     assert f"near ({near}) in A's base" in advice.label.text() and "passes the test unseen" in advice.label.text()
-    assert advice.button.text() == "Add a point there"
+    assert advice.button.text() == f"Add a point near ({near})"
 
     count = w.ctl.undo_stack.count()
     qtbot.mouseClick(advice.button, Qt.MouseButton.LeftButton)
@@ -98,3 +98,22 @@ def test_six_points_off_one_plane_get_no_offer(main_window):
     w.ctl.wait_idle(30_000)
     w.tabs.setCurrentWidget(w.robots_tab)
     assert not w.robots_tab.results.point_advice.isVisibleTo(w)
+
+
+def test_when_any_of_four_points_could_be_the_typo_the_point_that_tells_which_is_one_click_away(main_window, qtbot):
+    """P4's master Z typed 10 mm high: normal to the plane of the 4 points any 3 fit, so the red verdict names all
+    four and says where one more point would tell which; the button under it adds that row."""
+    s = load_session(sample("dual_rb08.yaml"))
+    t = s.pairs[0].touches[3]
+    t.master = [t.master[0], t.master[1], round(t.master[2] + 10.0, 3)]
+    w = main_window(None, session=s)
+    w.ctl.wait_idle(30_000)
+    tab = w.robots_tab
+    w.tabs.setCurrentWidget(tab)
+    banner, advice = tab.results.verdict_banner, tab.results.point_advice
+    assert banner.isVisibleTo(w) and "P1 or P2 or P3 or P4: touch one of them again; one more point near (" in banner.label.text()
+    assert "in A's base would tell which" in banner.label.text()
+    assert advice.isVisibleTo(w) and not advice.label.isVisibleTo(w)  # the verdict above says it: only the button
+    qtbot.mouseClick(advice.button, Qt.MouseButton.LeftButton)
+    assert [x.label for x in w.ctl.session.pairs[0].touches] == ["P1", "P2", "P3", "P4", "P5"]
+    assert w.ctl.session.pairs[0].touches[4].master == [None, None, None]
