@@ -110,16 +110,7 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
         except (CalibrationError, np.linalg.LinAlgError):
             return None
 
-    plan: list[PlanInformation | None] = []  # the current plan's, built once for every axis and key
-
-    def current_plan() -> PlanInformation | None:
-        """The current plan's information (None when it cannot be solved)."""
-        if not plan:
-            try:
-                plan.append(PlanInformation(layout_mm, blocks, sigma_mm))
-            except (CalibrationError, np.linalg.LinAlgError):
-                plan.append(None)
-        return plan[0]
+    current_plan = _lazy_plan(layout_mm, blocks, sigma_mm)  # the current plan's, built once for every axis and key
 
     def changed(j: int, key: str, add: Block, remove: int | None = None) -> float | None:
         """Predicted sigma (session units) of ``key`` of axis j for the current plan with touches ``add`` added to
@@ -226,15 +217,8 @@ def _plan_inputs(pos: Positioner, fit: PositionerFit, session: Session) -> tuple
     return layout_mm, [[(tuple(q[k] for k in fit.axis_indices), f) for q, f in blocks_all[k]] for k in fit.axis_indices], sigma_mm
 
 
-def further_touch(pos: Positioner, p_index: int, fit: PositionerFit, session: Session, k: int) -> float | None:
-    """The joint value (deg) of one more touch of axis ``k`` that names a tens-digit slip in any of its touches,
-    chosen as the unnamed-slip warning chooses it, whatever the size of the slip its touches leave unnamed
-    now (the warning itself waits for :data:`NAMED_SLIP_MM`); None when there is no such touch (or axis ``k``
-    is linear or not fitted).  It is what would tell which of an axis' touches a found slip is in."""
-    if k not in fit.axis_indices or pos.axes[k].linear:
-        return None
-    j = fit.axis_indices.index(k)
-    layout_mm, blocks, sigma_mm = _plan_inputs(pos, fit, session)
+def _lazy_plan(layout_mm: PositionerLayout, blocks: list[Block], sigma_mm: float) -> Callable[[], PlanInformation | None]:
+    """The plan's information, built on the first call and kept (None when it cannot be solved)."""
     plan: list[PlanInformation | None] = []
 
     def current_plan() -> PlanInformation | None:
@@ -245,7 +229,19 @@ def further_touch(pos: Positioner, p_index: int, fit: PositionerFit, session: Se
                 plan.append(None)
         return plan[0]
 
-    w = unnamed_slip_warning(pos, k, j, f"positioners[{p_index}].axes[{k}]", blocks[j], current_plan, session,
+    return current_plan
+
+
+def further_touch(pos: Positioner, p_index: int, fit: PositionerFit, session: Session, k: int) -> float | None:
+    """The joint value (deg) of one more touch of axis ``k`` that names a tens-digit slip in any of its touches,
+    chosen as the unnamed-slip warning chooses it, whatever the size of the slip its touches leave unnamed
+    now (the warning itself waits for :data:`NAMED_SLIP_MM`); None when there is no such touch (or axis ``k``
+    is linear or not fitted).  It is what would tell which of an axis' touches a found slip is in."""
+    if k not in fit.axis_indices or pos.axes[k].linear:
+        return None
+    j = fit.axis_indices.index(k)
+    layout_mm, blocks, sigma_mm = _plan_inputs(pos, fit, session)
+    w = unnamed_slip_warning(pos, k, j, f"positioners[{p_index}].axes[{k}]", blocks[j], _lazy_plan(layout_mm, blocks, sigma_mm), session,
                              lambda v: joint_text(v, session), unnamed_from=0.0)
     return None if w is None else w.further_touch
 

@@ -24,6 +24,17 @@ SHOTS = os.environ.get("BASECAL_SHOTS")  # a folder: save pictures of the guided
 PAPER_PLAN = PositionerPlan("paper", (AxisPlan((-30.0, 0.0, 30.0, 60.0)), AxisPlan((0.0, 80.0, 160.0, 240.0))))
 
 
+def guided_window(main_window, qtbot, session):
+    """A window on ``session`` with the positioner tab in guided mode (Ctrl+Shift+G), its diagnostics in."""
+    w = main_window(None, session=session)
+    activate(qtbot, w)
+    tab = w.positioner_tab
+    tab.views[0].setFocus()
+    key(qtbot, Qt.Key.Key_G, CTRL | SHIFT)
+    w.ctl.wait_idle(30_000)
+    return w, tab
+
+
 # -- the text, headless ----------------------------------------------------------------
 
 def test_plan_touches_follow_the_paper_protocol():
@@ -204,12 +215,7 @@ def test_the_guide_says_which_touch_does_not_fit_and_marks_its_step(main_window,
     s = load_session(SAMPLES / "hbs150_paper.yaml")
     b3 = s.positioners[0].axes[0].touches[2]
     b3.xyz = [b3.xyz[0], b3.xyz[1], -b3.xyz[2]]
-    w = main_window(None, session=s)
-    activate(qtbot, w)
-    tab = w.positioner_tab
-    tab.views[0].setFocus()
-    key(qtbot, Qt.Key.Key_G, CTRL | SHIFT)
-    w.ctl.wait_idle(30_000)
+    w, tab = guided_window(main_window, qtbot, s)
     assert tab.guide_at == (0, 0)
     text = tab.guide.text()
     assert text.endswith("All 8 touches recorded. B3 does not fit the other touches: check what was typed, or touch it again")
@@ -278,12 +284,7 @@ def test_when_any_of_four_touches_could_be_the_typo_the_guide_offers_the_touch_t
     s = load_session(SAMPLES / "hbs150_paper.yaml")
     b1 = s.positioners[0].axes[0].touches[0]
     b1.xyz = [b1.xyz[0], round(b1.xyz[1] + 10.0, 3), b1.xyz[2]]
-    w = main_window(None, session=s)
-    activate(qtbot, w)
-    tab = w.positioner_tab
-    tab.views[0].setFocus()
-    key(qtbot, Qt.Key.Key_G, CTRL | SHIFT)
-    w.ctl.wait_idle(30_000)
+    w, tab = guided_window(main_window, qtbot, s)
     assert tab.guide.text().endswith("One of B1 or B2 or B3 or B4 does not fit the other touches: check what was typed, or touch "
                                      "them again. One more tilt touch at 15 deg would tell which")
     assert tab.guide.add_button.isVisible() and tab.guide.add_button.text() == "Add a tilt touch at 15 deg"
