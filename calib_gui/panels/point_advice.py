@@ -7,11 +7,11 @@ then warn and suggest a point off the plane
 (:attr:`~core.analysis.geometry_warnings.GeometryWarning.further_point`).
 :class:`PointAdvice` shows that warning where the operator looks, once every
 point is typed and the pair is consistent, with a button that asks for the new
-point's row.  When such a slip was found but could be in any of several points,
-the red verdict above says that the same point would tell which, and only the
-button is shown.  The tab adds the row (one undo step) and puts the cursor in
-its first reading.  The row is empty: what is typed there must be what the
-pendants read, never the target.
+point's row (when such a slip was found but could be in any of several points,
+the red verdict above says that one more point would tell which, and offers it:
+:class:`~calib_gui.panels.verdict.VerdictBanner`).  The tab adds the row (one
+undo step) and puts the cursor in its first reading.  The row is empty: what is
+typed there must be what the pendants read, never the target.
 """
 from __future__ import annotations
 
@@ -32,23 +32,18 @@ __all__ = ["AMBER", "PointAdvice", "suggested_point"]
 AMBER = "#7a4f00"  # the diagnostics' warning colour
 
 
-def suggested_point(controller: Any, q: int) -> tuple[tuple[float, float, float], Any] | None:
-    """(point in the master's base, its hidden-slip warning or None) to offer for pair ``q``, when the diagnostics
-    on screen are the session's and every enabled point is typed: while the points agree, the warning's point,
-    which would find a typo that passes unseen; when several points could each be the one typed wrong, the point
-    that tells which (:attr:`core.analysis.verdict.CalibrationVerdict.telling`: the verdict says it, so no
-    warning is given with it); else None."""
+def suggested_point(controller: Any, q: int) -> Any | None:
+    """The hidden-slip warning to show for pair ``q`` (its point would find a typo that passes unseen), when the
+    diagnostics on screen are the session's, every enabled point is typed and the pair is not inconsistent (an
+    inconsistent pair's red verdict offers the point that tells which of its suspects is off); else None."""
     diag = controller.diagnostics if controller.diagnostics_current else None
     s = controller.session
     if diag is None or not 0 <= q < len(s.pairs) or any(t.enabled and not t.is_complete() for t in s.pairs[q].touches):
         return None
     where = str(SessionPath(pair=q))
-    bad = next((v for v in bad_verdicts(diag) if v.where == where), None)
-    if bad is not None:
-        t = bad.telling
-        return None if t is None or t.point is None else (t.point, None)
-    w = next((w for w in diag.warnings if w.where == where and w.code == "hidden_slip" and w.further_point), None)
-    return None if w is None else (w.further_point, w)
+    if any(v.where == where for v in bad_verdicts(diag)):
+        return None
+    return next((w for w in diag.warnings if w.where == where and w.code == "hidden_slip" and w.further_point), None)
 
 
 class PointAdvice(QWidget):
@@ -84,12 +79,10 @@ class PointAdvice(QWidget):
 
     def refresh(self, *_: Any) -> None:
         found = suggested_point(self.ctl, self._index())
-        self.point = None if found is None else found[0]
-        # an inconsistent pair: its red verdict above says where the point is and that it tells which
-        self.label.setText("" if found is None or found[1] is None else f"\u26a0 {shown(found[1].message)}")
-        self.label.setVisible(bool(self.label.text()))
-        if self.point is not None:
-            self.button.setText(tr("Add a point near ({0})").format(", ".join(f"{v:.0f}" for v in self.point)))
+        self.point = None if found is None else found.further_point
+        self.label.setText("" if found is None else f"\u26a0 {shown(found.message)}")
+        if found is not None:
+            self.button.setText(tr("Add a point near ({0})").format(", ".join(f"{v:.0f}" for v in found.further_point)))
         self.setVisible(found is not None)
 
     def _clicked(self) -> None:

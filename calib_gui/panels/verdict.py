@@ -9,21 +9,27 @@ button per suggestion and per alternative offered with it (the master's or the
 slave's reading along parallel axes: the operator knows which pendant was typed),
 one under the other; a click applies it as one undoable edit
 (:meth:`calib_gui.controller.SessionController.apply_suggestion`).  Nothing
-changes without the click.  :func:`verdict_status` is the status-bar line,
-visible whatever tab is in front.
+changes without the click.  When several touches could each be the one typed
+wrong and one more touch would tell which (the verdict's
+:attr:`~core.analysis.verdict.CalibrationVerdict.telling`), a last button asks
+for that touch's row (``tellingRequested``: the tab adds it).
+:func:`verdict_status` is the status-bar line, visible whatever tab is in front.
 """
 from __future__ import annotations
 
 from collections.abc import Callable
 from typing import Any
 
+from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QLabel, QMainWindow, QPushButton, QVBoxLayout, QWidget
 
 from calib_gui.core_text import shown, word
 from calib_gui.tr import tr
+from core.analysis.geometry_warnings import joint_text
 from core.analysis.slips import typed_text
+from core.model.paths import SessionPath
 
-__all__ = ["VerdictBanner", "VerdictLabel", "bad_verdicts", "suggestion_button_text", "verdict_status"]
+__all__ = ["VerdictBanner", "VerdictLabel", "bad_verdicts", "suggestion_button_text", "telling_button_text", "verdict_status"]
 
 RED = "#b00020"
 
@@ -44,8 +50,20 @@ def suggestion_button_text(s: Any) -> str:
     return tr("Apply: {0}{1} {2} \u2192 {3}").format(s.label, side, comps, new)
 
 
+def telling_button_text(telling: Any, session: Any) -> str:
+    """``Add a tilt touch at 15 deg`` or ``Add a point near (1347, 29, 637)``: the row a verdict's ``telling`` asks for."""
+    if telling.point is not None:
+        return tr("Add a point near ({0})").format(", ".join(f"{v:.0f}" for v in telling.point))
+    path = SessionPath.parse(telling.axis)
+    axis = session.positioners[path.positioner].axes[path.axis].name
+    return tr("Add a {0} touch at {1}").format(axis, joint_text(telling.joint, session))
+
+
 class VerdictBanner(QWidget):
     """The verdict of one calibration (``prefix()`` gives its path, ``positioners[0]``), hidden when consistent."""
+
+    # the operator asked for the row that would tell which suspect is off (the verdict's Telling)
+    tellingRequested = Signal(object)
 
     def __init__(self, controller: Any, prefix: Callable[[], str | None], parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -86,6 +104,13 @@ class VerdictBanner(QWidget):
             b.setToolTip(shown(s.text) + "\n" + tr("One click changes this value (Undo takes it back)"))
             b.clicked.connect(lambda _c=False, s=s: self.ctl.apply_suggestion(s))
             self._row.addWidget(b)
+            self.buttons.append(b)
+        if v.telling is not None:
+            b = QPushButton(telling_button_text(v.telling, self.ctl.session), self)
+            b.setObjectName("addTellingTouch")
+            b.setToolTip(tr("A new row for that touch, its readings empty: touch it and type what the pendant reads"))
+            b.clicked.connect(lambda _c=False, t=v.telling: self.tellingRequested.emit(t))
+            self._row.addWidget(b, 0, Qt.AlignmentFlag.AlignLeft)
             self.buttons.append(b)
         self.setVisible(True)
 

@@ -174,24 +174,38 @@ class GuidedMode:
         return None
 
     def add_further_touch(self) -> bool:
-        """Add the further touch :meth:`_further` suggests as a row of its axis (one undo step) and guide it: its joint
-        values those of the axis' first touch with the axis' own at the suggested value."""
+        """Add the further touch :meth:`_further` suggests (:meth:`add_touch_at`)."""
         further = self._further()
-        if further is None:
+        return further is not None and self.add_touch_at(*further)
+
+    def add_telling_touch(self, telling: Any) -> bool:
+        """Add the touch an inconsistent verdict asks for to tell which suspect is off (its ``telling``)."""
+        if telling.axis is None:
             return False
-        k, deg = further
+        path = SessionPath.parse(telling.axis)
+        return path.positioner == self.index and path.axis is not None and self.add_touch_at(path.axis, telling.joint)
+
+    def add_touch_at(self, k: int, deg: float) -> bool:
+        """Add a touch of axis ``k`` at joint value ``deg`` as its last row (one undo step) and put the cursor in its
+        X (the guide, when shown, guides it): its joint values those of the axis' first touch with the axis' own at
+        ``deg``, the next label, the axis' feature and alignment."""
         s = self.ctl.session
+        if not 0 <= self.index < len(s.positioners) or not 0 <= k < len(s.positioners[self.index].axes):
+            return False
         pos = s.positioners[self.index]
         axis = pos.axes[k]
         plan = PositionerPlan("further", tuple(AxisPlan((deg,) if i == k else ()) for i in range(len(pos.axes))))
-        ref = next(t for t in axis.touches if t.is_complete())
+        ref = next((t for t in axis.touches if t.is_complete()), None)
+        if ref is None:
+            return False
         touch = plan_touches(pos, plan, s.units.angle, ref.alignment)[k][0]
         touch.joints = [touch.joints[k] if i == k else v for i, v in enumerate(ref.joints)]
         row = len(axis.touches)
         self.ctl.insert_touches(self.ref(k), row, [touch], f"add a {axis.name} touch")
         self.go_to(k, row)
-        self.ctl.statusMessage.emit(tr("{0}: one more touch at {1}; the panel above the tables says where").format(
-            axis.name, self._joint_text(deg)))
+        said = (tr("{0}: one more touch at {1}; the panel above the tables says where") if self.guide.isVisible()
+                else tr("{0}: one more touch at {1}: touch it and type X Y Z"))
+        self.ctl.statusMessage.emit(said.format(axis.name, self._joint_text(deg)))
         return True
 
     def _verdict(self) -> Any | None:

@@ -145,6 +145,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         cv.addWidget(self.table_split, 1)
         self.results = PairResultsPanel(controller, self)
         self.results.point_advice.addRequested.connect(self.add_suggested_point)
+        self.results.verdict_banner.tellingRequested.connect(self._add_telling_point)
         self.side_tabs = QTabWidget(self)
         self.side_tabs.setObjectName("pairSideTabs")
         self.side_tabs.setTabBarAutoHide(True)
@@ -274,6 +275,11 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         self.ctl.statusMessage.emit(tr("{0}: touch it near ({1}) in {2}'s base and type both pendants' readings").format(
             touch.label, near, self.ctl.session.pairs[q].master))
         return True
+
+    def _add_telling_point(self, telling: Any) -> None:
+        """The point an inconsistent pair's verdict asks for to tell which of its suspects is off."""
+        if telling.point is not None:
+            self.add_suggested_point(self.index, telling.point)
 
     def focus_table(self, k: int) -> None:
         """Alt+1..9: into pair k's table (a first row is added when it is empty)."""

@@ -134,6 +134,7 @@ class PositionerTab(GuidedMode, DiagnosticsSide, QWidget):
         lv.addWidget(self.guide)
         lv.addWidget(self.axes_splitter, 1)
         self.results = PositionerResultsPanel(controller, settings, self)
+        self.results.verdict_banner.tellingRequested.connect(self.add_telling_touch)
         # the right column: results, and a "Diagnostics" tab once a panel is set (the tab bar hides
         # itself while there is only one tab)
         self.side_tabs = QTabWidget(self)

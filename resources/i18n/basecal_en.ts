@@ -1791,6 +1791,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="238"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="59"/>
         <source>Add a {0} touch at {1}</source>
         <translation>Add a {0} touch at {1}</translation>
     </message>
@@ -2197,30 +2198,35 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation> With {0}&apos;s measurement: {1} {2} away.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="37"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
         <source>&amp;Guided mode</source>
         <translation>&amp;Guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="40"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="39"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>Show the next touch to make, in large type ({0}: skip, {1}: back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="81"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="80"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>Plan not used: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="99"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="98"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="195"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="206"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}: one more touch at {1}; the panel above the tables says where</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="207"/>
+        <source>{0}: one more touch at {1}: touch it and type X Y Z</source>
+        <translation>{0}: one more touch at {1}: touch it and type X Y Z</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="72"/>
@@ -2293,18 +2299,18 @@ its pendant shows, and the fit finds the track&apos;s direction with the base</t
         <translation>No robot pair yet. Add a second robot, then &apos;Add pair&apos; (Ctrl+Shift+A).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="152"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="143"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="153"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="144"/>
         <source>Results</source>
         <translation>Results</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="268"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="269"/>
         <source>add a point</source>
         <translation>add a point</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="274"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="275"/>
         <source>{0}: touch it near ({1}) in {2}&apos;s base and type both pendants&apos; readings</source>
         <translation>{0}: touch it near ({1}) in {2}&apos;s base and type both pendants&apos; readings</translation>
     </message>
@@ -2338,8 +2344,8 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="93"/>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="154"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="145"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="155"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
         <source>Diagnostics</source>
         <translation>Diagnostics</translation>
     </message>
@@ -2446,24 +2452,24 @@ frame the touches&apos; X Y Z are in</translation>
         <translation>No positioner yet. Add one with &apos;Add positioner&apos; (Ctrl+Shift+P).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="314"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="315"/>
         <source>Axis {0}  (Alt+{0}: its table)</source>
         <translation>Axis {0}  (Alt+{0}: its table)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="319"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="320"/>
         <source>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
 e.g. tilt, then turn</source>
         <translation>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
 e.g. tilt, then turn</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="323"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="324"/>
         <source>Remove axis</source>
         <translation>Remove axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="326"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="327"/>
         <source>Axis {0} name</source>
         <translation>Axis {0} name</translation>
     </message>
@@ -2952,28 +2958,33 @@ e.g. tilt, then turn</translation>
         <translation>could not solve: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="44"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="50"/>
         <source>Apply: {0}{1} {2} → {3}</source>
         <translation>Apply: {0}{1} {2} → {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="86"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="104"/>
         <source>One click changes this value (Undo takes it back)</source>
         <translation>One click changes this value (Undo takes it back)</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="111"/>
+        <source>A new row for that touch, its readings empty: touch it and type what the pendant reads</source>
+        <translation>A new row for that touch, its readings empty: touch it and type what the pendant reads</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="136"/>
         <source>: suspect {0}</source>
         <translation>: suspect {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="112"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="137"/>
         <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation> (+{0} more)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="113"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="138"/>
         <source>✖ {0} {1}{2}{3}</source>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
@@ -3791,7 +3802,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="128"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="41"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="47"/>
         <source>track</source>
         <translation>track</translation>
     </message>
@@ -6001,12 +6012,13 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>Recovery copy could not be written: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="76"/>
+        <location filename="../../calib_gui/panels/point_advice.py" line="71"/>
         <source>A new row for that point: jog both robots to it and type what their pendants read</source>
         <translation>A new row for that point: jog both robots to it and type what their pendants read</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="92"/>
+        <location filename="../../calib_gui/panels/point_advice.py" line="85"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="56"/>
         <source>Add a point near ({0})</source>
         <translation>Add a point near ({0})</translation>
     </message>

@@ -1791,6 +1791,7 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="238"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="59"/>
         <source>Add a {0} touch at {1}</source>
         <translation>在 {1} 处添加一个 {0} 触点</translation>
     </message>
@@ -2197,30 +2198,35 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation> 按 {0} 的测量：相差 {1} {2}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="37"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
         <source>&amp;Guided mode</source>
         <translation>引导模式(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="40"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="39"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>以大字显示下一个要做的触碰点（{0}：跳过，{1}：返回）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="81"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="80"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>未采用规划：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="99"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="98"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="195"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="206"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}：在 {1} 处再触碰一次；表格上方的面板会说明位置</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="207"/>
+        <source>{0}: one more touch at {1}: touch it and type X Y Z</source>
+        <translation>{0}：在 {1} 再触碰一次：触碰后输入 X Y Z</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="72"/>
@@ -2293,18 +2299,18 @@ its pendant shows, and the fit finds the track&apos;s direction with the base</s
         <translation>还没有机器人对。请添加第二台机器人，然后“添加机器人对”（Ctrl+Shift+A）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="152"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="143"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="153"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="144"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="268"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="269"/>
         <source>add a point</source>
         <translation>添加一个点</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="274"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="275"/>
         <source>{0}: touch it near ({1}) in {2}&apos;s base and type both pendants&apos; readings</source>
         <translation>{0}：在 {2} 基座坐标系中 ({1}) 附近触碰，并输入两台示教器的读数</translation>
     </message>
@@ -2338,8 +2344,8 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="93"/>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="154"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="145"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="155"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
         <source>Diagnostics</source>
         <translation>诊断</translation>
     </message>
@@ -2446,24 +2452,24 @@ frame the touches&apos; X Y Z are in</source>
         <translation>还没有变位机。请用“添加变位机”（Ctrl+Shift+P）添加。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="314"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="315"/>
         <source>Axis {0}  (Alt+{0}: its table)</source>
         <translation>轴 {0}（Alt+{0}：跳到其表格）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="319"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="320"/>
         <source>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
 e.g. tilt, then turn</source>
         <translation>轴 {0} 的名称（即两个表格中的关节列名）；轴按运动链顺序排列，从地面开始，
 例如先 tilt 后 turn</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="323"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="324"/>
         <source>Remove axis</source>
         <translation>删除轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="326"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="327"/>
         <source>Axis {0} name</source>
         <translation>轴 {0} 名称</translation>
     </message>
@@ -2952,28 +2958,33 @@ e.g. tilt, then turn</source>
         <translation>无法求解：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="44"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="50"/>
         <source>Apply: {0}{1} {2} → {3}</source>
         <translation>应用：{0}{1} {2} → {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="86"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="104"/>
         <source>One click changes this value (Undo takes it back)</source>
         <translation>单击即修改此值（可撤销）</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/verdict.py" line="111"/>
+        <source>A new row for that touch, its readings empty: touch it and type what the pendant reads</source>
+        <translation>为该触点新建一行，读数为空：触碰后输入示教器的读数</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="136"/>
         <source>: suspect {0}</source>
         <translation>：可疑 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="112"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="137"/>
         <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation>（另有 {0} 项）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="113"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="138"/>
         <source>✖ {0} {1}{2}{3}</source>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
@@ -3791,7 +3802,7 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="128"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="41"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="47"/>
         <source>track</source>
         <translation>导轨位置</translation>
     </message>
@@ -6001,12 +6012,13 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>无法写入恢复副本：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="76"/>
+        <location filename="../../calib_gui/panels/point_advice.py" line="71"/>
         <source>A new row for that point: jog both robots to it and type what their pendants read</source>
         <translation>为该点新建一行：将两台机器人点动到该点，并输入其示教器的读数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="92"/>
+        <location filename="../../calib_gui/panels/point_advice.py" line="85"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="56"/>
         <source>Add a point near ({0})</source>
         <translation>在 ({0}) 附近添加一个点</translation>
     </message>

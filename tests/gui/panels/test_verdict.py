@@ -235,3 +235,28 @@ def test_the_results_say_which_touch_the_fit_left_out(main_window):
     fields = w.positioner_tab.results.axis_fields
     assert fields[0]["used"].text() == "4 of 4"
     assert fields[1]["used"].text() == "3 of 4 (H2 left out of the fit)"
+
+
+def test_an_ambiguous_positioner_verdict_offers_the_touch_that_tells_which(main_window):
+    """B1's Y typed 10 mm high (along the tilt axis): any 3 of the 4 tilt touches fit, so the red verdict names all
+    four, says one more tilt touch at 15 deg would tell which, and its last button adds that row (without the
+    guided mode): B1's other joint values, the next label, the cursor in its X."""
+    s = load_session(SAMPLES / "hbs150_paper.yaml")
+    b1 = s.positioners[0].axes[0].touches[0]
+    b1.xyz = [b1.xyz[0], round(b1.xyz[1] + 10.0, 3), b1.xyz[2]]
+    w = main_window(None, session=s)
+    w.ctl.wait_idle(30_000)
+    tab = w.positioner_tab
+    banner = tab.results.verdict_banner
+    assert "one more touch of axis 'tilt' at 15 deg would tell which" in banner.label.text()
+    button = banner.buttons[-1]
+    assert button.objectName() == "addTellingTouch" and button.text() == "Add a tilt touch at 15 deg"
+    assert not tab.guide.isVisible()
+    button.click()
+    tilt = w.ctl.session.positioners[0].axes[0].touches
+    assert len(tilt) == 5 and tilt[4].joints == [15.0, 0.0] and tilt[4].xyz == [None, None, None] and tilt[4].label == "B5"
+    view = tab.views[0]
+    assert (view.currentIndex().row(), view.currentIndex().column()) == (4, view.point_model().column_of("xyz.0"))
+    assert "tilt: one more touch at 15 deg: touch it and type X Y Z" in w.statusBar().currentMessage()
+    w.ctl.undo_stack.undo()
+    assert len(tilt) == 4
