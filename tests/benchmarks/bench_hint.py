@@ -23,7 +23,11 @@ Per layout and typo kind: the typos; how many left several suspects
 ("hint"); how far the hint is from the extra touch made (the joint value's
 difference in deg; the point's distance in mm: the hint is found on the
 fit with the typo in it); and how often the verdict then names exactly the
-mistyped touch ("named after").
+mistyped touch ("named after").  Then, over the gross typos (>= 10 touch
+sigma, as ``bench_typos.py`` counts them): how often the paper's protocol
+names exactly the mistyped touch ("as typed", ``bench_typos.py``'s "named"
+on other seeded sessions), and how often it does once the touch the verdict
+asks for is added ("asked").
 """
 from __future__ import annotations
 
@@ -43,6 +47,7 @@ from core.analysis.diagnostics import diagnose  # noqa: E402
 from core.model.paths import SessionPath  # noqa: E402
 from core.solve import follow_diagnostics  # noqa: E402
 from tests.benchmarks.bench_typos import (  # noqa: E402
+    GROSS,
     GUIDED,
     KINDS,
     SUGGESTED_POINTS,
@@ -94,7 +99,9 @@ def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
     paper = without(bad, extra)
     d = diagnosed(paper)
     (v,) = [x for x in d.verdicts if where_paper.startswith(x.where + ".")]
-    out = {"ambiguous": v.state == "inconsistent" and len(v.suspects) > 1 and where_paper in v.suspects, "size": size}
+    sigma = clean.sigma(get_touch(clean, key).alignment)
+    out = {"ambiguous": v.state == "inconsistent" and len(v.suspects) > 1 and where_paper in v.suspects, "size": size,
+           "gross": size >= GROSS * sigma, "named": [o.where for o in d.outliers] == [where_paper], "named_after": False}
     if not out["ambiguous"]:
         return out
     t = v.telling
@@ -124,7 +131,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--verbose", action="store_true", help="print each ambiguous typo the hinted touch did not name")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
-    print(f"{'layout':<26} {'typo':<7} {'n':>4} {'ambiguous':>9} {'hint':>6} {'hint off (max)':>14} {'named after':>11}")
+    print(f"{'':<26} {'':<7} {'':>4} {'':>9} {'':>6} {'':>14} {'':>11} {'gross':>5} {'named':>8} {'named':>8}")
+    print(f"{'layout':<26} {'typo':<7} {'n':>4} {'ambiguous':>9} {'hint':>6} {'hint off (max)':>14} {'named after':>11} "
+          f"{'n':>5} {'as typed':>8} {'asked':>8}")
     for li, layout in enumerate(LAYOUTS):
         unit = "mm" if layout.startswith("pair") else "deg"
         for ki, kind in enumerate(KINDS):
@@ -135,7 +144,11 @@ def main(argv: list[str] | None = None) -> int:
             off = max((r["off"] for r in hinted), default=float("nan"))
             named = f"{100 * sum(r['named_after'] for r in hinted) / len(hinted):.1f}%" if hinted else "-"
             hint = f"{100 * len(hinted) / len(amb):.1f}%" if amb else "-"
-            print(f"{layout:<26} {kind:<7} {len(rows):>4} {len(amb):>9} {hint:>6} {off:>10.3g} {unit:<3} {named:>11}")
+            gross = [r for r in rows if r["gross"]]
+            as_typed = f"{100 * sum(r['named'] for r in gross) / len(gross):.1f}%" if gross else "-"
+            asked = f"{100 * sum(r['named'] or r['named_after'] for r in gross) / len(gross):.1f}%" if gross else "-"
+            print(f"{layout:<26} {kind:<7} {len(rows):>4} {len(amb):>9} {hint:>6} {off:>10.3g} {unit:<3} {named:>11} "
+                  f"{len(gross):>5} {as_typed:>8} {asked:>8}")
     print(f"\n{time.perf_counter() - t0:.0f} s")
     return 0
 
