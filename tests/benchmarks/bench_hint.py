@@ -27,7 +27,8 @@ mistyped touch ("named after").  Then, over the gross typos (>= 10 touch
 sigma, as ``bench_typos.py`` counts them): how often the paper's protocol
 names exactly the mistyped touch ("as typed", ``bench_typos.py``'s "named"
 on other seeded sessions), and how often it does once the touch the verdict
-asks for is added ("asked").
+asks for is added ("asked"); and the same for "did you mean" giving back the
+value meant with its first suggestion ("recov", not for offsets).
 """
 from __future__ import annotations
 
@@ -102,6 +103,13 @@ def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
     sigma = clean.sigma(get_touch(clean, key).alignment)
     out = {"ambiguous": v.state == "inconsistent" and len(v.suspects) > 1 and where_paper in v.suspects, "size": size,
            "gross": size >= GROSS * sigma, "named": [o.where for o in d.outliers] == [where_paper], "named_after": False}
+
+    def recovered(diag, at: str) -> bool:
+        """The first "did you mean" for the touch at ``at`` gives back the value meant."""
+        sug = [x for x in diag.suggestions if x.where == at]
+        return bool(sug) and sug[0].field == field and all(abs(original[i] - v) < 1e-9 for i, v in zip(sug[0].indices, sug[0].suggested))
+
+    out["recovered"] = out["recovered_after"] = recovered(d, where_paper)
     if not out["ambiguous"]:
         return out
     t = v.telling
@@ -118,6 +126,7 @@ def one_session(layout: str, kind: str, rng: np.random.Generator) -> dict:
         bad = without(bad, [x for x in extra if x[1] != k])  # only the touch the hint asked for
     after = diagnosed(bad)
     out["named_after"] = [o.where for o in after.outliers] == [where]
+    out["recovered_after"] = recovered(after, where)
     if not out["named_after"] and "--verbose" in sys.argv:
         print(f"  not named: {kind} {where} {size:.3f} mm off; after: {[o.where for o in after.outliers]}; "
               f"{next(x for x in after.verdicts if x.where == v.where).message[:160]}")
@@ -131,9 +140,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--verbose", action="store_true", help="print each ambiguous typo the hinted touch did not name")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
-    print(f"{'':<26} {'':<7} {'':>4} {'':>9} {'':>6} {'':>14} {'':>11} {'gross':>5} {'named':>8} {'named':>8}")
+    print(f"{'':<26} {'':<7} {'':>4} {'':>9} {'':>6} {'':>14} {'':>11} {'gross':>5} {'named':>8} {'named':>8} {'recov':>8} {'recov':>8}")
     print(f"{'layout':<26} {'typo':<7} {'n':>4} {'ambiguous':>9} {'hint':>6} {'hint off (max)':>14} {'named after':>11} "
-          f"{'n':>5} {'as typed':>8} {'asked':>8}")
+          f"{'n':>5} {'as typed':>8} {'asked':>8} {'as typed':>8} {'asked':>8}")
     for li, layout in enumerate(LAYOUTS):
         unit = "mm" if layout.startswith("pair") else "deg"
         for ki, kind in enumerate(KINDS):
@@ -147,8 +156,11 @@ def main(argv: list[str] | None = None) -> int:
             gross = [r for r in rows if r["gross"]]
             as_typed = f"{100 * sum(r['named'] for r in gross) / len(gross):.1f}%" if gross else "-"
             asked = f"{100 * sum(r['named'] or r['named_after'] for r in gross) / len(gross):.1f}%" if gross else "-"
+            rec, rec_asked = ("-", "-") if kind == "offset" or not gross else (
+                f"{100 * sum(r['recovered'] for r in gross) / len(gross):.1f}%",
+                f"{100 * sum(r['recovered_after'] for r in gross) / len(gross):.1f}%")
             print(f"{layout:<26} {kind:<7} {len(rows):>4} {len(amb):>9} {hint:>6} {off:>10.3g} {unit:<3} {named:>11} "
-                  f"{len(gross):>5} {as_typed:>8} {asked:>8}")
+                  f"{len(gross):>5} {as_typed:>8} {asked:>8} {rec:>8} {rec_asked:>8}")
     print(f"\n{time.perf_counter() - t0:.0f} s")
     return 0
 
