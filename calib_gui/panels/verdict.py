@@ -11,7 +11,7 @@ one under the other; a click applies it as one undoable edit
 (:meth:`calib_gui.controller.SessionController.apply_suggestion`).  Nothing
 changes without the click.  When several touches could each be the one typed
 wrong and one more touch would tell which (the verdict's
-:attr:`~core.analysis.verdict.CalibrationVerdict.telling`), a last button asks
+:attr:`~core.analysis.verdict.CalibrationVerdict.telling`), a first button asks
 for that touch's row (``tellingRequested``: the tab adds it).
 :func:`verdict_status` is the status-bar line, visible whatever tab is in front.
 """
@@ -98,19 +98,19 @@ class VerdictBanner(QWidget):
             return
         v = self.verdict
         self.label.setText(f"\u2716 {shown(v.message)}")
+        if v.telling is not None:  # first, as the message says it first: the touch that tells which suspect it is
+            b = QPushButton(telling_button_text(v.telling, self.ctl.session), self)
+            b.setObjectName("addTellingTouch")
+            b.setToolTip(tr("A new row for that touch, its readings empty: touch it and type what the pendant reads"))
+            b.clicked.connect(lambda _c=False, t=v.telling: self.tellingRequested.emit(t))
+            self._row.addWidget(b, 0, Qt.AlignmentFlag.AlignLeft)
+            self.buttons.append(b)
         for s in (x for best in v.suggestions for x in (best, *best.alternatives)):
             b = QPushButton(suggestion_button_text(s), self)
             b.setObjectName("applySuggestion")
             b.setToolTip(shown(s.text) + "\n" + tr("One click changes this value (Undo takes it back)"))
             b.clicked.connect(lambda _c=False, s=s: self.ctl.apply_suggestion(s))
             self._row.addWidget(b)
-            self.buttons.append(b)
-        if v.telling is not None:
-            b = QPushButton(telling_button_text(v.telling, self.ctl.session), self)
-            b.setObjectName("addTellingTouch")
-            b.setToolTip(tr("A new row for that touch, its readings empty: touch it and type what the pendant reads"))
-            b.clicked.connect(lambda _c=False, t=v.telling: self.tellingRequested.emit(t))
-            self._row.addWidget(b, 0, Qt.AlignmentFlag.AlignLeft)
             self.buttons.append(b)
         self.setVisible(True)
 

@@ -102,7 +102,7 @@ def test_six_points_off_one_plane_get_no_offer(main_window):
 
 def test_when_any_of_four_points_could_be_the_typo_the_point_that_tells_which_is_one_click_away(main_window, qtbot):
     """P4's master Z typed 10 mm high: normal to the plane of the 4 points any 3 fit, so the red verdict names all
-    four and says where one more point would tell which; its last button adds that row."""
+    four and says where one more point would tell which; its first button adds that row."""
     s = load_session(sample("dual_rb08.yaml"))
     t = s.pairs[0].touches[3]
     t.master = [t.master[0], t.master[1], round(t.master[2] + 10.0, 3)]
@@ -116,7 +116,7 @@ def test_when_any_of_four_points_could_be_the_typo_the_point_that_tells_which_is
     assert banner.isVisibleTo(w) and "P1 or P2 or P3 or P4: touch one of them again; one more point near (" in banner.label.text()
     assert f"near ({near}) in A's base would tell which" in banner.label.text()
     assert not tab.results.point_advice.isVisibleTo(w)  # the verdict offers it
-    button = banner.buttons[-1]
+    button = banner.buttons[0]  # first, as the message says it first
     assert button.objectName() == "addTellingTouch" and button.text() == f"Add a point near ({near})"
     qtbot.mouseClick(button, Qt.MouseButton.LeftButton)
     assert [x.label for x in w.ctl.session.pairs[0].touches] == ["P1", "P2", "P3", "P4", "P5"]

@@ -239,7 +239,7 @@ def test_the_results_say_which_touch_the_fit_left_out(main_window):
 
 def test_an_ambiguous_positioner_verdict_offers_the_touch_that_tells_which(main_window):
     """B1's Y typed 10 mm high (along the tilt axis): any 3 of the 4 tilt touches fit, so the red verdict names all
-    four, says one more tilt touch at 15 deg would tell which, and its last button adds that row (without the
+    four, says one more tilt touch at 15 deg would tell which, and its first button adds that row (without the
     guided mode): B1's other joint values, the next label, the cursor in its X."""
     s = load_session(SAMPLES / "hbs150_paper.yaml")
     b1 = s.positioners[0].axes[0].touches[0]
@@ -249,7 +249,7 @@ def test_an_ambiguous_positioner_verdict_offers_the_touch_that_tells_which(main_
     tab = w.positioner_tab
     banner = tab.results.verdict_banner
     assert "one more touch of axis 'tilt' at 15 deg would tell which" in banner.label.text()
-    button = banner.buttons[-1]
+    button = banner.buttons[0]  # first, as the message says it first
     assert button.objectName() == "addTellingTouch" and button.text() == "Add a tilt touch at 15 deg"
     assert not tab.guide.isVisible()
     button.click()
