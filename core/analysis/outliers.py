@@ -158,15 +158,16 @@ def _without_left_out(new: Any, st: TouchStat, gone: list[tuple[int, int]], refi
     return refit([st.key, *gone])
 
 
-#: Marks the leave-one-out entry of a touch the reported fit left out: leaving it out moves nothing.
-_ALREADY_OUT = {"left_out": True}
-
-
-def _unmeasured(stats: list[TouchStat], gone: list[tuple[int, int]]) -> Note:
-    """Why a touch's influence on the reported fit cannot be measured: the fit already leaves out ``gone``."""
-    labels = [st.label for st in stats if st.key in gone]
-    return Note("the fit already leaves out {0}, and without this touch too the rest cannot be solved",
-                join_notes(labels, ", "))
+def _loo_entry(change: dict[str, Any] | None, fit_stats: dict[str, Any], st: TouchStat, stats: list[TouchStat],
+               gone: list[tuple[int, int]]) -> dict[str, Any]:
+    """Touch ``st``'s leave-one-out entry: the ``change`` of the results (None: not measured, with the reason
+    under ``unmeasured``; the reported fit already leaves out ``gone``) and ``fit_stats`` of the refit without
+    it; ``left_out`` marks a touch the reported fit left out (leaving it out moves nothing)."""
+    if change is None:
+        labels = join_notes([s.label for s in stats if s.key in gone], ", ")
+        return {**fit_stats, "unmeasured": Note("the fit already leaves out {0}, and without this touch too the rest "
+                                                "cannot be solved", labels)}
+    return {**change, **fit_stats, **({"left_out": True} if st.key in gone else {})}
 
 
 def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, session: Session, loo: str) -> list[TouchDiagnostic]:
@@ -204,16 +205,14 @@ def positioner_touches(pos: Positioner, p_index: int, fit: PositionerFit, sessio
             _, c2, d2 = _positioner_stats(pos, p_index, new, session)
             c2 = _ml_chi2(new, c2, d2)
             moved = _without_left_out(new, st, gone, lambda keys: _refit_positioner(pos, p_index, session, keys)[0])
-            if moved is None:
-                loo_out[st.key] = ({**loo_fit_stats(c2, d2), "unmeasured": _unmeasured(stats, gone)}, None)
-                continue
-            axes, shift, rot = axis_changes([(a.name, a.origin, a.direction) for a in moved.axes], fit, ang)
-            ft, fr = frame_change(moved.axes[0].frame, fit.axes[0].frame)
-            d: dict[str, Any] = {"shift": shift, "rotation": rot * ang, "axes": axes, "frame": {"translation": ft, "rotation": fr * ang},
-                                 **loo_fit_stats(c2, d2)}
-            if moved.link_length is not None and fit.link_length is not None:
-                d["link_length"] = moved.link_length - fit.link_length
-            loo_out[st.key] = (d | _ALREADY_OUT if st.key in gone else d, None)
+            change: dict[str, Any] | None = None
+            if moved is not None:
+                axes, shift, rot = axis_changes([(a.name, a.origin, a.direction) for a in moved.axes], fit, ang)
+                ft, fr = frame_change(moved.axes[0].frame, fit.axes[0].frame)
+                change = {"shift": shift, "rotation": rot * ang, "axes": axes, "frame": {"translation": ft, "rotation": fr * ang}}
+                if moved.link_length is not None and fit.link_length is not None:
+                    change["link_length"] = moved.link_length - fit.link_length
+            loo_out[st.key] = (_loo_entry(change, loo_fit_stats(c2, d2), st, stats, gone), None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 
 
@@ -309,11 +308,8 @@ def pair_touches(pair: Any, fit: PairFit, session: Session, loo: str) -> list[To
             _, c2, d2 = _pair_stats(trial, new, in_session)
             c2 = _ml_pair_chi2(trial, in_session, c2, d2, new.slave_track is not None, fit.index)
             moved = _without_left_out(new, st, gone, lambda keys: _refit_pair(pair, fit, session, keys)[0])
-            if moved is None:
-                loo_out[st.key] = ({**loo_fit_stats(c2, d2), "unmeasured": _unmeasured(stats, gone)}, None)
-                continue
-            d = {**_pair_change(moved.transform, T, fit.centroid, ang), **loo_fit_stats(c2, d2)}
-            loo_out[st.key] = (d | _ALREADY_OUT if st.key in gone else d, None)
+            change = None if moved is None else _pair_change(moved.transform, T, fit.centroid, ang)
+            loo_out[st.key] = (_loo_entry(change, loo_fit_stats(c2, d2), st, stats, gone), None)
     return touch_diagnostics(stats, flagged, clean, loo_out)
 
 

@@ -406,16 +406,13 @@ def solve_known_angles(obs: list[Observation], obs_by_block: dict[int, list[Obse
     left out keep their full residual.
     """
     keep = [o for o in obs if (o.block, o.index) not in leave_out] if leave_out else obs
-    if len(keep) < len(obs) and determined(keep, fitted, links):
-        by_block = {k: [o for o in b if (o.block, o.index) not in leave_out] for k, b in obs_by_block.items()}
-        axes0 = initial_axes(by_block, fitted, kinds)
-        model = KnownAngleModel(axes0, initial_features(axes0, keep, links, fitted), keep, links, fitted)
-        sol = levenberg_marquardt(model)
-    else:
-        axes0 = initial_axes(obs_by_block, fitted, kinds)
-        feats0 = initial_features(axes0, obs, links, fitted)
-        model = KnownAngleModel(axes0, feats0, obs, links, fitted)
-        sol = levenberg_marquardt(model)
+    named = len(keep) < len(obs) and determined(keep, fitted, links)
+    use, by_block = (keep, {k: [o for o in b if (o.block, o.index) not in leave_out] for k, b in obs_by_block.items()}) if named \
+        else (obs, obs_by_block)
+    axes0 = initial_axes(by_block, fitted, kinds)
+    model = KnownAngleModel(axes0, initial_features(axes0, use, links, fitted), use, links, fitted)
+    sol = levenberg_marquardt(model)
+    if not named:
         # one gross error can bend the closed-form start into another minimum: retry from minimal subsets
         model, sol = robust_refit(2 * float(sol.cost), model, sol, obs_by_block, links, AxisModel) or (model, sol)
     used = {id(o) for o in model.obs}
