@@ -25,7 +25,7 @@ from calib_gui.core_text import shown
 from calib_gui.tr import tr
 from core.model.paths import SessionPath
 
-from .verdict import bad_verdicts
+from .verdict import add_point_text, bad_verdicts
 
 __all__ = ["AMBER", "PointAdvice", "suggested_point"]
 
@@ -82,7 +82,7 @@ class PointAdvice(QWidget):
         self.point = None if found is None else found.further_point
         self.label.setText("" if found is None else f"\u26a0 {shown(found.message)}")
         if found is not None:
-            self.button.setText(tr("Add a point near ({0})").format(", ".join(f"{v:.0f}" for v in found.further_point)))
+            self.button.setText(add_point_text(found.further_point))
         self.setVisible(found is not None)
 
     def _clicked(self) -> None:

@@ -29,7 +29,8 @@ from core.analysis.geometry_warnings import joint_text
 from core.analysis.slips import typed_text
 from core.model.paths import SessionPath
 
-__all__ = ["VerdictBanner", "VerdictLabel", "bad_verdicts", "suggestion_button_text", "telling_button_text", "verdict_status"]
+__all__ = ["VerdictBanner", "VerdictLabel", "add_point_text", "bad_verdicts", "near_text", "suggestion_button_text",
+           "telling_button_text", "verdict_status"]
 
 RED = "#b00020"
 
@@ -50,10 +51,20 @@ def suggestion_button_text(s: Any) -> str:
     return tr("Apply: {0}{1} {2} \u2192 {3}").format(s.label, side, comps, new)
 
 
+def near_text(point: Any) -> str:
+    """``1347, 29, 637``: a point to touch, to the millimetre (as the core's messages give it)."""
+    return ", ".join(f"{v:.0f}" for v in point)
+
+
+def add_point_text(point: Any) -> str:
+    """``Add a point near (1347, 29, 637)``: the button that adds a row for a pair point to touch."""
+    return tr("Add a point near ({0})").format(near_text(point))
+
+
 def telling_button_text(telling: Any, session: Any) -> str:
     """``Add a tilt touch at 15 deg`` or ``Add a point near (1347, 29, 637)``: the row a verdict's ``telling`` asks for."""
     if telling.point is not None:
-        return tr("Add a point near ({0})").format(", ".join(f"{v:.0f}" for v in telling.point))
+        return add_point_text(telling.point)
     path = SessionPath.parse(telling.axis)
     axis = session.positioners[path.positioner].axes[path.axis].name
     return tr("Add a {0} touch at {1}").format(axis, joint_text(telling.joint, session))

@@ -1791,7 +1791,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="238"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="59"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="70"/>
         <source>Add a {0} touch at {1}</source>
         <translation>Add a {0} touch at {1}</translation>
     </message>
@@ -2229,83 +2229,83 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>{0}: one more touch at {1}: touch it and type X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="72"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="73"/>
         <source>Add &amp;robot</source>
         <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>Add &amp;robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="75"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="76"/>
         <source>Remove robot</source>
         <translation>Remove robot</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="77"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="78"/>
         <source>Add p&amp;air</source>
         <translation>Add p&amp;air</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="80"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="81"/>
         <source>Remove pair</source>
         <translation>Remove pair</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="83"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="84"/>
         <source>Robots</source>
         <translation>Robots</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="89"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="90"/>
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>Type or F2 to rename a robot; its pairs and positioners follow</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="107"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="108"/>
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="108"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="109"/>
         <source>on a trac&amp;k</source>
         <translation>on a trac&amp;k</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="110"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="111"/>
         <source>The slave rides a track (a linear 7th axis): each touch records the track value
 its pendant shows, and the fit finds the track&apos;s direction with the base</source>
         <translation>The slave rides a track (a linear 7th axis): each touch records the track value
 its pendant shows, and the fit finds the track&apos;s direction with the base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="117"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="118"/>
         <source>Mas&amp;ter</source>
         <translation>Mas&amp;ter</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="118"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="119"/>
         <source>S&amp;lave</source>
         <translation>S&amp;lave</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="122"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="123"/>
         <source>Met&amp;hod</source>
         <translation>Met&amp;hod</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="128"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="129"/>
         <source>No robot pair yet. Add a second robot, then &apos;Add pair&apos; (Ctrl+Shift+A).</source>
         <translation>No robot pair yet. Add a second robot, then &apos;Add pair&apos; (Ctrl+Shift+A).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="153"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="154"/>
         <location filename="../../calib_gui/tabs/positioner.py" line="144"/>
         <source>Results</source>
         <translation>Results</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="269"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="270"/>
         <source>add a point</source>
         <translation>add a point</translation>
     </message>
@@ -2344,7 +2344,7 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="93"/>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="155"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="156"/>
         <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
         <source>Diagnostics</source>
         <translation>Diagnostics</translation>
@@ -2958,33 +2958,33 @@ e.g. tilt, then turn</translation>
         <translation>could not solve: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="50"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="51"/>
         <source>Apply: {0}{1} {2} → {3}</source>
         <translation>Apply: {0}{1} {2} → {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="104"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="122"/>
         <source>One click changes this value (Undo takes it back)</source>
         <translation>One click changes this value (Undo takes it back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="111"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="115"/>
         <source>A new row for that touch, its readings empty: touch it and type what the pendant reads</source>
         <translation>A new row for that touch, its readings empty: touch it and type what the pendant reads</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="136"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="147"/>
         <source>: suspect {0}</source>
         <translation>: suspect {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="137"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="148"/>
         <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation> (+{0} more)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="138"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="149"/>
         <source>✖ {0} {1}{2}{3}</source>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
@@ -3802,7 +3802,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="128"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="47"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="48"/>
         <source>track</source>
         <translation>track</translation>
     </message>
@@ -6017,8 +6017,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>A new row for that point: jog both robots to it and type what their pendants read</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="85"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="56"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="61"/>
         <source>Add a point near ({0})</source>
         <translation>Add a point near ({0})</translation>
     </message>

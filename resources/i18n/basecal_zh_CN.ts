@@ -1791,7 +1791,7 @@ and guide the touches one by one</source>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="238"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="59"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="70"/>
         <source>Add a {0} touch at {1}</source>
         <translation>在 {1} 处添加一个 {0} 触点</translation>
     </message>
@@ -2229,83 +2229,83 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>{0}：在 {1} 再触碰一次：触碰后输入 X Y Z</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="72"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="73"/>
         <source>Add &amp;robot</source>
         <extracomment>The narrowest the results column beside a pair table may be (its pose table, X..C, is ~360 px). Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>添加机器人(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="75"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="76"/>
         <source>Remove robot</source>
         <translation>删除机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="77"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="78"/>
         <source>Add p&amp;air</source>
         <translation>添加机器人对(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="80"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="81"/>
         <source>Remove pair</source>
         <translation>删除机器人对</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="83"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="84"/>
         <source>Robots</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="89"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="90"/>
         <source>Type or F2 to rename a robot; its pairs and positioners follow</source>
         <translation>直接输入或按 F2 重命名机器人；其机器人对和变位机随之更新</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="107"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="108"/>
         <source>least squares: rigid fit on all touches (default);
 paper: circle P1..P3 + direction P4</source>
         <translation>least squares：对全部触碰点做刚体拟合（默认）；
 paper：圆 P1..P3 + 方向 P4</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="108"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="109"/>
         <source>on a trac&amp;k</source>
         <translation>在导轨上(&amp;K)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="110"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="111"/>
         <source>The slave rides a track (a linear 7th axis): each touch records the track value
 its pendant shows, and the fit finds the track&apos;s direction with the base</source>
         <translation>从机器人在导轨上（直线第 7 轴）：每个触点记录示教器显示的导轨位置，
 拟合同时求出导轨方向和基坐标</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="117"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="118"/>
         <source>Mas&amp;ter</source>
         <translation>主机器人(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="118"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="119"/>
         <source>S&amp;lave</source>
         <translation>从机器人(&amp;L)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="122"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="123"/>
         <source>Met&amp;hod</source>
         <translation>方法(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="128"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="129"/>
         <source>No robot pair yet. Add a second robot, then &apos;Add pair&apos; (Ctrl+Shift+A).</source>
         <translation>还没有机器人对。请添加第二台机器人，然后“添加机器人对”（Ctrl+Shift+A）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="153"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="154"/>
         <location filename="../../calib_gui/tabs/positioner.py" line="144"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="269"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="270"/>
         <source>add a point</source>
         <translation>添加一个点</translation>
     </message>
@@ -2344,7 +2344,7 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
     </message>
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="93"/>
-        <location filename="../../calib_gui/tabs/multi_robot.py" line="155"/>
+        <location filename="../../calib_gui/tabs/multi_robot.py" line="156"/>
         <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
         <source>Diagnostics</source>
         <translation>诊断</translation>
@@ -2958,33 +2958,33 @@ e.g. tilt, then turn</source>
         <translation>无法求解：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="50"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="51"/>
         <source>Apply: {0}{1} {2} → {3}</source>
         <translation>应用：{0}{1} {2} → {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="104"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="122"/>
         <source>One click changes this value (Undo takes it back)</source>
         <translation>单击即修改此值（可撤销）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="111"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="115"/>
         <source>A new row for that touch, its readings empty: touch it and type what the pendant reads</source>
         <translation>为该触点新建一行，读数为空：触碰后输入示教器的读数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="136"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="147"/>
         <source>: suspect {0}</source>
         <translation>：可疑 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="137"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="148"/>
         <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation>（另有 {0} 项）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="138"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="149"/>
         <source>✖ {0} {1}{2}{3}</source>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
@@ -3802,7 +3802,7 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="128"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="47"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="48"/>
         <source>track</source>
         <translation>导轨位置</translation>
     </message>
@@ -6017,8 +6017,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>为该点新建一行：将两台机器人点动到该点，并输入其示教器的读数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="85"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="56"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="61"/>
         <source>Add a point near ({0})</source>
         <translation>在 ({0}) 附近添加一个点</translation>
     </message>

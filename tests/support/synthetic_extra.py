@@ -125,3 +125,11 @@ def as_typed(s: Session, digits: int = 3) -> Session:
         for t in q.touches:
             t.master, t.slave = typed(t.master), typed(t.slave)
     return s
+
+
+def feature_at(fit, feature: str, joints_deg, digits: int = 3) -> list[float]:
+    """Where positioner ``fit`` puts ``feature`` at joint values ``joints_deg`` (paper eq. 8), rounded as a pendant
+    shows it: the reading of a touch made there."""
+    home = np.eye(4)
+    home[:3, 3] = fit.features[feature]
+    return [round(float(v), digits) for v in fit.forward_kinematics(np.radians(joints_deg), tcp=home)[:3, 3]]

@@ -15,6 +15,7 @@ import pytest
 import core
 from core.io.session_file import load_session
 from core.model.session import PairTouch, Touch
+from tests.support.synthetic_extra import feature_at
 
 SAMPLE = Path(__file__).resolve().parents[3] / "sample_sessions"
 
@@ -32,11 +33,9 @@ def test_a_slip_along_the_tilt_axis_asks_for_the_touch_that_names_it():
     v = _verdict(s, "positioners[0]")
     assert v.suspect_labels == ("B1", "B2", "B3", "B4")
     assert "B1 or B2 or B3 or B4: touch one of them again; one more touch of axis 'tilt' at 15 deg would tell which" in v.message
-    home = np.eye(4)
-    home[:3, 3] = fit.features[b1.feature or "B"]
-    p = fit.forward_kinematics(np.radians([15.0, 0.0]), tcp=home)[:3, 3]  # where the clean fit puts that touch
-    s.positioners[0].axes[0].touches.append(Touch(joints=[15.0, 0.0], xyz=[round(float(x), 3) for x in p], label="B5",
-                                                  alignment=b1.alignment, feature=b1.feature))
+    p = feature_at(fit, b1.feature or "B", [15.0, 0.0])  # where the clean fit puts that touch
+    s.positioners[0].axes[0].touches.append(Touch(joints=[15.0, 0.0], xyz=p, label="B5", alignment=b1.alignment,
+                                                  feature=b1.feature))
     v = _verdict(s, "positioners[0]")
     assert v.suspect_labels == ("B1",) and "would tell which" not in v.message
 
@@ -95,10 +94,8 @@ def test_the_touch_that_tells_is_found_when_the_dragged_geometry_is_below_the_wa
     h2.enabled = False
     fit = core.solve(s).positioners[0][1]
     h2.enabled = True
-    home = np.eye(4)
-    home[:3, 3] = fit.features[h2.feature]
-    p = fit.forward_kinematics(np.radians([0.0, 120.0]), tcp=home)[:3, 3]
-    s.positioners[0].axes[1].touches.append(Touch(joints=[0.0, 120.0], xyz=[round(float(x), 3) for x in p], label="H5",
-                                                  alignment=h2.alignment, feature=h2.feature))
+    p = feature_at(fit, h2.feature, [0.0, 120.0])
+    s.positioners[0].axes[1].touches.append(Touch(joints=[0.0, 120.0], xyz=p, label="H5", alignment=h2.alignment,
+                                                  feature=h2.feature))
     v = _verdict(s, "positioners[0]")
     assert v.suspect_labels == ("H2",) and v.telling is None

@@ -16,6 +16,7 @@ from calib_gui.panels.guide import missing_text, recording_text, step_lines, ste
 from core.analysis.planning import AxisPlan, PositionerPlan
 from core.io.session_file import load_session
 from core.model.session import Axis, Positioner, Touch
+from tests.support.synthetic_extra import feature_at
 
 from ..conftest import SAMPLES, activate, key, sample, type_cells
 
@@ -291,11 +292,9 @@ def test_when_any_of_four_touches_could_be_the_typo_the_guide_offers_the_touch_t
     qtbot.mouseClick(tab.guide.add_button, Qt.MouseButton.LeftButton)
     tilt = w.ctl.session.positioners[0].axes[0].touches
     assert len(tilt) == 5 and tilt[4].joints == [15.0, 0.0] and tab.guide_at == (0, 4)
-    home = np.eye(4)
-    home[:3, 3] = clean.features["B"]
-    p = clean.forward_kinematics(np.radians([15.0, 0.0]), tcp=home)[:3, 3]
+    p = feature_at(clean, "B", [15.0, 0.0])
     type_cells(qtbot, [f"{v:.3f}" for v in p])
     w.ctl.wait_idle(30_000)
-    assert tilt[4].xyz == pytest.approx([round(float(v), 3) for v in p])
+    assert tilt[4].xyz == pytest.approx(p)
     assert "B1 does not fit the other touches: check what was typed, or touch it again" in tab.guide.text()
     assert not tab.guide.add_button.isVisible()  # named: nothing more to offer
