@@ -41,13 +41,16 @@ def bad_verdicts(diagnostics: Any) -> list[Any]:
     return [v for v in verdicts if v.state in ("inconsistent", "failed")]
 
 
-def suggestion_button_text(s: Any) -> str:
+def suggestion_button_text(s: Any, one_of: bool = False) -> str:
     """``Apply: B3 Z \u2192 40.221``: what the click types (what was typed, and the kind of slip, are in the
-    verdict line above the button and in its tooltip; a short button fits the results column at 1280 px)."""
+    verdict line above the button and in its tooltip; a short button fits the results column at 1280 px).
+    ``one_of``: the touch is one of several suspects, only one of them typed wrong: ``If B1: Y \u2192 145.69``."""
     names = {"xyz": "XYZ", "master": "XYZ", "slave": "XYZ"}.get(s.field)
     comps = tr("track") if s.field == "track" else ", ".join((names[i] if names else f"J{i + 1}") for i in s.indices)
     side = f" {word(s.field)}" if s.field in ("master", "slave") else ""
     new = ", ".join(typed_text(v) for v in s.suggested)
+    if one_of:
+        return tr("If {0}: {1}{2} \u2192 {3}").format(s.label, side.strip() + " " if side else "", comps, new)
     return tr("Apply: {0}{1} {2} \u2192 {3}").format(s.label, side, comps, new)
 
 
@@ -116,10 +119,15 @@ class VerdictBanner(QWidget):
             b.clicked.connect(lambda _c=False, t=v.telling: self.tellingRequested.emit(t))
             self._row.addWidget(b, 0, Qt.AlignmentFlag.AlignLeft)
             self.buttons.append(b)
+        one_of = len(v.suspects) > 1  # only one suspect is typed wrong: each button is "if it is this one"
         for s in (x for best in v.suggestions for x in (best, *best.alternatives)):
-            b = QPushButton(suggestion_button_text(s), self)
+            b = QPushButton(suggestion_button_text(s, one_of), self)
             b.setObjectName("applySuggestion")
-            b.setToolTip(shown(s.text) + "\n" + tr("One click changes this value (Undo takes it back)"))
+            tip = [shown(s.text), tr("One click changes this value (Undo takes it back)")]
+            if one_of:
+                tip.insert(1, tr("Only one of {0} is typed wrong: click this only if you know it is {1}")
+                           .format(", ".join(v.suspect_labels), s.label))
+            b.setToolTip("\n".join(tip))
             b.clicked.connect(lambda _c=False, s=s: self.ctl.apply_suggestion(s))
             self._row.addWidget(b)
             self.buttons.append(b)

@@ -12,9 +12,9 @@ from PySide6.QtGui import QAction, QKeySequence, QShortcut
 
 from calib_gui.core_text import error_text
 from calib_gui.tr import tr
+from core.analysis.geometry_warnings import joint_text
 from core.analysis.planning import AxisPlan, PositionerPlan
 from core.model.paths import SessionPath
-from core.model.session import ANGLE_UNITS
 
 from ..controller import SessionController
 from ..dialogs.plan_rows import plan_touches
@@ -145,12 +145,8 @@ class GuidedMode:
         s = self.ctl.session
         pos = s.positioners[self.index] if 0 <= self.index < len(s.positioners) else None
         further = self._further()
-        shown = None if further is None or pos is None else (pos.axes[further[0]].name, self._joint_text(further[1]))
+        shown = None if further is None or pos is None else (pos.axes[further[0]].name, joint_text(further[1], s))
         self.guide.show_step(pos, self.current_step() if pos is not None else None, s.units.angle, self._verdict(), shown)
-
-    def _joint_text(self, deg: float) -> str:
-        unit = self.ctl.session.units.angle
-        return f"{deg * ANGLE_UNITS['deg'] / ANGLE_UNITS[unit]:g} {unit}"
 
     def _further(self) -> tuple[int, float] | None:
         """(axis, joint value in deg) of the further touch the diagnostics suggest for this positioner
@@ -205,7 +201,7 @@ class GuidedMode:
         self.go_to(k, row)
         said = (tr("{0}: one more touch at {1}; the panel above the tables says where") if self.guide.isVisible()
                 else tr("{0}: one more touch at {1}: touch it and type X Y Z"))
-        self.ctl.statusMessage.emit(said.format(axis.name, self._joint_text(deg)))
+        self.ctl.statusMessage.emit(said.format(axis.name, joint_text(deg, s)))
         return True
 
     def _verdict(self) -> Any | None:

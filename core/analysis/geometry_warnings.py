@@ -247,9 +247,9 @@ def further_touch(pos: Positioner, p_index: int, fit: PositionerFit, session: Se
 
 
 def joint_text(v_deg: float, session: Session) -> str:
-    """A rotary joint value (deg) in the session's angle unit: ``15 deg``, ``0.262 rad``."""
+    """A rotary joint value (deg) in the session's angle unit: ``15 deg``, ``22.5 deg`` (to 0.1 deg), ``0.262 rad``."""
     unit = session.units.angle
-    return f"{v_deg:.0f} deg" if unit == "deg" else f"{v_deg * math.pi / 180.0 / session.units.angle_to_rad:.3g} {unit}"
+    return f"{round(v_deg, 1) + 0.0:g} deg" if unit == "deg" else f"{v_deg * math.pi / 180.0 / session.units.angle_to_rad:.3g} {unit}"
 
 
 def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Block,

@@ -1791,7 +1791,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="238"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="70"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="73"/>
         <source>Add a {0} touch at {1}</source>
         <translation>Add a {0} touch at {1}</translation>
     </message>
@@ -2219,12 +2219,12 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="206"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="202"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}: one more touch at {1}; the panel above the tables says where</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="207"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="203"/>
         <source>{0}: one more touch at {1}: touch it and type X Y Z</source>
         <translation>{0}: one more touch at {1}: touch it and type X Y Z</translation>
     </message>
@@ -2958,33 +2958,43 @@ e.g. tilt, then turn</translation>
         <translation>could not solve: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="51"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="54"/>
         <source>Apply: {0}{1} {2} → {3}</source>
         <translation>Apply: {0}{1} {2} → {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="122"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="126"/>
         <source>One click changes this value (Undo takes it back)</source>
         <translation>One click changes this value (Undo takes it back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="115"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="118"/>
         <source>A new row for that touch, its readings empty: touch it and type what the pendant reads</source>
         <translation>A new row for that touch, its readings empty: touch it and type what the pendant reads</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="147"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="53"/>
+        <source>If {0}: {1}{2} → {3}</source>
+        <translation>If {0}: {1}{2} → {3}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="128"/>
+        <source>Only one of {0} is typed wrong: click this only if you know it is {1}</source>
+        <translation>Only one of {0} is typed wrong: click this only if you know it is {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/panels/verdict.py" line="155"/>
         <source>: suspect {0}</source>
         <translation>: suspect {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="148"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="156"/>
         <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation> (+{0} more)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="149"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="157"/>
         <source>✖ {0} {1}{2}{3}</source>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
@@ -3802,7 +3812,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="128"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="48"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="49"/>
         <source>track</source>
         <translation>track</translation>
     </message>
@@ -6017,7 +6027,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>A new row for that point: jog both robots to it and type what their pendants read</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="61"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="64"/>
         <source>Add a point near ({0})</source>
         <translation>Add a point near ({0})</translation>
     </message>

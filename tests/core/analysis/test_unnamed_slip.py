@@ -65,3 +65,15 @@ def test_the_reported_size_is_where_the_exact_deletions_start_to_name_the_touch(
     margin = min(d.chi2 for d in block.touches if d is not mine and d.checked) - mine.chi2
     assert (margin >= MARGIN_CHI2) == named
     assert margin == pytest.approx(MARGIN_CHI2 * factor**2, rel=0.15)
+
+
+def test_a_joint_value_reads_to_a_tenth_of_a_degree_or_in_the_sessions_unit():
+    """The guide, the verdict and the status line all write a further touch's joint value with ``joint_text``: a
+    midpoint keeps its half degree (the row typed for it says 22.5), a whole value has no decimals."""
+    from core.analysis.geometry_warnings import joint_text
+
+    s = _noise_free()
+    assert [joint_text(v, s) for v in (15.0, 22.5, 119.96, -0.04, -30.0)] == [
+        "15 deg", "22.5 deg", "120 deg", "0 deg", "-30 deg"]
+    s.units.angle = "rad"
+    assert joint_text(15.0, s) == f"{np.radians(15.0):.3g} rad" == "0.262 rad"

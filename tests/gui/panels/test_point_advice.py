@@ -118,6 +118,9 @@ def test_when_any_of_four_points_could_be_the_typo_the_point_that_tells_which_is
     assert not tab.results.point_advice.isVisibleTo(w)  # the verdict offers it
     button = banner.buttons[0]  # first, as the message says it first
     assert button.objectName() == "addTellingTouch" and button.text() == f"Add a point near ({near})"
+    offers = [b.text() for b in banner.buttons[1:]]  # "if it is this one": P4's tens digit among them, P3's too
+    assert "If P4: master Z \u2192 300.109" in offers and any(x.startswith("If P3: master Z \u2192 ") for x in offers)
+    assert not [x for x in offers if x.startswith("Apply")]
     qtbot.mouseClick(button, Qt.MouseButton.LeftButton)
     assert [x.label for x in w.ctl.session.pairs[0].touches] == ["P1", "P2", "P3", "P4", "P5"]
     assert w.ctl.session.pairs[0].touches[4].master == [None, None, None]

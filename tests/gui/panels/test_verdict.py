@@ -251,6 +251,13 @@ def test_an_ambiguous_positioner_verdict_offers_the_touch_that_tells_which(main_
     assert "one more touch of axis 'tilt' at 15 deg would tell which" in banner.label.text()
     button = banner.buttons[0]  # first, as the message says it first
     assert button.objectName() == "addTellingTouch" and button.text() == "Add a tilt touch at 15 deg"
+    # one correction per suspect, each offered as "if it is this one": only one of the four is typed wrong
+    offers = {b.text(): b.toolTip() for b in banner.buttons[1:]}
+    assert offers and all(b.objectName() == "applySuggestion" for b in banner.buttons[1:])
+    assert "If B1: Y \u2192 145.69" in offers  # the value meant for (the seeded slip was +10 in B1's Y)
+    assert all(text.startswith(("If B1: ", "If B2: ", "If B3: ", "If B4: ")) for text in offers)
+    assert all("Only one of B1, B2, B3, B4 is typed wrong: click this only if you know it is B" in tip
+               for tip in offers.values())
     assert not tab.guide.isVisible()
     button.click()
     tilt = w.ctl.session.positioners[0].axes[0].touches
