@@ -489,6 +489,10 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
         QT_TR_NOOP("{0}, {1}"),
         QT_TR_NOOP("{0}; {1}"),
     ),
+    "core/present/marks.py": (
+        QT_TR_NOOP("touch at {0} {1}"),
+        QT_TR_NOOP("touch here"),
+    ),
     "core/robot/abb.py": (
         QT_TR_NOOP("RWS connection lost ({0})"),
         QT_TR_NOOP("RWS error {0}: {1}"),

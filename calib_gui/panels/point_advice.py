@@ -23,9 +23,9 @@ from PySide6.QtWidgets import QHBoxLayout, QLabel, QPushButton, QVBoxLayout, QWi
 
 from calib_gui.core_text import shown
 from calib_gui.tr import tr
-from core.model.paths import SessionPath
+from core.present.marks import offered_point
 
-from .verdict import add_point_text, bad_verdicts
+from .verdict import add_point_text
 
 __all__ = ["AMBER", "PointAdvice", "suggested_point"]
 
@@ -34,16 +34,10 @@ AMBER = "#7a4f00"  # the diagnostics' warning colour
 
 def suggested_point(controller: Any, q: int) -> Any | None:
     """The hidden-slip warning to show for pair ``q`` (its point would find a typo that passes unseen), when the
-    diagnostics on screen are the session's, every enabled point is typed and the pair is not inconsistent (an
-    inconsistent pair's red verdict offers the point that tells which of its suspects is off); else None."""
+    diagnostics on screen are the session's (:func:`core.present.marks.offered_point` says when: every enabled
+    point typed, the pair not inconsistent); else None."""
     diag = controller.diagnostics if controller.diagnostics_current else None
-    s = controller.session
-    if diag is None or not 0 <= q < len(s.pairs) or any(t.enabled and not t.is_complete() for t in s.pairs[q].touches):
-        return None
-    where = str(SessionPath(pair=q))
-    if any(v.where == where for v in bad_verdicts(diag)):
-        return None
-    return next((w for w in diag.warnings if w.where == where and w.code == "hidden_slip" and w.further_point), None)
+    return offered_point(controller.session, diag, q)
 
 
 class PointAdvice(QWidget):

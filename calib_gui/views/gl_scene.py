@@ -75,6 +75,8 @@ class GLScene:
             pos = [segments(c.points) for c in scene.circles]
             col = [np.tile(c.rgba, (len(p), 1)) for c, p in zip(scene.circles, pos)]
             lines("circles", np.vstack(pos), np.vstack(col), 3.0)
+        if scene.marks:
+            lines("marks", np.vstack([segments(m.points) for m in scene.marks]), scene.marks[0].rgba, 2.5)
         if scene.axes:
             pos = np.vstack([np.vstack([[a.start, a.end], a.head]) for a in scene.axes])
             lines("axes", pos, scene.axes[0].rgba, 2.0)

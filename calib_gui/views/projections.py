@@ -38,7 +38,7 @@ LABEL_FONT = "DejaVu Sans"
 QUANTISE_POINTS = 1000
 COLOUR_LEVELS = 32
 #: Drawing order of the items (higher on top): points over their circles, labels on top.
-Z_ORDER = {"cones": 0, "circles": 1, "axes": 2, "triads": 3, "points": 4, "cloud": 4, "leaders": 5, "labels": 6}
+Z_ORDER = {"cones": 0, "circles": 1, "axes": 2, "triads": 3, "points": 4, "cloud": 4, "marks": 5, "leaders": 5, "labels": 6}
 #: Items each projection makes ahead, hidden, one per event-loop turn after the view is built (what a
 #: two-axis positioner's scene draws): made while the first scene is drawn they stalled the event loop
 #: ~0.4 s (pyqtgraph's ``PlotDataItem``/``TextItem`` constructors and ``addItem``, ~10-20 ms each).
@@ -146,6 +146,7 @@ class Projections:
             shared["axes"] = nan_join(polys)
         shared["triads"] = [nan_join([t.segments()[axis] for t in scene.triads]) for axis in range(3)] if scene.triads else []
         shared["circles"] = [np.asarray(c.points, float) for c in scene.circles]
+        shared["marks"] = nan_join([m.points for m in scene.marks]) if scene.marks else None
         shared["cloud"] = len(scene.points) > QUANTISE_POINTS
         if shared["cloud"]:
             shared["groups"] = point_groups if point_groups is not None else self.point_groups(scene)
@@ -173,6 +174,8 @@ class Projections:
         if shared["axes"] is not None:
             drawn["axes"] = curve("axes", shared["axes"], scene.axes[0].rgba, 1.5)
         drawn["triads"] = [curve("triads", xyz, TRIAD_RGBA[axis], 2.5) for axis, xyz in enumerate(shared["triads"])]
+        if shared["marks"] is not None:  # over the points: the target may sit on a touch
+            drawn["marks"] = curve("marks", shared["marks"], scene.marks[0].rgba, 2.0)
         if shared["cloud"]:
             sorted_points, groups = shared["groups"]
             item = self._pooled(name, pool, used, "cloud", lambda: PointCloudItem(POINT_SIZE))

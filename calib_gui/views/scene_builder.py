@@ -11,13 +11,14 @@ GUI never edits.
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from PySide6.QtCore import QCoreApplication, QDeadlineTimer, QObject, QRunnable, QThreadPool, Signal
 
 from calib_gui.session.gc_pause import collector_paused
 from core.calibration.results import Results
+from core.present.marks import Wanted
 from core.present.scene import Scene, build_scene
 
 __all__ = ["SceneBuilder", "SceneGeometry"]
@@ -27,15 +28,17 @@ Prepare = Callable[[Scene], object]
 
 
 class _Job(QRunnable):
-    def __init__(self, results: Results, ticket: int, relay: SceneBuilder, prepare: Prepare | None) -> None:
+    def __init__(self, results: Results, ticket: int, relay: SceneBuilder, prepare: Prepare | None,
+                 wanted: Sequence[Wanted] = ()) -> None:
         super().__init__()
         self._results, self._ticket, self._relay, self._prepare = results, ticket, relay, prepare
+        self._wanted = tuple(wanted)
 
     def run(self) -> None:  # worker thread
         prepared = None
         try:
             with collector_paused(freeze_after=True):  # see calib_gui.session.gc_pause
-                scene, error = build_scene(self._results.session, self._results), None
+                scene, error = build_scene(self._results.session, self._results, wanted=self._wanted), None
                 if self._prepare is not None:
                     prepared = self._prepare(scene)
         except Exception as exc:  # noqa: BLE001 - reported on the GUI thread
@@ -63,11 +66,11 @@ class SceneBuilder(QObject):
     def busy(self) -> bool:
         return self._busy
 
-    def build(self, results: Results, done: Done, prepare: Prepare | None = None) -> None:
+    def build(self, results: Results, done: Done, prepare: Prepare | None = None, wanted: Sequence[Wanted] = ()) -> None:
         self._ticket += 1
         self._busy = True
         self._callback = done
-        QThreadPool.globalInstance().start(_Job(results, self._ticket, self, prepare))
+        QThreadPool.globalInstance().start(_Job(results, self._ticket, self, prepare, wanted))
 
     def cancel(self) -> None:
         """Forget the running request (a scene built on the GUI thread replaced it)."""

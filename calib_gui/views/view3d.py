@@ -13,7 +13,7 @@ Importing this module before the ``QApplication`` exists shares OpenGL contexts
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -24,6 +24,7 @@ from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
 from calib_gui.tr import tr
 from core.calibration.results import Results
+from core.present.marks import Wanted
 from core.present.scene import Scene, build_scene
 
 from .drawing import notes_text
@@ -209,8 +210,9 @@ class View3D(QWidget):
         step(0)
 
     def show_results(self, results: Results, done: Callable[[Exception | None], None], *,
-                     background: bool = True) -> bool:
-        """Build the scene of ``results`` (of ``results.session``) and draw it as :meth:`set_scene` does.
+                     background: bool = True, wanted: Sequence[Wanted] = ()) -> bool:
+        """Build the scene of ``results`` (of ``results.session``), with a target at each touch in ``wanted``
+        (:func:`core.present.marks.wanted_touches`), and draw it as :meth:`set_scene` does.
 
         A session of more than :data:`BACKGROUND_SCENE_TOUCHES` touches is built on a worker thread
         (``background=False``: here, e.g. to flush before a screenshot) and drawn in steps
@@ -225,11 +227,11 @@ class View3D(QWidget):
                 self._prepared = prepared if isinstance(prepared, dict) else {}
                 self._draw_in_steps(scene, lambda: done(None))
 
-            self._builder.build(results, drawn, self._prepare_scene)
+            self._builder.build(results, drawn, self._prepare_scene, wanted)
             return True
         self._builder.cancel()
         try:
-            scene = build_scene(results.session, results)
+            scene = build_scene(results.session, results, wanted=wanted)
         except Exception as exc:  # noqa: BLE001 - the caller reports it (the rest of the window keeps working)
             done(exc)
             return False

@@ -18,6 +18,7 @@ from typing import Any
 from PySide6.QtCore import QTimer
 
 from calib_gui.tr import tr
+from core.present.marks import Wanted, wanted_touches
 from core.present.scene import build_scene, scene_keys
 
 from ..controller import SessionController
@@ -51,6 +52,8 @@ class SceneUpdates:
         self._scene_timer.timeout.connect(self._update_scene)
         self._scene_pending = False
         self._reframe = False
+        self.wanted: tuple[Wanted, ...] = ()  # the touches the diagnostics ask for, marked in the scene
+        self.ctl.diagnosticsChanged.connect(self._diagnostics_arrived)
         self.ctl.sessionReplaced.connect(self._new_session_loaded)
         self.ctl.worldChanged.connect(self._world_changed)
         self.ctl.resultsChanged.connect(lambda _r: self._scene_timer.start())
@@ -77,11 +80,11 @@ class SceneUpdates:
                 # the new scene frames the focus: framing the old one first only repainted it (while a worker
                 # built the new one, fighting over the GIL: ~100-250 ms with 10,000 touches)
                 self.view3d.set_focus(self.focus_key(), frame=False)
-                self.view3d.show_results(results, self._scene_drawn, background=background)
+                self.view3d.show_results(results, self._scene_drawn, background=background, wanted=self.wanted)
                 return
             if hasattr(self.view3d, "set_focus"):
                 self.view3d.set_focus(self.focus_key())
-            self.view3d.set_scene(build_scene(self.ctl.session, results))
+            self.view3d.set_scene(build_scene(self.ctl.session, results, wanted=self.wanted))
         except Exception as exc:  # noqa: BLE001 - the rest of the window keeps working
             self._scene_drawn(exc)
             return
@@ -107,7 +110,19 @@ class SceneUpdates:
     def _world_changed(self, _world: str) -> None:
         self._reframe = True  # every coordinate moved: frame the cell again once it is drawn
 
+    def _diagnostics_arrived(self, diagnostics: Any) -> None:
+        """Mark the touches the new diagnostics ask for: a new scene when they differ from those marked (until
+        then the last ones stay, placed on each new result: typing a reading does not make them blink)."""
+        if diagnostics is None:  # dropped (the touches moved), failed, or no results: nothing is asked for
+            wanted: tuple[Wanted, ...] = ()
+        else:
+            wanted = wanted_touches(self.ctl.session, diagnostics) if self.ctl.diagnostics_current else self.wanted
+        if wanted != self.wanted:
+            self.wanted = wanted
+            self._scene_timer.start()
+
     def _new_session_loaded(self) -> None:
+        self.wanted = ()  # another cell: its own diagnostics will say
         self._reframe = True  # frame the new cell once its scene is drawn
         self._scene_timer.start()
 

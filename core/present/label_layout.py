@@ -14,8 +14,8 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-#: Which labels are placed first when space is short: frames, then axes, then touches.
-LABEL_PRIORITY = {"frame": 0, "axis": 1, "point": 2}
+#: Which labels are placed first when space is short: a touch asked for, frames, axes, then touches.
+LABEL_PRIORITY = {"mark": -1, "frame": 0, "axis": 1, "point": 2}
 #: Where a label box may go around its anchor, as (dx, dy) in units of (box width, box height) plus
 #: the gap: right-above first (as a plotted point's label), then the other corners, then centred (above or below:
 #: slid along the area's edge when it would cross it, so a touch at the edge keeps its label over it).
@@ -82,7 +82,7 @@ def layout_labels(anchors: NDArray[np.float64], sizes: NDArray[np.float64], kind
     sizes : array-like, shape (N, 2)
         Width and height of each label's text box in pixels.
     kinds : list of str, optional
-        Each label's kind ('frame', 'axis', 'point'): sets the order.
+        Each label's kind ('mark', 'frame', 'axis', 'point'): sets the order.
     area : (x, y, width, height), optional
         The drawing area; boxes must lie inside it.
     gap : float

@@ -3,7 +3,8 @@
 :func:`build_scene` turns a :class:`~core.model.session.Session` and its
 :class:`~core.solve.Results` into a frozen :class:`Scene`: touched points
 coloured by residual, fitted circles, axis arrows, frame triads, labels and
-uncertainty cones, all in ONE frame (the world robot's base by default).  The
+uncertainty cones, and a target where the diagnostics ask for one more touch
+(:mod:`core.present.marks`), all in ONE frame (the world robot's base by default).  The
 GUI's 3-D view (``calib_gui.views.view3d``) only hands these arrays to its plot
 items, so everything drawn is testable headless.
 
@@ -18,6 +19,7 @@ in :mod:`core.present.scene_items`; this module re-exports them.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -26,11 +28,13 @@ from core.calibration.positioner_model import joint_transform
 from core.geometry.transforms import Transform, Vector3, apply
 from core.model.session import Session
 from core.note import Note
+from core.present.marks import Wanted, wanted_position
 from core.present.scene_items import AXIS_RGBA as AXIS_RGBA  # the items and colours, re-exported: importers use core.present.scene
 from core.present.scene_items import CIRCLE_RGBA as CIRCLE_RGBA
 from core.present.scene_items import CONE_RGBA as CONE_RGBA
 from core.present.scene_items import GREY as GREY
 from core.present.scene_items import LABEL_RGBA as LABEL_RGBA
+from core.present.scene_items import MARK_RGBA as MARK_RGBA
 from core.present.scene_items import MAX_CONE_HALF_ANGLE as MAX_CONE_HALF_ANGLE
 from core.present.scene_items import RESIDUAL_FULL_SCALE as RESIDUAL_FULL_SCALE
 from core.present.scene_items import RGBA as RGBA
@@ -52,6 +56,8 @@ from core.solve import Results
 
 #: Notes of what is drawn in its measuring robot's base, because that robot is not placed in the world.
 POSITIONER_IN_OWN_BASE = "positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"
+#: The radius of the rings that mark a touch the diagnostics ask for.
+MARK_RADIUS_MM = 25.0
 PAIR_IN_OWN_BASE = "pair {0} is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"
 
 # -- the scene ---------------------------------------------------------------------------
@@ -74,6 +80,7 @@ class _Builder:
     triads: list[Triad] = field(default_factory=list)
     labels: list[Label] = field(default_factory=list)
     cones: list[Cone] = field(default_factory=list)
+    marks: list[Polyline] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     local: list[str] = field(default_factory=list)
     cone_specs: list[tuple[str, Vector3, Vector3, float, float]] = field(default_factory=list)  # name, apex, u, length, sigma
@@ -213,6 +220,23 @@ class _Builder:
             self.add_point(apply(T, np.asarray(t.master, float)), f"{key}/{t.label or i + 1}", text, t.enabled, res,
                            math.sqrt(2.0) * self.session.sigma(t.alignment))
 
+    def add_wanted(self, wanted: Wanted, keys: dict[str, str]) -> None:
+        """A target where ``wanted`` is (:mod:`core.present.marks`): three rings of :data:`MARK_RADIUS_MM` about it
+        (a circle with a cross in each projection) and its label."""
+        found = wanted_position(self.session, self.results, wanted)
+        key = keys.get(wanted.where.split(".")[0])
+        if found is None or key is None:
+            return
+        robot, xyz, text = found
+        centre = apply(self.to_scene(robot, key, "pair" if wanted.point is not None else "positioner"), xyz)
+        r = MARK_RADIUS_MM / self.session.units.length_to_mm
+        for u, v in ((0, 1), (0, 2), (1, 2)):
+            ring = circle_polyline(centre, np.eye(3)[u], np.eye(3)[v], r, 24)
+            self.marks.append(Polyline(f"{key}/wanted", _frozen(ring), MARK_RGBA))
+        self.labels.append(Label(text, _frozen(centre + r * np.array([1.0, 1.0, 1.0]) / math.sqrt(3.0)), "mark", MARK_RGBA))
+        # in the legend too: a narrow projection (1280 px wide) has no room for the label beside the target
+        self.notes.append(Note("violet target ({0}): {1}, as the results ask", key, text))
+
     def add_cones(self, factor: float) -> None:
         """Cones of the collected axis directions, and the axis labels that state their sigma."""
         for name, apex, u, length, sig in self.cone_specs:
@@ -262,6 +286,7 @@ class _Builder:
             point_residual=_frozen(np.array(self.residual, dtype=float)),
             point_names=tuple(self.names),
             circles=tuple(self.circles), axes=tuple(self.axes), triads=tuple(self.triads), labels=tuple(self.labels),
+            marks=tuple(self.marks),
             cones=tuple(self.cones), frame=self.scene_frame, units=self.session.units.length,
             cone_exaggeration=float(factor), local=tuple(self.local), notes=tuple(self.notes),
         )
@@ -272,7 +297,7 @@ def _placed_xyz(xyz: list) -> bool:
 
 
 def build_scene(session: Session, results: Results, *, world: bool = True,
-                cone_exaggeration: float | None = None) -> Scene:
+                cone_exaggeration: float | None = None, wanted: Sequence[Wanted] = ()) -> Scene:
     """The scene of ``session`` and its ``results`` (see the module docstring).
 
     Parameters
@@ -291,6 +316,9 @@ def build_scene(session: Session, results: Results, *, world: bool = True,
         Factor from the direction's 1-sigma to the drawn cone half angle.
         Default: the largest of 1, 2, 5, 10, ... keeping the widest cone
         within 8 deg (:func:`nice_exaggeration`).
+    wanted : sequence of Wanted, optional
+        The touches the diagnostics ask for (:func:`core.present.marks.wanted_touches`), each drawn as a
+        target with its label (``Scene.marks``); those that cannot be placed are left out.
 
     Returns
     -------
@@ -302,6 +330,9 @@ def build_scene(session: Session, results: Results, *, world: bool = True,
         b.add_positioner(idx, key, f"{key} " if len(pos_keys) > 1 else "")
     for q, key in enumerate(pair_keys):
         b.add_pair(q, key)
+    keys = {f"positioners[{i}]": k for i, k in enumerate(pos_keys)} | {f"pairs[{q}]": k for q, k in enumerate(pair_keys)}
+    for w in wanted:
+        b.add_wanted(w, keys)
     factor = cone_exaggeration if cone_exaggeration is not None else nice_exaggeration([c[4] for c in b.cone_specs])
     b.add_cones(factor)
     b.add_robots()

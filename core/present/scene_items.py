@@ -32,6 +32,8 @@ CONE_RGBA: RGBA = (1.0, 0.6, 0.1, 0.30)
 LABEL_RGBA: RGBA = (0.95, 0.95, 0.95, 1.0)
 #: Triad axis colours: X red, Y green, Z blue.
 TRIAD_RGBA: tuple[RGBA, RGBA, RGBA] = ((1.0, 0.1, 0.1, 1.0), (0.1, 0.9, 0.1, 1.0), (0.2, 0.3, 1.0, 1.0))
+#: The target of a touch the diagnostics ask for (:mod:`core.present.marks`): on no colormap, circle or triad.
+MARK_RGBA: RGBA = (0.62, 0.42, 1.0, 1.0)
 #: Drawn cone half angles are clamped to this (rad) whatever the exaggeration.
 MAX_CONE_HALF_ANGLE = math.radians(30.0)
 
@@ -79,7 +81,8 @@ class Triad:
 
 @dataclass(frozen=True, eq=False)
 class Label:
-    """Text at a point; ``kind`` is 'frame' (triads), 'axis' (at arrow tips) or 'point' (touch labels).
+    """Text at a point; ``kind`` is 'frame' (triads), 'axis' (at arrow tips), 'point' (touch labels) or 'mark'
+    (a touch the diagnostics ask for).
 
     ``urgency`` orders labels of one kind when space is short: a touch's
     residual in sigma, so the red touch keeps its name where the rest crowd.
@@ -130,6 +133,7 @@ class Scene:
     triads: tuple[Triad, ...] = ()
     labels: tuple[Label, ...] = ()
     cones: tuple[Cone, ...] = ()
+    marks: tuple[Polyline, ...] = ()  # targets of the touches the diagnostics ask for: three rings about each
     frame: str | None = None  # robot whose base the scene is in (None: each item in its robot's base)
     units: str = "mm"
     cone_exaggeration: float = 1.0
@@ -156,6 +160,7 @@ class Scene:
         parts += [np.vstack([a.start, a.end, a.head]) for a in self.axes]
         parts += [t.segments().reshape(-1, 3) for t in self.triads]
         parts += [c.vertices for c in self.cones]
+        parts += [m.points for m in self.marks]
         parts += [lab.xyz.reshape(1, 3) for lab in self.labels]
         return np.vstack(parts) if parts else np.zeros((0, 3))
 
@@ -177,6 +182,7 @@ class Scene:
         parts += [np.vstack([a.start, a.end, a.head]) for a in self.axes if mine(a.name)]
         parts += [t.segments().reshape(-1, 3) for t in self.triads if mine(t.name)]
         parts += [c.vertices for c in self.cones if mine(c.name)]
+        parts += [m.points for m in self.marks if mine(m.name)]
         v = np.vstack(parts)
         if len(v) == 0:
             return None

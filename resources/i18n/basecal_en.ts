@@ -502,7 +502,7 @@
         <translation>{0}[*] — BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/scene.py" line="96"/>
+        <location filename="../../calib_gui/window/scene.py" line="99"/>
         <source>3D view not updated: {0}</source>
         <extracomment>The 3D view is redrawn this long after the last result (one redraw per pause in typing; a redraw itself takes ~5-10 ms in the 2-D fallback, ~4 ms with OpenGL, on the sample cells).</extracomment>
         <translation>3D view not updated: {0}</translation>
@@ -827,19 +827,19 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>OpenGL unavailable (the OpenGL context cannot be made current): showing 2-D projections</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/view3d.py" line="164"/>
+        <location filename="../../calib_gui/views/view3d.py" line="165"/>
         <source>touch labels: the first {0} drawn, {1} more hidden (too many to place)</source>
         <extracomment>More labelled touches than this and touch labels are left out unless asked for (they hide each other). Even with every touch labelled, at most this many touch labels are drawn (the rest are counted in the notes): placing them without overlap grows with their number, and thousands could never be read anyway. Scenes of sessions with more touches than this are built on a worker thread (see show_results). Pause (ms) between the projections of a scene drawn in steps: a real timer, so that timers already due (and input) run in between, not only the paint (a 0-ms one ran before them). Room around what is framed (the active positioner or pair): its box grows by this factor. Touch labels: None = only when there are few (see set_point_labels).</extracomment>
         <translation>touch labels: the first {0} drawn, {1} more hidden (too many to place)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/view3d.py" line="167"/>
+        <location filename="../../calib_gui/views/view3d.py" line="168"/>
         <source>touch labels hidden ({0} touches): View &gt; Label every touch</source>
         <translation>touch labels hidden ({0} touches): View &gt; Label every touch</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/view3d.py" line="401"/>
-        <location filename="../../calib_gui/views/view3d.py" line="407"/>
+        <location filename="../../calib_gui/views/view3d.py" line="403"/>
+        <location filename="../../calib_gui/views/view3d.py" line="409"/>
         <source>labels left out where they would overlap: </source>
         <translation>labels left out where they would overlap: </translation>
     </message>
@@ -880,22 +880,27 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>world=False: each positioner is drawn in its measuring robot&apos;s base, each pair in its master&apos;s base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="26"/>
+        <location filename="../../calib_gui/views/drawing.py" line="24"/>
+        <source>violet target ({0}): {1}, as the results ask</source>
+        <translation>violet target ({0}): {1}, as the results ask</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/views/drawing.py" line="27"/>
         <source>{0} (sigma {1}, cone x{2:g})</source>
         <translation>{0} (sigma {1}, cone x{2:g})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="74"/>
+        <location filename="../../calib_gui/views/drawing.py" line="75"/>
         <source>Frame: {0}&apos;s base</source>
         <translation>Frame: {0}&apos;s base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="74"/>
+        <location filename="../../calib_gui/views/drawing.py" line="75"/>
         <source>Frame: each robot&apos;s own base</source>
         <translation>Frame: each robot&apos;s own base</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/drawing.py" line="75"/>
+        <location filename="../../calib_gui/views/drawing.py" line="76"/>
         <source>Points: green = residual 0, red = {0:g} sigma or more; hollow grey = disabled</source>
         <translation>Points: green = residual 0, red = {0:g} sigma or more; hollow grey = disabled</translation>
     </message>
@@ -1220,7 +1225,7 @@ and guide the touches one by one</translation>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="543"/>
+        <location filename="../../calib_gui/core_notes.py" line="547"/>
         <location filename="../../calib_gui/panels/device_dock.py" line="154"/>
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1965,7 +1970,7 @@ and guide the touches one by one</translation>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="158"/>
         <location filename="../../calib_gui/core_notes.py" line="459"/>
-        <location filename="../../calib_gui/core_notes.py" line="531"/>
+        <location filename="../../calib_gui/core_notes.py" line="535"/>
         <location filename="../../calib_gui/panels/results.py" line="160"/>
         <source>none</source>
         <extracomment>PASS / FAIL / &quot;&quot; per quantity, as shown (for tests and reports).</extracomment>
@@ -2178,7 +2183,7 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/where.py" line="270"/>
-        <location filename="../../calib_gui/views/drawing.py" line="25"/>
+        <location filename="../../calib_gui/views/drawing.py" line="26"/>
         <source>{0} (world)</source>
         <translation>{0} (world)</translation>
     </message>
@@ -4739,7 +4744,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="437"/>
-        <location filename="../../calib_gui/core_notes.py" line="523"/>
+        <location filename="../../calib_gui/core_notes.py" line="527"/>
         <source>axis</source>
         <translation>axis</translation>
     </message>
@@ -4994,669 +4999,679 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="493"/>
+        <source>touch at {0} {1}</source>
+        <translation>touch at {0} {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="494"/>
+        <source>touch here</source>
+        <translation>touch here</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="497"/>
         <source>RWS connection lost ({0})</source>
         <translation>RWS connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="494"/>
+        <location filename="../../calib_gui/core_notes.py" line="498"/>
         <source>RWS error {0}: {1}</source>
         <translation>RWS error {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="495"/>
+        <location filename="../../calib_gui/core_notes.py" line="499"/>
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS refused the login (user/password?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="496"/>
+        <location filename="../../calib_gui/core_notes.py" line="500"/>
         <source>RWS: {0}</source>
         <translation>RWS: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="497"/>
+        <location filename="../../calib_gui/core_notes.py" line="501"/>
         <source>expected an abb:// URL</source>
         <translation>expected an abb:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="498"/>
+        <location filename="../../calib_gui/core_notes.py" line="502"/>
         <source>expected an ms-robtargets answer, got {0!r}</source>
         <translation>expected an ms-robtargets answer, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499"/>
+        <location filename="../../calib_gui/core_notes.py" line="503"/>
         <source>external axes: expected 6 finite numbers, got {0}</source>
         <translation>external axes: expected 6 finite numbers, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500"/>
+        <location filename="../../calib_gui/core_notes.py" line="504"/>
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>is Robot Web Services reachable (WAN port)?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="501"/>
+        <location filename="../../calib_gui/core_notes.py" line="505"/>
         <source>malformed robtarget answer: {0}</source>
         <translation>malformed robtarget answer: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="502"/>
+        <location filename="../../calib_gui/core_notes.py" line="506"/>
         <source>malformed robtarget: {0}</source>
         <translation>malformed robtarget: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="503"/>
+        <location filename="../../calib_gui/core_notes.py" line="507"/>
         <source>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="504"/>
+        <location filename="../../calib_gui/core_notes.py" line="508"/>
         <source>orientation: expected 4 finite numbers q1..q4, got {0}</source>
         <translation>orientation: expected 4 finite numbers q1..q4, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="505"/>
+        <location filename="../../calib_gui/core_notes.py" line="509"/>
         <source>orientation: quaternion norm is {0:.6f}, not 1</source>
         <translation>orientation: quaternion norm is {0:.6f}, not 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="506"/>
+        <location filename="../../calib_gui/core_notes.py" line="510"/>
         <source>position: expected 3 finite numbers, got {0}</source>
         <translation>position: expected 3 finite numbers, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="507"/>
+        <location filename="../../calib_gui/core_notes.py" line="511"/>
         <source>robtarget answer lacks &apos;{0}&apos;</source>
         <translation>robtarget answer lacks &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="510"/>
-        <location filename="../../calib_gui/core_notes.py" line="621"/>
+        <location filename="../../calib_gui/core_notes.py" line="514"/>
+        <location filename="../../calib_gui/core_notes.py" line="625"/>
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="511"/>
+        <location filename="../../calib_gui/core_notes.py" line="515"/>
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>no answer for {0:g} s (controller hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="512"/>
+        <location filename="../../calib_gui/core_notes.py" line="516"/>
         <source>no reading within {0:g} s (state {1})</source>
         <translation>no reading within {0:g} s (state {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="513"/>
-        <location filename="../../calib_gui/core_notes.py" line="582"/>
+        <location filename="../../calib_gui/core_notes.py" line="517"/>
+        <location filename="../../calib_gui/core_notes.py" line="586"/>
         <source>robot URL must not be empty</source>
         <translation>robot URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="516"/>
+        <location filename="../../calib_gui/core_notes.py" line="520"/>
         <source>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</source>
         <translation>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="519"/>
+        <location filename="../../calib_gui/core_notes.py" line="523"/>
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY closed the connection</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="520"/>
+        <location filename="../../calib_gui/core_notes.py" line="524"/>
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY closed the connection at once</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="521"/>
+        <location filename="../../calib_gui/core_notes.py" line="525"/>
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="522"/>
+        <location filename="../../calib_gui/core_notes.py" line="526"/>
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="524"/>
+        <location filename="../../calib_gui/core_notes.py" line="528"/>
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="525"/>
+        <location filename="../../calib_gui/core_notes.py" line="529"/>
         <source>cannot read field {0!r} (expected NAME number)</source>
         <translation>cannot read field {0!r} (expected NAME number)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="526"/>
+        <location filename="../../calib_gui/core_notes.py" line="530"/>
         <source>expected a KRL structure in braces, got {0!r}</source>
         <translation>expected a KRL structure in braces, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="527"/>
+        <location filename="../../calib_gui/core_notes.py" line="531"/>
         <source>expected a kuka:// URL</source>
         <translation>expected a kuka:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="528"/>
+        <location filename="../../calib_gui/core_notes.py" line="532"/>
         <source>field {0} appears twice</source>
         <translation>field {0} appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="529"/>
+        <location filename="../../calib_gui/core_notes.py" line="533"/>
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="530"/>
+        <location filename="../../calib_gui/core_notes.py" line="534"/>
         <source>no {0} in the pose (fields: {1})</source>
         <translation>no {0} in the pose (fields: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="532"/>
+        <location filename="../../calib_gui/core_notes.py" line="536"/>
         <source>option &apos;var&apos;: not a KRL variable name: {0!r}</source>
         <translation>option &apos;var&apos;: not a KRL variable name: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="533"/>
+        <location filename="../../calib_gui/core_notes.py" line="537"/>
         <source>pose values must be finite</source>
         <translation>pose values must be finite</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="534"/>
+        <location filename="../../calib_gui/core_notes.py" line="538"/>
         <source>the structure has no fields</source>
         <translation>the structure has no fields</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="535"/>
+        <location filename="../../calib_gui/core_notes.py" line="539"/>
         <source>{0} is a joint value ({1}), not a pose; read $POS_ACT</source>
         <translation>{0} is a joint value ({1}), not a pose; read $POS_ACT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="536"/>
+        <location filename="../../calib_gui/core_notes.py" line="540"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="539"/>
+        <location filename="../../calib_gui/core_notes.py" line="543"/>
         <source>cannot connect to port {0} ({1})</source>
         <translation>cannot connect to port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="540"/>
-        <location filename="../../calib_gui/core_notes.py" line="569"/>
+        <location filename="../../calib_gui/core_notes.py" line="544"/>
+        <location filename="../../calib_gui/core_notes.py" line="573"/>
         <source>connection refused on port {0}</source>
         <translation>connection refused on port {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="541"/>
+        <location filename="../../calib_gui/core_notes.py" line="545"/>
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="542"/>
+        <location filename="../../calib_gui/core_notes.py" line="546"/>
         <source>unknown host name</source>
         <translation>unknown host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="546"/>
+        <location filename="../../calib_gui/core_notes.py" line="550"/>
         <source>cell &apos;{0}&apos; already exists with {1}={2:g}</source>
         <translation>cell &apos;{0}&apos; already exists with {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="547"/>
+        <location filename="../../calib_gui/core_notes.py" line="551"/>
         <source>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</source>
         <translation>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="548"/>
+        <location filename="../../calib_gui/core_notes.py" line="552"/>
         <source>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</source>
         <translation>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="549"/>
+        <location filename="../../calib_gui/core_notes.py" line="553"/>
         <source>connection lost (simulated)</source>
         <translation>connection lost (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="550"/>
+        <location filename="../../calib_gui/core_notes.py" line="554"/>
         <source>connection refused (simulated)</source>
         <translation>connection refused (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="551"/>
+        <location filename="../../calib_gui/core_notes.py" line="555"/>
         <source>expected 2 finite joint values (tilt, turn), got {0}</source>
         <translation>expected 2 finite joint values (tilt, turn), got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="552"/>
+        <location filename="../../calib_gui/core_notes.py" line="556"/>
         <source>expected a sim:// URL</source>
         <translation>expected a sim:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="553"/>
+        <location filename="../../calib_gui/core_notes.py" line="557"/>
         <source>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</source>
         <translation>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="554"/>
+        <location filename="../../calib_gui/core_notes.py" line="558"/>
         <source>option &apos;seed&apos;: must be a whole number</source>
         <translation>option &apos;seed&apos;: must be a whole number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="555"/>
+        <location filename="../../calib_gui/core_notes.py" line="559"/>
         <source>option &apos;tol&apos;: must be &gt; 0</source>
         <translation>option &apos;tol&apos;: must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="556"/>
+        <location filename="../../calib_gui/core_notes.py" line="560"/>
         <source>unknown fault {0!r} (use {1})</source>
         <translation>unknown fault {0!r} (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="559"/>
+        <location filename="../../calib_gui/core_notes.py" line="563"/>
         <source>external axis {0} is not in use on this controller</source>
         <translation>external axis {0} is not in use on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="560"/>
+        <location filename="../../calib_gui/core_notes.py" line="564"/>
         <source>no external axis &apos;{0}&apos; (the controller reports {1})</source>
         <translation>no external axis &apos;{0}&apos; (the controller reports {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="561"/>
+        <location filename="../../calib_gui/core_notes.py" line="565"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos;</source>
         <translation>the controller reports no external axes, so there is no &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="562"/>
+        <location filename="../../calib_gui/core_notes.py" line="566"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</source>
         <translation>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="565"/>
+        <location filename="../../calib_gui/core_notes.py" line="569"/>
         <source>RTDE connection lost</source>
         <translation>RTDE connection lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="566"/>
+        <location filename="../../calib_gui/core_notes.py" line="570"/>
         <source>RTDE read failed ({0})</source>
         <translation>RTDE read failed ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="567"/>
+        <location filename="../../calib_gui/core_notes.py" line="571"/>
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="568"/>
+        <location filename="../../calib_gui/core_notes.py" line="572"/>
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>cannot connect to RTDE port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="570"/>
+        <location filename="../../calib_gui/core_notes.py" line="574"/>
         <source>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</source>
         <translation>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="571"/>
+        <location filename="../../calib_gui/core_notes.py" line="575"/>
         <source>expected a ur:// URL</source>
         <translation>expected a ur:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="572"/>
+        <location filename="../../calib_gui/core_notes.py" line="576"/>
         <source>is the controller on and RTDE reachable?</source>
         <translation>is the controller on and RTDE reachable?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="573"/>
+        <location filename="../../calib_gui/core_notes.py" line="577"/>
         <source>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</source>
         <translation>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="576"/>
+        <location filename="../../calib_gui/core_notes.py" line="580"/>
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>host name {0!r}: expected one word of visible characters</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="577"/>
+        <location filename="../../calib_gui/core_notes.py" line="581"/>
         <source>missing host name</source>
         <translation>missing host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="578"/>
+        <location filename="../../calib_gui/core_notes.py" line="582"/>
         <source>option &apos;{0}&apos;: expected a number, got {1!r}</source>
         <translation>option &apos;{0}&apos;: expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="579"/>
+        <location filename="../../calib_gui/core_notes.py" line="583"/>
         <source>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</source>
         <translation>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="580"/>
+        <location filename="../../calib_gui/core_notes.py" line="584"/>
         <source>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</source>
         <translation>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="581"/>
+        <location filename="../../calib_gui/core_notes.py" line="585"/>
         <source>port must be a number 0-65535</source>
         <translation>port must be a number 0-65535</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="583"/>
+        <location filename="../../calib_gui/core_notes.py" line="587"/>
         <source>unknown controller scheme &apos;{0}&apos; (use {1})</source>
         <translation>unknown controller scheme &apos;{0}&apos; (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="584"/>
+        <location filename="../../calib_gui/core_notes.py" line="588"/>
         <source>unknown option &apos;{0}&apos; (allowed: {1})</source>
         <translation>unknown option &apos;{0}&apos; (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="587"/>
+        <location filename="../../calib_gui/core_notes.py" line="591"/>
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="588"/>
+        <location filename="../../calib_gui/core_notes.py" line="592"/>
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 instance {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="589"/>
+        <location filename="../../calib_gui/core_notes.py" line="593"/>
         <source>answer has {0} data bytes, its header says {1}</source>
         <translation>answer has {0} data bytes, its header says {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="590"/>
+        <location filename="../../calib_gui/core_notes.py" line="594"/>
         <source>answer of {0} bytes is shorter than the 32-byte header</source>
         <translation>answer of {0} bytes is shorter than the 32-byte header</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="591"/>
+        <location filename="../../calib_gui/core_notes.py" line="595"/>
         <source>answer to request {0}, expected {1}</source>
         <translation>answer to request {0}, expected {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="592"/>
+        <location filename="../../calib_gui/core_notes.py" line="596"/>
         <source>answer to service 0x{0:02x}, expected 0x{1:02x}</source>
         <translation>answer to service 0x{0:02x}, expected 0x{1:02x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="593"/>
+        <location filename="../../calib_gui/core_notes.py" line="597"/>
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>cannot reach UDP port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="594"/>
+        <location filename="../../calib_gui/core_notes.py" line="598"/>
         <source>controller error: status 0x{0:02x}, added status 0x{1:04x}</source>
         <translation>controller error: status 0x{0:02x}, added status 0x{1:04x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="595"/>
+        <location filename="../../calib_gui/core_notes.py" line="599"/>
         <source>expected a yaskawa:// URL</source>
         <translation>expected a yaskawa:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="596"/>
+        <location filename="../../calib_gui/core_notes.py" line="600"/>
         <source>expected at least 6 axis values, got {0}</source>
         <translation>expected at least 6 axis values, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="597"/>
+        <location filename="../../calib_gui/core_notes.py" line="601"/>
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="598"/>
+        <location filename="../../calib_gui/core_notes.py" line="602"/>
         <source>not a robot-control answer (ACK {0}, division {1})</source>
         <translation>not a robot-control answer (ACK {0}, division {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="599"/>
+        <location filename="../../calib_gui/core_notes.py" line="603"/>
         <source>not an HSES answer (starts with {0!r})</source>
         <translation>not an HSES answer (starts with {0!r})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="600"/>
+        <location filename="../../calib_gui/core_notes.py" line="604"/>
         <source>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</source>
         <translation>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="601"/>
+        <location filename="../../calib_gui/core_notes.py" line="605"/>
         <source>option &apos;ppu&apos;: 1 to 8 positive numbers</source>
         <translation>option &apos;ppu&apos;: 1 to 8 positive numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="602"/>
+        <location filename="../../calib_gui/core_notes.py" line="606"/>
         <source>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</source>
         <translation>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="603"/>
+        <location filename="../../calib_gui/core_notes.py" line="607"/>
         <source>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</source>
         <translation>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="604"/>
+        <location filename="../../calib_gui/core_notes.py" line="608"/>
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="605"/>
+        <location filename="../../calib_gui/core_notes.py" line="609"/>
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="608"/>
+        <location filename="../../calib_gui/core_notes.py" line="612"/>
         <source>sensor URL must not be empty</source>
         <translation>sensor URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="611"/>
+        <location filename="../../calib_gui/core_notes.py" line="615"/>
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="612"/>
+        <location filename="../../calib_gui/core_notes.py" line="616"/>
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="613"/>
+        <location filename="../../calib_gui/core_notes.py" line="617"/>
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="614"/>
+        <location filename="../../calib_gui/core_notes.py" line="618"/>
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="615"/>
+        <location filename="../../calib_gui/core_notes.py" line="619"/>
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="616"/>
+        <location filename="../../calib_gui/core_notes.py" line="620"/>
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="619"/>
+        <location filename="../../calib_gui/core_notes.py" line="623"/>
         <source>dead_after ({0}) must be &gt;= stale_after ({1})</source>
         <translation>dead_after ({0}) must be &gt;= stale_after ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="620"/>
+        <location filename="../../calib_gui/core_notes.py" line="624"/>
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="622"/>
+        <location filename="../../calib_gui/core_notes.py" line="626"/>
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="623"/>
+        <location filename="../../calib_gui/core_notes.py" line="627"/>
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="624"/>
+        <location filename="../../calib_gui/core_notes.py" line="628"/>
         <source>{0} must be &gt; 0, got {1!r}</source>
         <translation>{0} must be &gt; 0, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="627"/>
+        <location filename="../../calib_gui/core_notes.py" line="631"/>
         <source>ERR needs a numeric code, got {0!r}</source>
         <translation>ERR needs a numeric code, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="628"/>
+        <location filename="../../calib_gui/core_notes.py" line="632"/>
         <source>LEVEL must be 0-100, got {0}</source>
         <translation>LEVEL must be 0-100, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="629"/>
+        <location filename="../../calib_gui/core_notes.py" line="633"/>
         <source>LEVEL needs an integer, got {0!r}</source>
         <translation>LEVEL needs an integer, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="630"/>
+        <location filename="../../calib_gui/core_notes.py" line="634"/>
         <source>bad protocol version {0!r} in {1!r}</source>
         <translation>bad protocol version {0!r} in {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="631"/>
+        <location filename="../../calib_gui/core_notes.py" line="635"/>
         <source>empty line</source>
         <translation>empty line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="632"/>
+        <location filename="../../calib_gui/core_notes.py" line="636"/>
         <source>expected 0 or 1, got {0!r} in {1!r}</source>
         <translation>expected 0 or 1, got {0!r} in {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="633"/>
+        <location filename="../../calib_gui/core_notes.py" line="637"/>
         <source>line is {0} bytes, at most {1} allowed</source>
         <translation>line is {0} bytes, at most {1} allowed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="634"/>
+        <location filename="../../calib_gui/core_notes.py" line="638"/>
         <source>line must not contain a line break: {0!r}</source>
         <translation>line must not contain a line break: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="635"/>
+        <location filename="../../calib_gui/core_notes.py" line="639"/>
         <source>not a LaserBuzz greeting: {0!r}</source>
         <translation>not a LaserBuzz greeting: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="636"/>
+        <location filename="../../calib_gui/core_notes.py" line="640"/>
         <source>unknown command {0!r}</source>
         <translation>unknown command {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="637"/>
+        <location filename="../../calib_gui/core_notes.py" line="641"/>
         <source>unknown message {0!r}</source>
         <translation>unknown message {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="638"/>
+        <location filename="../../calib_gui/core_notes.py" line="642"/>
         <source>{0} needs an argument 0 or 1</source>
         <translation>{0} needs an argument 0 or 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="639"/>
+        <location filename="../../calib_gui/core_notes.py" line="643"/>
         <source>{0} needs one argument 0 or 1, got {1!r}</source>
         <translation>{0} needs one argument 0 or 1, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="640"/>
+        <location filename="../../calib_gui/core_notes.py" line="644"/>
         <source>{0} takes no argument, got {1!r}</source>
         <translation>{0} takes no argument, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="643"/>
+        <location filename="../../calib_gui/core_notes.py" line="647"/>
         <source>expected a sim:// URL, got {0!r}</source>
         <translation>expected a sim:// URL, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="644"/>
+        <location filename="../../calib_gui/core_notes.py" line="648"/>
         <source>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</source>
         <translation>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="645"/>
+        <location filename="../../calib_gui/core_notes.py" line="649"/>
         <source>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
         <translation>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="646"/>
+        <location filename="../../calib_gui/core_notes.py" line="650"/>
         <source>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</source>
         <translation>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="647"/>
+        <location filename="../../calib_gui/core_notes.py" line="651"/>
         <source>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</source>
         <translation>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="648"/>
+        <location filename="../../calib_gui/core_notes.py" line="652"/>
         <source>sim option &apos;tol&apos;: must be &gt; 0</source>
         <translation>sim option &apos;tol&apos;: must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="649"/>
+        <location filename="../../calib_gui/core_notes.py" line="653"/>
         <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
         <translation>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="650"/>
+        <location filename="../../calib_gui/core_notes.py" line="654"/>
         <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
         <translation>sim option {0!r}: expected 3 numbers, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="651"/>
+        <location filename="../../calib_gui/core_notes.py" line="655"/>
         <source>sim option {0!r}: expected a finite number, got {1!r}</source>
         <translation>sim option {0!r}: expected a finite number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="652"/>
+        <location filename="../../calib_gui/core_notes.py" line="656"/>
         <source>sim option {0!r}: expected a number, got {1!r}</source>
         <translation>sim option {0!r}: expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="653"/>
+        <location filename="../../calib_gui/core_notes.py" line="657"/>
         <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
         <translation>sim option {0!r}: expected x,y,z, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="654"/>
+        <location filename="../../calib_gui/core_notes.py" line="658"/>
         <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
         <translation>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="655"/>
+        <location filename="../../calib_gui/core_notes.py" line="659"/>
         <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
         <translation>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="656"/>
+        <location filename="../../calib_gui/core_notes.py" line="660"/>
         <source>unknown sim option {0!r}</source>
         <translation>unknown sim option {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="659"/>
+        <location filename="../../calib_gui/core_notes.py" line="663"/>
         <source>hole axis direction must not be zero</source>
         <translation>hole axis direction must not be zero</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="662"/>
+        <location filename="../../calib_gui/core_notes.py" line="666"/>
         <source>capture range must be &gt; 0 mm, got {0!r}</source>
         <translation>capture range must be &gt; 0 mm, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="665"/>
+        <location filename="../../calib_gui/core_notes.py" line="669"/>
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
     </message>
@@ -6022,7 +6037,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>Recovery copy could not be written: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/point_advice.py" line="71"/>
+        <location filename="../../calib_gui/panels/point_advice.py" line="65"/>
         <source>A new row for that point: jog both robots to it and type what their pendants read</source>
         <translation>A new row for that point: jog both robots to it and type what their pendants read</translation>
     </message>

@@ -32,7 +32,7 @@ def _templates_in_scene_module() -> set[str]:
 
 def test_every_note_template_of_the_scene_builder_is_listed_for_translation() -> None:
     templates = _templates_in_scene_module()
-    assert len(templates) == 9
+    assert len(templates) == 10
     assert templates == set(CORE_NOTES)
 
 

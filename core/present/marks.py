@@ -1,0 +1,111 @@
+"""Where the diagnostics ask for one more touch: the touch or point to mark in the 3-D scene (no Qt).
+
+Two offers ask the operator for one more touch, and the panels show each as a
+text and a button:
+
+* a verdict that names several suspects asks for the touch that tells which
+  (:attr:`core.analysis.verdict.CalibrationVerdict.telling`): one more touch of
+  a positioner axis at a joint value, or one more pair point;
+* a consistent pair whose points lie in one plane, so that a tens digit typed
+  normal to it would pass unseen, is offered one more point off that plane
+  (the ``hidden_slip`` geometry warning: :func:`offered_point`).
+
+:func:`wanted_touches` lists them as :class:`Wanted`; :func:`wanted_position`
+says where each one is.  A pair's point is where it was suggested (in the
+master's base).  A positioner's touch is where its fit puts the axis' feature
+at that joint value (paper eq. 8).  The other joints take the values of the
+axis' first touch, as in the row that the button adds.  The fit is the one on
+screen, and a slip may drag it, so the mark is only as close as that fit: it
+shows where to jog, and the readings typed are what the pendant shows there.
+:func:`core.present.scene.build_scene` draws each one as a target with a
+label.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from core.analysis.geometry_warnings import GeometryWarning, joint_text
+from core.errors import CalibrationError
+from core.geometry.transforms import Vector3
+from core.model.paths import SessionPath
+from core.model.session import Session
+from core.note import Note
+from core.solve import Results
+
+__all__ = ["Wanted", "offered_point", "wanted_position", "wanted_touches"]
+
+BAD = ("inconsistent", "failed")
+
+
+@dataclass(frozen=True)
+class Wanted:
+    """One more touch the diagnostics ask for: of positioner axis ``where`` (``positioners[i].axes[k]``) at
+    ``joint`` (deg), or of pair ``where`` (``pairs[q]``) at ``point`` (the master's base, session length unit)."""
+
+    where: str
+    joint: float | None = None
+    point: tuple[float, float, float] | None = None
+
+
+def offered_point(session: Session, diagnostics: Any, q: int) -> GeometryWarning | None:
+    """The hidden-slip warning whose point pair ``q`` is offered: only once every enabled point is typed and while
+    the pair is not inconsistent (an inconsistent pair's verdict asks for the point that tells which); else None."""
+    if diagnostics is None or not 0 <= q < len(session.pairs):
+        return None
+    if any(t.enabled and not t.is_complete() for t in session.pairs[q].touches):
+        return None
+    where = str(SessionPath(pair=q))
+    if any(v.where == where and v.state in BAD for v in diagnostics.verdicts):
+        return None
+    return next((w for w in diagnostics.warnings if w.where == where and w.code == "hidden_slip" and w.further_point), None)
+
+
+def wanted_touches(session: Session, diagnostics: Any) -> tuple[Wanted, ...]:
+    """Every touch ``diagnostics`` ask for: the verdicts' telling touches, then the pairs' offered points."""
+    if diagnostics is None:
+        return ()
+    out = [Wanted(v.telling.axis or v.where, v.telling.joint, v.telling.point)
+           for v in diagnostics.verdicts if v.state in BAD and v.telling is not None]
+    for q in range(len(session.pairs)):
+        w = offered_point(session, diagnostics, q)
+        if w is not None:
+            out.append(Wanted(w.where, point=w.further_point))
+    return tuple(out)
+
+
+def wanted_position(session: Session, results: Results, wanted: Wanted) -> tuple[str, Vector3, Note] | None:
+    """(the robot whose base it is in, where, its label) of ``wanted``: a pair's point in the master's base, a
+    positioner's touch in its measuring robot's base; None when it cannot be placed (the axis or pair is gone
+    or not solved, the axis has no complete touch to take the other joints from)."""
+    try:
+        path = SessionPath.parse(wanted.where)
+    except ValueError:
+        return None
+    if path.pair is not None:
+        if path.pair >= len(session.pairs) or wanted.point is None:
+            return None
+        return session.pairs[path.pair].master, np.asarray(wanted.point, float), Note("touch here")
+    if path.positioner is None or path.axis is None or wanted.joint is None or path.positioner >= len(session.positioners):
+        return None
+    pos = session.positioners[path.positioner]
+    fit = dict(results.positioners).get(path.positioner)
+    if fit is None or path.axis >= len(pos.axes):
+        return None
+    axis = pos.axes[path.axis]
+    ref = next((t for t in axis.touches if t.is_complete() and len(t.joints) == len(pos.axes)), None)
+    home = fit.features.get(pos.feature_of(path.axis, ref)) if ref is not None else None
+    if home is None:
+        return None
+    q = np.asarray(ref.joints, float) * np.asarray(pos.joint_factors(session.units))
+    q[path.axis] = math.radians(wanted.joint)
+    H = np.eye(4)
+    H[:3, 3] = home
+    try:
+        xyz = fit.forward_kinematics(q, tcp=H)[:3, 3]
+    except CalibrationError:  # another axis at a non-zero joint value is not fitted
+        return None
+    return pos.measured_by, xyz, Note("touch at {0} {1}", axis.name, joint_text(wanted.joint, session))
