@@ -182,3 +182,16 @@ def type_cells(qtbot: Any, cells: list[str]) -> None:
         assert isinstance(editor, QLineEdit), f"typing {cell!r} did not open an editor"
         qtbot.keyClicks(editor, cell[1:])
         key(qtbot, Qt.Key.Key_Return if i == len(cells) - 1 else Qt.Key.Key_Tab)
+
+
+def require_gl(monkeypatch: Any) -> None:
+    """An OpenGL test's start: the environment's BASECAL_NO_GL lifted, and OpenGL working (with
+    ``BASECAL_REQUIRE_GL=1``, as CI runs the ``gl`` tests under xvfb-run, its absence fails the test)."""
+    from calib_gui.views.view3d import gl_status
+
+    monkeypatch.delenv("BASECAL_NO_GL", raising=False)
+    ok, reason = gl_status()
+    if not ok:
+        if os.environ.get("BASECAL_REQUIRE_GL") == "1":
+            pytest.fail(f"BASECAL_REQUIRE_GL=1 but {reason}")
+        pytest.skip(reason)

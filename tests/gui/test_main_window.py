@@ -23,7 +23,7 @@ from calib_gui.panels.results import FAIL_BG, PASS_BG
 from core.geometry.poses import pose_values
 from core.io.session_file import load_session
 
-from .conftest import SAMPLES, activate, key, sample
+from .conftest import SAMPLES, activate, key, require_gl, sample
 
 B = QMessageBox.StandardButton
 CTRL, SHIFT, ALT = Qt.KeyboardModifier.ControlModifier, Qt.KeyboardModifier.ShiftModifier, Qt.KeyboardModifier.AltModifier
@@ -547,15 +547,9 @@ def test_export_without_gl_lets_the_report_draw_projections(main_window, monkeyp
 
 @pytest.mark.gl
 def test_export_puts_the_real_gl_view_into_the_report(main_window, monkeypatch, tmp_path):
-    from calib_gui.views.view3d import gl_status
     from core.present.scene import CIRCLE_RGBA
 
-    monkeypatch.delenv("BASECAL_NO_GL", raising=False)
-    ok, reason = gl_status()
-    if not ok:
-        if os.environ.get("BASECAL_REQUIRE_GL") == "1":
-            pytest.fail(f"BASECAL_REQUIRE_GL=1 but {reason}")
-        pytest.skip(reason)
+    require_gl(monkeypatch)
     w = main_window(copied("hbs150_paper.yaml", tmp_path / "cell"))
     assert w.view3d.uses_gl
     png = w.snapshot_png()

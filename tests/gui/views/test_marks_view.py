@@ -6,20 +6,19 @@ Ground truth for the touch: the clean sample's own fit (where it puts the featur
 from __future__ import annotations
 
 import dataclasses
-import os
 
 import numpy as np
 import pytest
 from PySide6.QtCore import QSize, Qt
 
 import core
-from calib_gui.views.view3d import View3D, gl_status
+from calib_gui.views.view3d import View3D
 from core.io.session_file import load_session
 from core.present.marks import Wanted, wanted_touches
 from core.present.scene import MARK_RGBA, build_scene
 from tests.support.synthetic_extra import feature_at
 
-from ..conftest import SAMPLES, type_cells
+from ..conftest import SAMPLES, require_gl, type_cells
 from .test_view3d import count_colour
 
 
@@ -64,12 +63,7 @@ def test_the_projections_draw_the_target_over_the_points_with_its_label(qtbot, m
 
 @pytest.mark.gl
 def test_the_gl_view_draws_the_target(qtbot, monkeypatch):
-    monkeypatch.delenv("BASECAL_NO_GL", raising=False)
-    ok, reason = gl_status()
-    if not ok:
-        if os.environ.get("BASECAL_REQUIRE_GL") == "1":
-            pytest.fail(f"BASECAL_REQUIRE_GL=1 but {reason}")
-        pytest.skip(reason)
+    require_gl(monkeypatch)
     view = View3D()
     qtbot.addWidget(view)
     view.resize(900, 650)

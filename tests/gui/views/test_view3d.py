@@ -20,6 +20,8 @@ from calib_gui.views.view3d import View3D, gl_status
 from core.present.scene import CIRCLE_RGBA, GREY, LABEL_RGBA, build_scene
 from tests.support import synthetic as syn
 
+from ..conftest import require_gl
+
 SAMPLES = Path(__file__).resolve().parents[3] / "sample_sessions"
 
 
@@ -235,12 +237,7 @@ def test_no_visible_label_overlaps_another_in_the_fallback(make_view, monkeypatc
 
 @pytest.mark.gl
 def test_gl_view_renders_the_paper_sample(qtbot, monkeypatch):
-    monkeypatch.delenv("BASECAL_NO_GL", raising=False)
-    ok, reason = gl_status()
-    if not ok:
-        if os.environ.get("BASECAL_REQUIRE_GL") == "1":
-            pytest.fail(f"BASECAL_REQUIRE_GL=1 but {reason}")
-        pytest.skip(reason)
+    require_gl(monkeypatch)
     view = View3D()
     qtbot.addWidget(view)
     view.resize(900, 650)
@@ -447,12 +444,7 @@ def test_window_screenshot_keeps_the_gl_labels(qtbot, monkeypatch):
 
     from calib_gui.app import window_image
 
-    monkeypatch.delenv("BASECAL_NO_GL", raising=False)
-    ok, reason = gl_status()
-    if not ok:
-        if os.environ.get("BASECAL_REQUIRE_GL") == "1":
-            pytest.fail(f"BASECAL_REQUIRE_GL=1 but {reason}")
-        pytest.skip(reason)
+    require_gl(monkeypatch)
     win = QWidget()
     qtbot.addWidget(win)
     view = View3D(win)
