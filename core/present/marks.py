@@ -96,6 +96,8 @@ def wanted_position(session: Session, results: Results, wanted: Wanted) -> tuple
     if fit is None or path.axis >= len(pos.axes):
         return None
     axis = pos.axes[path.axis]
+    if axis.linear:  # a telling touch is a joint angle (geometry_warnings.further_touch: rotary axes only)
+        return None
     ref = next((t for t in axis.touches if t.is_complete() and len(t.joints) == len(pos.axes)), None)
     home = fit.features.get(pos.feature_of(path.axis, ref)) if ref is not None else None
     if home is None:

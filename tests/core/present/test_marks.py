@@ -121,3 +121,17 @@ def test_the_pairs_offered_point_waits_for_every_point_and_gives_way_to_a_red_ve
     (v,) = d_bad.verdicts
     assert v.state == "inconsistent" and len(v.suspects) == 4 and offered_point(bad, d_bad, 0) is None
     assert wanted_touches(bad, d_bad) == (Wanted("pairs[0]", point=v.telling.point),)
+
+
+def test_on_a_stage_of_slides_and_a_turntable_the_turntables_touch_is_placed_and_a_slides_is_not():
+    """A sample stage (X slide, turntable, Y and Z slides; noise-free): one more turntable touch at 100 deg is
+    where the stage's true kinematics put its feature; a slide's joint value is a distance, which no telling
+    touch is, so a Wanted on it is not drawn."""
+    from tests.support.synthetic_linear import stack_session, stage_truth
+
+    truth = stage_truth()
+    s = stack_session(truth, np.random.default_rng(0), 0.0)
+    r = core.solve(s)
+    _, xyz, text = wanted_position(s, r, Wanted("positioners[0].axes[1]", 100.0))
+    assert np.linalg.norm(xyz - truth.locate("F2", [0.0, 100.0, 0.0, 0.0])) < 1e-6 and str(text) == "touch at j2 100 deg"
+    assert wanted_position(s, r, Wanted("positioners[0].axes[0]", 100.0)) is None
