@@ -68,7 +68,8 @@ def layout_labels(anchors: NDArray[np.float64], sizes: NDArray[np.float64], kind
     decreasing ``urgency``, then in the given order), each at the first of
     the :data:`LABEL_SPOTS` around its anchor, ring after ring, that is free
     and reads as its own anchor's name, not another's of its kind
-    (:func:`names_its_own`; a frame's name is not read as a touch's; anchors
+    (:func:`names_its_own`; a frame's name is not read as a touch's, but a
+    target's label and any other are read against each other's anchor; anchors
     closer together than ``clearance`` are one blob on screen and do not
     count).  A label with no such spot, or whose anchor is outside ``area``,
     gets None (the view hides it and says how many it hid).  Never two labels
@@ -109,7 +110,10 @@ def layout_labels(anchors: NDArray[np.float64], sizes: NDArray[np.float64], kind
             continue
         if area is not None and not (area[0] <= ax <= area[0] + area[2] and area[1] <= ay <= area[1] + area[3]):
             continue
-        ok = np.isfinite(a).all(axis=1) & (np.hypot(*(a - a[i]).T) >= clearance) & (kind == kind[i])
+        # the anchors it must not read as naming: those of its kind; and a target's label ("touch here") is read
+        # against every anchor, as every label is against a target's (neither may sit over the other's marker)
+        rivals = (kind == kind[i]) | (kind[i] == "mark") | (kind == "mark")
+        ok = np.isfinite(a).all(axis=1) & (np.hypot(*(a - a[i]).T) >= clearance) & rivals
         others = a[ok]
         for ring in range(LABEL_RINGS):
             d = gap + ring * h

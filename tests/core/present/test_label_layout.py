@@ -128,3 +128,17 @@ def test_a_touch_label_carries_its_residual_in_sigma():
     res = r.pairs[0].residuals  # mm, per touch: a pair's compares two readings of 0.3 mm each
     sigma = math.sqrt(2.0) * 0.3
     assert labels["P3"] == pytest.approx(res[2] / sigma) and labels["P3"] > 4 * max(labels["P1"], labels["P2"], labels["P4"])
+
+
+def test_a_targets_label_never_sits_over_a_touch_and_no_touch_label_over_the_target():
+    """The target of a touch asked for ("touch here", placed first) 40 px left of P2 on one line: right above the
+    target its 70 px label would cover P2 and read as P2's name, so it goes above-left; P2's own label keeps its
+    first spot, right above P2."""
+    anchors = np.array([[200.0, 300.0], [240.0, 300.0]])  # the target, P2
+    sizes = np.array([[70.0, 14.0], [20.0, 14.0]])
+    mark, p2 = layout_labels(anchors, sizes, ["mark", "point"], area=(0.0, 0.0, 400.0, 400.0), gap=3.0, clearance=8.0)
+    assert mark == (200.0 - 3.0 - 70.0, 283.0, 70.0, 14.0)  # above-left, clear of P2
+    assert p2 == (243.0, 283.0, 20.0, 14.0)
+    # a frame's label, read only against frames, keeps its first spot over the touch
+    first, _ = layout_labels(anchors, sizes, ["frame", "point"], area=(0.0, 0.0, 400.0, 400.0), gap=3.0, clearance=8.0)
+    assert first == (203.0, 283.0, 70.0, 14.0)
