@@ -50,6 +50,17 @@ class Wanted:
     joint: float | None = None
     point: tuple[float, float, float] | None = None
 
+    @property
+    def owner(self) -> str:
+        """The positioner or pair it is asked for (``positioners[i]``, ``pairs[q]``; '' when ``where`` is no path)."""
+        try:
+            path = SessionPath.parse(self.where)
+        except ValueError:
+            return ""
+        if path.positioner is not None:
+            return str(SessionPath(positioner=path.positioner))
+        return str(SessionPath(pair=path.pair)) if path.pair is not None else ""
+
 
 def offered_point(session: Session, diagnostics: Any, q: int) -> GeometryWarning | None:
     """The hidden-slip warning whose point pair ``q`` is offered: only once every enabled point is typed and while

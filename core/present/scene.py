@@ -26,6 +26,7 @@ import numpy as np
 
 from core.calibration.positioner_model import joint_transform
 from core.geometry.transforms import Transform, Vector3, apply
+from core.model.paths import SessionPath
 from core.model.session import Session
 from core.note import Note
 from core.present.marks import Wanted, wanted_position
@@ -56,9 +57,9 @@ from core.solve import Results
 
 #: Notes of what is drawn in its measuring robot's base, because that robot is not placed in the world.
 POSITIONER_IN_OWN_BASE = "positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"
+PAIR_IN_OWN_BASE = "pair {0} is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"
 #: The radius of the rings that mark a touch the diagnostics ask for.
 MARK_RADIUS_MM = 25.0
-PAIR_IN_OWN_BASE = "pair {0} is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"
 
 # -- the scene ---------------------------------------------------------------------------
 
@@ -224,7 +225,7 @@ class _Builder:
         """A target where ``wanted`` is (:mod:`core.present.marks`): three rings of :data:`MARK_RADIUS_MM` about it
         (a circle with a cross in each projection) and its label."""
         found = wanted_position(self.session, self.results, wanted)
-        key = keys.get(wanted.where.split(".")[0])
+        key = keys.get(wanted.owner)
         if found is None or key is None:
             return
         robot, xyz, text = found
@@ -330,7 +331,8 @@ def build_scene(session: Session, results: Results, *, world: bool = True,
         b.add_positioner(idx, key, f"{key} " if len(pos_keys) > 1 else "")
     for q, key in enumerate(pair_keys):
         b.add_pair(q, key)
-    keys = {f"positioners[{i}]": k for i, k in enumerate(pos_keys)} | {f"pairs[{q}]": k for q, k in enumerate(pair_keys)}
+    keys = {str(SessionPath(positioner=i)): k for i, k in enumerate(pos_keys)}
+    keys |= {str(SessionPath(pair=q)): k for q, k in enumerate(pair_keys)}
     for w in wanted:
         b.add_wanted(w, keys)
     factor = cone_exaggeration if cone_exaggeration is not None else nice_exaggeration([c[4] for c in b.cone_specs])

@@ -95,7 +95,7 @@ def test_a_pair_point_is_drawn_in_the_world_through_its_masters_base():
     assert np.allclose(np.mean(np.vstack([m.points[:-1] for m in local.marks]), axis=0), p, atol=1e-6)
 
 
-@pytest.mark.parametrize("where", ["pairs[3]", "positioners[2].axes[0]", "positioners[0].axes[5]", "nonsense"])
+@pytest.mark.parametrize("where", ["pairs[3]", "positioners[2].axes[0]", "positioners[0].axes[5]", "tracks[0]", "nonsense"])
 def test_a_touch_asked_for_in_a_part_no_longer_there_is_not_drawn(where):
     s = positioner_session(np.random.default_rng(0), 0.1)
     r = core.solve(s)
