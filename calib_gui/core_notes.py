@@ -492,6 +492,7 @@ CORE_TEMPLATES: dict[str, tuple[str, ...]] = {
     "core/present/marks.py": (
         QT_TR_NOOP("touch at {0} {1}"),
         QT_TR_NOOP("touch here"),
+        QT_TR_NOOP("touch {0} here"),
     ),
     "core/robot/abb.py": (
         QT_TR_NOOP("RWS connection lost ({0})"),

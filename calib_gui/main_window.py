@@ -180,6 +180,7 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
         QApplication.instance().focusChanged.connect(self._focus_changed)
         self.tabs.currentChanged.connect(lambda _i: self._refocus())
         self.positioner_tab.combo.currentIndexChanged.connect(lambda _i: QTimer.singleShot(0, self._refocus))
+        self.positioner_tab.guideChanged.connect(self._remark)  # the guided mode's touch, marked in the 3-D view
         self.robots_tab.pair_tabs.currentChanged.connect(lambda _i: QTimer.singleShot(0, self._refocus))
 
     # ------------------------------------------------------------ plumbing

@@ -15,6 +15,7 @@ from calib_gui.tr import tr
 from core.analysis.geometry_warnings import joint_text
 from core.analysis.planning import AxisPlan, PositionerPlan
 from core.model.paths import SessionPath
+from core.present.marks import Wanted, offered_touch
 
 from ..controller import SessionController
 from ..dialogs.plan_rows import plan_touches
@@ -29,6 +30,7 @@ class GuidedMode:
     index: int
     views: list[PointTableView]
     reveal: Callable[[], None]
+    guideChanged: Any  # the tab's Signal(): the step or the offer may have changed
 
     def _build_guide(self) -> None:
         """The guide action, panel and shortcuts (the tab places ``guide`` and a button for ``guide_action``)."""
@@ -140,6 +142,7 @@ class GuidedMode:
         return next((st for st in self.guide_steps() if (st.axis, st.row) == self.guide_at), None) or self._first_open_step()
 
     def update_guide(self) -> None:
+        self.guideChanged.emit()
         if not self.guide.isVisible() and not self.guide_action.isChecked():
             return
         s = self.ctl.session
@@ -148,26 +151,27 @@ class GuidedMode:
         shown = None if further is None or pos is None else (pos.axes[further[0]].name, joint_text(further[1], s))
         self.guide.show_step(pos, self.current_step() if pos is not None else None, s.units.angle, self._verdict(), shown)
 
-    def _further(self) -> tuple[int, float] | None:
-        """(axis, joint value in deg) of the further touch the diagnostics suggest for this positioner
-        (:attr:`core.analysis.geometry_warnings.GeometryWarning.further_touch`), once every touch planned is made:
-        while the touches agree, the one that would name a typo; when several could each be the one typed wrong,
-        the one that tells which (:attr:`core.analysis.verdict.CalibrationVerdict.telling`); else None."""
-        diag = self.ctl.diagnostics if self.ctl.diagnostics_current else None
-        if diag is None or not 0 <= self.index < len(self.ctl.session.positioners):
-            return None
-        pos = self.ctl.session.positioners[self.index]
-        if any(t.enabled and not t.is_complete() for a in pos.axes for t in a.touches):
+    def guide_wanted(self) -> Wanted | None:
+        """The touch the guided mode asks for, for the 3-D view to mark (:mod:`core.present.marks`): the step's row
+        while its reading is still to type, else the further touch offered once every touch is made; None when the
+        mode is off, or when the verdict is not consistent (its own telling touch is marked then)."""
+        if not self.guide_action.isChecked() or not 0 <= self.index < len(self.ctl.session.positioners):
             return None
         verdict = self._verdict()
         if verdict is not None and verdict.state != "consistent":
-            t = verdict.telling
-            return None if t is None or t.axis is None else (SessionPath.parse(t.axis).axis, t.joint)  # type: ignore[return-value]
-        for w in diag.warnings:
-            path = SessionPath.parse(w.where) if w.code == "unnamed_slip" and w.further_touch is not None else None
-            if path is not None and path.positioner == self.index and path.axis is not None and path.axis < len(pos.axes):
-                return path.axis, w.further_touch  # type: ignore[return-value]
-        return None
+            return None
+        step = self.current_step()
+        if step is not None and not self.ctl.session.positioners[self.index].axes[step.axis].touches[step.row].is_complete():
+            return Wanted(str(SessionPath(positioner=self.index, axis=step.axis, touch=step.row)))
+        further = self._further()
+        return None if further is None else Wanted(str(SessionPath(positioner=self.index, axis=further[0])), further[1])
+
+    def _further(self) -> tuple[int, float] | None:
+        """(axis, joint value in deg) of the further touch the diagnostics on screen offer this positioner once
+        every touch planned is made (:func:`core.present.marks.offered_touch`: while the touches agree, the one
+        that would name a typo; when several could each be the one typed wrong, the one that tells which)."""
+        diag = self.ctl.diagnostics if self.ctl.diagnostics_current else None
+        return offered_touch(self.ctl.session, diag, self.index)
 
     def add_further_touch(self) -> bool:
         """Add the further touch :meth:`_further` suggests (:meth:`add_touch_at`)."""

@@ -59,6 +59,8 @@ class PositionerTab(GuidedMode, DiagnosticsSide, QWidget):
     """Positioners: chooser, name, measured_by, fit; one point table per axis; results and diagnostics."""
 
     viewCreated = Signal(object)
+    # the guided mode's step or offer may have changed (guide_wanted: what the 3-D view marks for it)
+    guideChanged = Signal()
 
     def __init__(self, controller: SessionController, settings: QSettings | None, parent: QWidget | None = None) -> None:
         super().__init__(parent)

@@ -21,7 +21,7 @@ CORE_NOTES = (
     QT_TR_NOOP("uncertainty cones: half angle = {0:g} x the 1-sigma of each axis direction"),
     QT_TR_NOOP("robot '{0}' is not placed in the world: its base is not drawn"),
     QT_TR_NOOP("world=False: each positioner is drawn in its measuring robot's base, each pair in its master's base"),
-    QT_TR_NOOP("violet target ({0}): {1}, as the results ask"),
+    QT_TR_NOOP("violet target ({0}): {1}"),
     # labels (drawn translated by the views with calib_gui.core_text.shown)
     QT_TR_NOOP("{0} (world)"),
     QT_TR_NOOP("{0} (sigma {1}, cone x{2:g})"),

@@ -52,7 +52,8 @@ class SceneUpdates:
         self._scene_timer.timeout.connect(self._update_scene)
         self._scene_pending = False
         self._reframe = False
-        self.wanted: tuple[Wanted, ...] = ()  # the touches the diagnostics ask for, marked in the scene
+        self.wanted: tuple[Wanted, ...] = ()  # the touches marked in the scene: those asked for, and the guide's
+        self._asked: tuple[Wanted, ...] = ()  # the diagnostics' part of them
         self.ctl.diagnosticsChanged.connect(self._diagnostics_arrived)
         self.ctl.sessionReplaced.connect(self._new_session_loaded)
         self.ctl.worldChanged.connect(self._world_changed)
@@ -111,18 +112,27 @@ class SceneUpdates:
         self._reframe = True  # every coordinate moved: frame the cell again once it is drawn
 
     def _diagnostics_arrived(self, diagnostics: Any) -> None:
-        """Mark the touches the new diagnostics ask for: a new scene when they differ from those marked (until
-        then the last ones stay, placed on each new result: typing a reading does not make them blink)."""
-        if diagnostics is None:  # dropped (the touches moved), failed, or no results: nothing is asked for
-            wanted: tuple[Wanted, ...] = ()
-        else:
-            wanted = wanted_touches(self.ctl.session, diagnostics) if self.ctl.diagnostics_current else self.wanted
+        """Take the touches the new diagnostics ask for (:func:`core.present.marks.wanted_touches`) to mark them.
+        Diagnostics of older results leave the last ones (placed on each new result: typing a reading does not
+        make them blink); none (dropped, failed, no results) clear them."""
+        if diagnostics is None:
+            self._asked = ()
+        elif self.ctl.diagnostics_current:
+            self._asked = wanted_touches(self.ctl.session, diagnostics)
+        self._remark()
+
+    def _remark(self) -> None:
+        """Mark what the diagnostics ask for and the guided mode's touch (a new scene when they differ from those
+        marked)."""
+        tab = getattr(self, "positioner_tab", None)  # the diagnostics may come before the tabs are made
+        guide = tab.guide_wanted() if tab is not None else None
+        wanted = self._asked + ((guide,) if guide is not None and guide not in self._asked else ())
         if wanted != self.wanted:
             self.wanted = wanted
             self._scene_timer.start()
 
     def _new_session_loaded(self) -> None:
-        self.wanted = ()  # another cell: its own diagnostics will say
+        self.wanted = self._asked = ()  # another cell: its own diagnostics will say
         self._reframe = True  # frame the new cell once its scene is drawn
         self._scene_timer.start()
 

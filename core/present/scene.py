@@ -236,7 +236,7 @@ class _Builder:
             self.marks.append(Polyline(f"{key}/wanted", _frozen(ring), MARK_RGBA))
         self.labels.append(Label(text, _frozen(centre + r * np.array([1.0, 1.0, 1.0]) / math.sqrt(3.0)), "mark", MARK_RGBA))
         # in the legend too: a narrow projection (1280 px wide) has no room for the label beside the target
-        self.notes.append(Note("violet target ({0}): {1}, as the results ask", key, text))
+        self.notes.append(Note("violet target ({0}): {1}", key, text))
 
     def add_cones(self, factor: float) -> None:
         """Cones of the collected axis directions, and the axis labels that state their sigma."""

@@ -262,17 +262,17 @@
         <translation>&amp;Cell</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="260"/>
+        <location filename="../../calib_gui/main_window.py" line="261"/>
         <source>Language</source>
         <translation>Language</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="260"/>
+        <location filename="../../calib_gui/main_window.py" line="261"/>
         <source>Start BaseCal again now, in {0}? The session file is opened again; unsaved changes are asked about first.</source>
         <translation>Start BaseCal again now, in {0}? The session file is opened again; unsaved changes are asked about first.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="274"/>
+        <location filename="../../calib_gui/main_window.py" line="275"/>
         <source>Could not start BaseCal again: start it yourself to use the new language</source>
         <translation>Could not start BaseCal again: start it yourself to use the new language</translation>
     </message>
@@ -492,23 +492,23 @@
         <translation> Op&amp;erator </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="246"/>
+        <location filename="../../calib_gui/main_window.py" line="247"/>
         <source>Untitled</source>
         <translation>Untitled</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="247"/>
+        <location filename="../../calib_gui/main_window.py" line="248"/>
         <source>{0}[*] — BaseCal</source>
         <translation>{0}[*] — BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/scene.py" line="99"/>
+        <location filename="../../calib_gui/window/scene.py" line="100"/>
         <source>3D view not updated: {0}</source>
         <extracomment>The 3D view is redrawn this long after the last result (one redraw per pause in typing; a redraw itself takes ~5-10 ms in the 2-D fallback, ~4 ms with OpenGL, on the sample cells).</extracomment>
         <translation>3D view not updated: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="256"/>
+        <location filename="../../calib_gui/main_window.py" line="257"/>
         <source>Language: {0}. It applies when BaseCal is started again.</source>
         <translation>Language: {0}. It applies when BaseCal is started again.</translation>
     </message>
@@ -881,8 +881,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     </message>
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="24"/>
-        <source>violet target ({0}): {1}, as the results ask</source>
-        <translation>violet target ({0}): {1}, as the results ask</translation>
+        <source>violet target ({0}): {1}</source>
+        <translation>violet target ({0}): {1}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="27"/>
@@ -1225,7 +1225,7 @@ and guide the touches one by one</translation>
         <translation>Not connected</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="547"/>
+        <location filename="../../calib_gui/core_notes.py" line="548"/>
         <location filename="../../calib_gui/panels/device_dock.py" line="154"/>
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1970,7 +1970,7 @@ and guide the touches one by one</translation>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="158"/>
         <location filename="../../calib_gui/core_notes.py" line="459"/>
-        <location filename="../../calib_gui/core_notes.py" line="535"/>
+        <location filename="../../calib_gui/core_notes.py" line="536"/>
         <location filename="../../calib_gui/panels/results.py" line="160"/>
         <source>none</source>
         <extracomment>PASS / FAIL / &quot;&quot; per quantity, as shown (for tests and reports).</extracomment>
@@ -2203,33 +2203,33 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation> With {0}&apos;s measurement: {1} {2} away.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="38"/>
         <source>&amp;Guided mode</source>
         <translation>&amp;Guided mode</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="39"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="41"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>Show the next touch to make, in large type ({0}: skip, {1}: back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="80"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="82"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>Plan not used: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="98"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="100"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="202"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="206"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}: one more touch at {1}; the panel above the tables says where</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="203"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="207"/>
         <source>{0}: one more touch at {1}: touch it and type X Y Z</source>
         <translation>{0}: one more touch at {1}: touch it and type X Y Z</translation>
     </message>
@@ -2305,7 +2305,7 @@ its pendant shows, and the fit finds the track&apos;s direction with the base</t
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="154"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="144"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
         <source>Results</source>
         <translation>Results</translation>
     </message>
@@ -2350,7 +2350,7 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="93"/>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="156"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="148"/>
         <source>Diagnostics</source>
         <translation>Diagnostics</translation>
     </message>
@@ -2370,28 +2370,28 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
         <translation>No diagnostics: this part is not solved (see Results).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="73"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="75"/>
         <source>Add &amp;positioner</source>
         <extracomment>The results column keeps at least this width when the touch tables take what they need. Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>Add &amp;positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="76"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="78"/>
         <source>Remove positioner</source>
         <translation>Remove positioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="78"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="80"/>
         <source>Add a&amp;xis</source>
         <translation>Add a&amp;xis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="81"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="83"/>
         <source>Plan &amp;touches…</source>
         <translation>Plan &amp;touches…</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="82"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="84"/>
         <source>Predict and compare the uncertainty of touch plans for this positioner</source>
         <translation>Predict and compare the uncertainty of touch plans for this positioner</translation>
     </message>
@@ -2407,7 +2407,7 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
         <translation>circle</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="103"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="105"/>
         <source>known angles: maximum-likelihood fit using the joint values (default);
 circle: plane + circle per axis, as in the paper</source>
         <extracomment>The plan dialog last opened (non-modal), if still open.</extracomment>
@@ -2415,66 +2415,66 @@ circle: plane + circle per axis, as in the paper</source>
 circle: plane + circle per axis, as in the paper</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="106"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="108"/>
         <source>The positioner whose axes are shown below (a cell can have several; Ctrl+Shift+P adds one)</source>
         <translation>The positioner whose axes are shown below (a cell can have several; Ctrl+Shift+P adds one)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="107"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="109"/>
         <source>The positioner&apos;s name: used in results, exports and controller files</source>
         <translation>The positioner&apos;s name: used in results, exports and controller files</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="108"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="110"/>
         <source>The robot whose TCP touched this positioner&apos;s features: its base frame is the
 frame the touches&apos; X Y Z are in</source>
         <translation>The robot whose TCP touched this positioner&apos;s features: its base frame is the
 frame the touches&apos; X Y Z are in</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="112"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="114"/>
         <source>Posi&amp;tioner</source>
         <translation>Posi&amp;tioner</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="113"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="115"/>
         <source>&amp;Name</source>
         <translation>&amp;Name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="117"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="119"/>
         <source>&amp;Measured by</source>
         <translation>&amp;Measured by</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="118"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="120"/>
         <source>F&amp;it</source>
         <translation>F&amp;it</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="126"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="128"/>
         <source>No positioner yet. Add one with &apos;Add positioner&apos; (Ctrl+Shift+P).</source>
         <translation>No positioner yet. Add one with &apos;Add positioner&apos; (Ctrl+Shift+P).</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="315"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="317"/>
         <source>Axis {0}  (Alt+{0}: its table)</source>
         <translation>Axis {0}  (Alt+{0}: its table)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="320"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="322"/>
         <source>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
 e.g. tilt, then turn</source>
         <translation>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
 e.g. tilt, then turn</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="324"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="326"/>
         <source>Remove axis</source>
         <translation>Remove axis</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="327"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="329"/>
         <source>Axis {0} name</source>
         <translation>Axis {0} name</translation>
     </message>
@@ -4744,7 +4744,7 @@ e.g. tilt, then turn</translation>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="437"/>
-        <location filename="../../calib_gui/core_notes.py" line="527"/>
+        <location filename="../../calib_gui/core_notes.py" line="528"/>
         <source>axis</source>
         <translation>axis</translation>
     </message>
@@ -5008,670 +5008,675 @@ e.g. tilt, then turn</translation>
         <translation>touch here</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="497"/>
+        <location filename="../../calib_gui/core_notes.py" line="495"/>
+        <source>touch {0} here</source>
+        <translation>touch {0} here</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="498"/>
         <source>RWS connection lost ({0})</source>
         <translation>RWS connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="498"/>
+        <location filename="../../calib_gui/core_notes.py" line="499"/>
         <source>RWS error {0}: {1}</source>
         <translation>RWS error {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499"/>
+        <location filename="../../calib_gui/core_notes.py" line="500"/>
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS refused the login (user/password?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500"/>
+        <location filename="../../calib_gui/core_notes.py" line="501"/>
         <source>RWS: {0}</source>
         <translation>RWS: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="501"/>
+        <location filename="../../calib_gui/core_notes.py" line="502"/>
         <source>expected an abb:// URL</source>
         <translation>expected an abb:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="502"/>
+        <location filename="../../calib_gui/core_notes.py" line="503"/>
         <source>expected an ms-robtargets answer, got {0!r}</source>
         <translation>expected an ms-robtargets answer, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="503"/>
+        <location filename="../../calib_gui/core_notes.py" line="504"/>
         <source>external axes: expected 6 finite numbers, got {0}</source>
         <translation>external axes: expected 6 finite numbers, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="504"/>
+        <location filename="../../calib_gui/core_notes.py" line="505"/>
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>is Robot Web Services reachable (WAN port)?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="505"/>
+        <location filename="../../calib_gui/core_notes.py" line="506"/>
         <source>malformed robtarget answer: {0}</source>
         <translation>malformed robtarget answer: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="506"/>
+        <location filename="../../calib_gui/core_notes.py" line="507"/>
         <source>malformed robtarget: {0}</source>
         <translation>malformed robtarget: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="507"/>
+        <location filename="../../calib_gui/core_notes.py" line="508"/>
         <source>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="508"/>
+        <location filename="../../calib_gui/core_notes.py" line="509"/>
         <source>orientation: expected 4 finite numbers q1..q4, got {0}</source>
         <translation>orientation: expected 4 finite numbers q1..q4, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="509"/>
+        <location filename="../../calib_gui/core_notes.py" line="510"/>
         <source>orientation: quaternion norm is {0:.6f}, not 1</source>
         <translation>orientation: quaternion norm is {0:.6f}, not 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="510"/>
+        <location filename="../../calib_gui/core_notes.py" line="511"/>
         <source>position: expected 3 finite numbers, got {0}</source>
         <translation>position: expected 3 finite numbers, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="511"/>
+        <location filename="../../calib_gui/core_notes.py" line="512"/>
         <source>robtarget answer lacks &apos;{0}&apos;</source>
         <translation>robtarget answer lacks &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="514"/>
-        <location filename="../../calib_gui/core_notes.py" line="625"/>
+        <location filename="../../calib_gui/core_notes.py" line="515"/>
+        <location filename="../../calib_gui/core_notes.py" line="626"/>
         <source>internal error: {0}</source>
         <translation>internal error: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="515"/>
+        <location filename="../../calib_gui/core_notes.py" line="516"/>
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>no answer for {0:g} s (controller hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="516"/>
+        <location filename="../../calib_gui/core_notes.py" line="517"/>
         <source>no reading within {0:g} s (state {1})</source>
         <translation>no reading within {0:g} s (state {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="517"/>
-        <location filename="../../calib_gui/core_notes.py" line="586"/>
+        <location filename="../../calib_gui/core_notes.py" line="518"/>
+        <location filename="../../calib_gui/core_notes.py" line="587"/>
         <source>robot URL must not be empty</source>
         <translation>robot URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="520"/>
+        <location filename="../../calib_gui/core_notes.py" line="521"/>
         <source>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</source>
         <translation>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="523"/>
+        <location filename="../../calib_gui/core_notes.py" line="524"/>
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY closed the connection</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="524"/>
+        <location filename="../../calib_gui/core_notes.py" line="525"/>
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY closed the connection at once</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="525"/>
+        <location filename="../../calib_gui/core_notes.py" line="526"/>
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY connection lost ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="526"/>
+        <location filename="../../calib_gui/core_notes.py" line="527"/>
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="528"/>
+        <location filename="../../calib_gui/core_notes.py" line="529"/>
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>cannot decode the KUKAVARPROXY answer ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="529"/>
+        <location filename="../../calib_gui/core_notes.py" line="530"/>
         <source>cannot read field {0!r} (expected NAME number)</source>
         <translation>cannot read field {0!r} (expected NAME number)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="530"/>
+        <location filename="../../calib_gui/core_notes.py" line="531"/>
         <source>expected a KRL structure in braces, got {0!r}</source>
         <translation>expected a KRL structure in braces, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="531"/>
+        <location filename="../../calib_gui/core_notes.py" line="532"/>
         <source>expected a kuka:// URL</source>
         <translation>expected a kuka:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="532"/>
+        <location filename="../../calib_gui/core_notes.py" line="533"/>
         <source>field {0} appears twice</source>
         <translation>field {0} appears twice</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="533"/>
+        <location filename="../../calib_gui/core_notes.py" line="534"/>
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>is KUKAVARPROXY running on the controller, port 7000 open?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="534"/>
+        <location filename="../../calib_gui/core_notes.py" line="535"/>
         <source>no {0} in the pose (fields: {1})</source>
         <translation>no {0} in the pose (fields: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="536"/>
+        <location filename="../../calib_gui/core_notes.py" line="537"/>
         <source>option &apos;var&apos;: not a KRL variable name: {0!r}</source>
         <translation>option &apos;var&apos;: not a KRL variable name: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="537"/>
+        <location filename="../../calib_gui/core_notes.py" line="538"/>
         <source>pose values must be finite</source>
         <translation>pose values must be finite</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="538"/>
+        <location filename="../../calib_gui/core_notes.py" line="539"/>
         <source>the structure has no fields</source>
         <translation>the structure has no fields</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="539"/>
+        <location filename="../../calib_gui/core_notes.py" line="540"/>
         <source>{0} is a joint value ({1}), not a pose; read $POS_ACT</source>
         <translation>{0} is a joint value ({1}), not a pose; read $POS_ACT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="540"/>
+        <location filename="../../calib_gui/core_notes.py" line="541"/>
         <source>{0}: {1}</source>
         <translation>{0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="543"/>
+        <location filename="../../calib_gui/core_notes.py" line="544"/>
         <source>cannot connect to port {0} ({1})</source>
         <translation>cannot connect to port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="544"/>
-        <location filename="../../calib_gui/core_notes.py" line="573"/>
+        <location filename="../../calib_gui/core_notes.py" line="545"/>
+        <location filename="../../calib_gui/core_notes.py" line="574"/>
         <source>connection refused on port {0}</source>
         <translation>connection refused on port {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="545"/>
+        <location filename="../../calib_gui/core_notes.py" line="546"/>
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>no answer on port {0} (timed out; wrong address or firewall?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="546"/>
+        <location filename="../../calib_gui/core_notes.py" line="547"/>
         <source>unknown host name</source>
         <translation>unknown host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="550"/>
+        <location filename="../../calib_gui/core_notes.py" line="551"/>
         <source>cell &apos;{0}&apos; already exists with {1}={2:g}</source>
         <translation>cell &apos;{0}&apos; already exists with {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="551"/>
+        <location filename="../../calib_gui/core_notes.py" line="552"/>
         <source>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</source>
         <translation>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="552"/>
+        <location filename="../../calib_gui/core_notes.py" line="553"/>
         <source>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</source>
         <translation>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="553"/>
+        <location filename="../../calib_gui/core_notes.py" line="554"/>
         <source>connection lost (simulated)</source>
         <translation>connection lost (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="554"/>
+        <location filename="../../calib_gui/core_notes.py" line="555"/>
         <source>connection refused (simulated)</source>
         <translation>connection refused (simulated)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="555"/>
+        <location filename="../../calib_gui/core_notes.py" line="556"/>
         <source>expected 2 finite joint values (tilt, turn), got {0}</source>
         <translation>expected 2 finite joint values (tilt, turn), got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="556"/>
+        <location filename="../../calib_gui/core_notes.py" line="557"/>
         <source>expected a sim:// URL</source>
         <translation>expected a sim:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="557"/>
+        <location filename="../../calib_gui/core_notes.py" line="558"/>
         <source>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</source>
         <translation>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="558"/>
+        <location filename="../../calib_gui/core_notes.py" line="559"/>
         <source>option &apos;seed&apos;: must be a whole number</source>
         <translation>option &apos;seed&apos;: must be a whole number</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="559"/>
+        <location filename="../../calib_gui/core_notes.py" line="560"/>
         <source>option &apos;tol&apos;: must be &gt; 0</source>
         <translation>option &apos;tol&apos;: must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="560"/>
+        <location filename="../../calib_gui/core_notes.py" line="561"/>
         <source>unknown fault {0!r} (use {1})</source>
         <translation>unknown fault {0!r} (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="563"/>
+        <location filename="../../calib_gui/core_notes.py" line="564"/>
         <source>external axis {0} is not in use on this controller</source>
         <translation>external axis {0} is not in use on this controller</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="564"/>
+        <location filename="../../calib_gui/core_notes.py" line="565"/>
         <source>no external axis &apos;{0}&apos; (the controller reports {1})</source>
         <translation>no external axis &apos;{0}&apos; (the controller reports {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="565"/>
+        <location filename="../../calib_gui/core_notes.py" line="566"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos;</source>
         <translation>the controller reports no external axes, so there is no &apos;{0}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="566"/>
+        <location filename="../../calib_gui/core_notes.py" line="567"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</source>
         <translation>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="569"/>
+        <location filename="../../calib_gui/core_notes.py" line="570"/>
         <source>RTDE connection lost</source>
         <translation>RTDE connection lost</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="570"/>
+        <location filename="../../calib_gui/core_notes.py" line="571"/>
         <source>RTDE read failed ({0})</source>
         <translation>RTDE read failed ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="571"/>
+        <location filename="../../calib_gui/core_notes.py" line="572"/>
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose: {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="572"/>
+        <location filename="../../calib_gui/core_notes.py" line="573"/>
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>cannot connect to RTDE port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="574"/>
+        <location filename="../../calib_gui/core_notes.py" line="575"/>
         <source>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</source>
         <translation>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="575"/>
+        <location filename="../../calib_gui/core_notes.py" line="576"/>
         <source>expected a ur:// URL</source>
         <translation>expected a ur:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="576"/>
+        <location filename="../../calib_gui/core_notes.py" line="577"/>
         <source>is the controller on and RTDE reachable?</source>
         <translation>is the controller on and RTDE reachable?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="577"/>
+        <location filename="../../calib_gui/core_notes.py" line="578"/>
         <source>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</source>
         <translation>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="580"/>
+        <location filename="../../calib_gui/core_notes.py" line="581"/>
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>host name {0!r}: expected one word of visible characters</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="581"/>
+        <location filename="../../calib_gui/core_notes.py" line="582"/>
         <source>missing host name</source>
         <translation>missing host name</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="582"/>
+        <location filename="../../calib_gui/core_notes.py" line="583"/>
         <source>option &apos;{0}&apos;: expected a number, got {1!r}</source>
         <translation>option &apos;{0}&apos;: expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="583"/>
+        <location filename="../../calib_gui/core_notes.py" line="584"/>
         <source>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</source>
         <translation>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="584"/>
+        <location filename="../../calib_gui/core_notes.py" line="585"/>
         <source>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</source>
         <translation>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="585"/>
+        <location filename="../../calib_gui/core_notes.py" line="586"/>
         <source>port must be a number 0-65535</source>
         <translation>port must be a number 0-65535</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="587"/>
+        <location filename="../../calib_gui/core_notes.py" line="588"/>
         <source>unknown controller scheme &apos;{0}&apos; (use {1})</source>
         <translation>unknown controller scheme &apos;{0}&apos; (use {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="588"/>
+        <location filename="../../calib_gui/core_notes.py" line="589"/>
         <source>unknown option &apos;{0}&apos; (allowed: {1})</source>
         <translation>unknown option &apos;{0}&apos; (allowed: {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="591"/>
+        <location filename="../../calib_gui/core_notes.py" line="592"/>
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="592"/>
+        <location filename="../../calib_gui/core_notes.py" line="593"/>
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 instance {0}: {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="593"/>
+        <location filename="../../calib_gui/core_notes.py" line="594"/>
         <source>answer has {0} data bytes, its header says {1}</source>
         <translation>answer has {0} data bytes, its header says {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="594"/>
+        <location filename="../../calib_gui/core_notes.py" line="595"/>
         <source>answer of {0} bytes is shorter than the 32-byte header</source>
         <translation>answer of {0} bytes is shorter than the 32-byte header</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="595"/>
+        <location filename="../../calib_gui/core_notes.py" line="596"/>
         <source>answer to request {0}, expected {1}</source>
         <translation>answer to request {0}, expected {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="596"/>
+        <location filename="../../calib_gui/core_notes.py" line="597"/>
         <source>answer to service 0x{0:02x}, expected 0x{1:02x}</source>
         <translation>answer to service 0x{0:02x}, expected 0x{1:02x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="597"/>
+        <location filename="../../calib_gui/core_notes.py" line="598"/>
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>cannot reach UDP port {0} ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="598"/>
+        <location filename="../../calib_gui/core_notes.py" line="599"/>
         <source>controller error: status 0x{0:02x}, added status 0x{1:04x}</source>
         <translation>controller error: status 0x{0:02x}, added status 0x{1:04x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="599"/>
+        <location filename="../../calib_gui/core_notes.py" line="600"/>
         <source>expected a yaskawa:// URL</source>
         <translation>expected a yaskawa:// URL</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="600"/>
+        <location filename="../../calib_gui/core_notes.py" line="601"/>
         <source>expected at least 6 axis values, got {0}</source>
         <translation>expected at least 6 axis values, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="601"/>
+        <location filename="../../calib_gui/core_notes.py" line="602"/>
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="602"/>
+        <location filename="../../calib_gui/core_notes.py" line="603"/>
         <source>not a robot-control answer (ACK {0}, division {1})</source>
         <translation>not a robot-control answer (ACK {0}, division {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="603"/>
+        <location filename="../../calib_gui/core_notes.py" line="604"/>
         <source>not an HSES answer (starts with {0!r})</source>
         <translation>not an HSES answer (starts with {0!r})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="604"/>
+        <location filename="../../calib_gui/core_notes.py" line="605"/>
         <source>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</source>
         <translation>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="605"/>
+        <location filename="../../calib_gui/core_notes.py" line="606"/>
         <source>option &apos;ppu&apos;: 1 to 8 positive numbers</source>
         <translation>option &apos;ppu&apos;: 1 to 8 positive numbers</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="606"/>
+        <location filename="../../calib_gui/core_notes.py" line="607"/>
         <source>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</source>
         <translation>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="607"/>
+        <location filename="../../calib_gui/core_notes.py" line="608"/>
         <source>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</source>
         <translation>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="608"/>
+        <location filename="../../calib_gui/core_notes.py" line="609"/>
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>robot R{0}: data type {1}, expected 16 (base coordinates)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="609"/>
+        <location filename="../../calib_gui/core_notes.py" line="610"/>
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>station S{0}: data type {1}, expected 0 (pulses)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="612"/>
+        <location filename="../../calib_gui/core_notes.py" line="613"/>
         <source>sensor URL must not be empty</source>
         <translation>sensor URL must not be empty</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="615"/>
+        <location filename="../../calib_gui/core_notes.py" line="616"/>
         <source>cannot open ({0})</source>
         <translation>cannot open ({0})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="616"/>
+        <location filename="../../calib_gui/core_notes.py" line="617"/>
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>no reply for {0:g} s (board hung?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="617"/>
+        <location filename="../../calib_gui/core_notes.py" line="618"/>
         <source>no such port</source>
         <translation>no such port</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="618"/>
+        <location filename="../../calib_gui/core_notes.py" line="619"/>
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="619"/>
+        <location filename="../../calib_gui/core_notes.py" line="620"/>
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>permission denied (add yourself to the dialout group)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="620"/>
+        <location filename="../../calib_gui/core_notes.py" line="621"/>
         <source>port busy (another program has it open?)</source>
         <translation>port busy (another program has it open?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="623"/>
+        <location filename="../../calib_gui/core_notes.py" line="624"/>
         <source>dead_after ({0}) must be &gt;= stale_after ({1})</source>
         <translation>dead_after ({0}) must be &gt;= stale_after ({1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="624"/>
+        <location filename="../../calib_gui/core_notes.py" line="625"/>
         <source>device lost (unplugged?)</source>
         <translation>device lost (unplugged?)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="626"/>
+        <location filename="../../calib_gui/core_notes.py" line="627"/>
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>no HELLO within {0:g} s - wrong device or baud rate?</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="627"/>
+        <location filename="../../calib_gui/core_notes.py" line="628"/>
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>unsupported LaserBuzz protocol version {0} (this program speaks {1})</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="628"/>
+        <location filename="../../calib_gui/core_notes.py" line="629"/>
         <source>{0} must be &gt; 0, got {1!r}</source>
         <translation>{0} must be &gt; 0, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="631"/>
+        <location filename="../../calib_gui/core_notes.py" line="632"/>
         <source>ERR needs a numeric code, got {0!r}</source>
         <translation>ERR needs a numeric code, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="632"/>
+        <location filename="../../calib_gui/core_notes.py" line="633"/>
         <source>LEVEL must be 0-100, got {0}</source>
         <translation>LEVEL must be 0-100, got {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="633"/>
+        <location filename="../../calib_gui/core_notes.py" line="634"/>
         <source>LEVEL needs an integer, got {0!r}</source>
         <translation>LEVEL needs an integer, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="634"/>
+        <location filename="../../calib_gui/core_notes.py" line="635"/>
         <source>bad protocol version {0!r} in {1!r}</source>
         <translation>bad protocol version {0!r} in {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="635"/>
+        <location filename="../../calib_gui/core_notes.py" line="636"/>
         <source>empty line</source>
         <translation>empty line</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="636"/>
+        <location filename="../../calib_gui/core_notes.py" line="637"/>
         <source>expected 0 or 1, got {0!r} in {1!r}</source>
         <translation>expected 0 or 1, got {0!r} in {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="637"/>
+        <location filename="../../calib_gui/core_notes.py" line="638"/>
         <source>line is {0} bytes, at most {1} allowed</source>
         <translation>line is {0} bytes, at most {1} allowed</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="638"/>
+        <location filename="../../calib_gui/core_notes.py" line="639"/>
         <source>line must not contain a line break: {0!r}</source>
         <translation>line must not contain a line break: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="639"/>
+        <location filename="../../calib_gui/core_notes.py" line="640"/>
         <source>not a LaserBuzz greeting: {0!r}</source>
         <translation>not a LaserBuzz greeting: {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="640"/>
+        <location filename="../../calib_gui/core_notes.py" line="641"/>
         <source>unknown command {0!r}</source>
         <translation>unknown command {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="641"/>
+        <location filename="../../calib_gui/core_notes.py" line="642"/>
         <source>unknown message {0!r}</source>
         <translation>unknown message {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="642"/>
+        <location filename="../../calib_gui/core_notes.py" line="643"/>
         <source>{0} needs an argument 0 or 1</source>
         <translation>{0} needs an argument 0 or 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="643"/>
+        <location filename="../../calib_gui/core_notes.py" line="644"/>
         <source>{0} needs one argument 0 or 1, got {1!r}</source>
         <translation>{0} needs one argument 0 or 1, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="644"/>
+        <location filename="../../calib_gui/core_notes.py" line="645"/>
         <source>{0} takes no argument, got {1!r}</source>
         <translation>{0} takes no argument, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="647"/>
+        <location filename="../../calib_gui/core_notes.py" line="648"/>
         <source>expected a sim:// URL, got {0!r}</source>
         <translation>expected a sim:// URL, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="648"/>
+        <location filename="../../calib_gui/core_notes.py" line="649"/>
         <source>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</source>
         <translation>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="649"/>
+        <location filename="../../calib_gui/core_notes.py" line="650"/>
         <source>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
         <translation>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="650"/>
+        <location filename="../../calib_gui/core_notes.py" line="651"/>
         <source>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</source>
         <translation>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="651"/>
+        <location filename="../../calib_gui/core_notes.py" line="652"/>
         <source>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</source>
         <translation>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="652"/>
+        <location filename="../../calib_gui/core_notes.py" line="653"/>
         <source>sim option &apos;tol&apos;: must be &gt; 0</source>
         <translation>sim option &apos;tol&apos;: must be &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="653"/>
+        <location filename="../../calib_gui/core_notes.py" line="654"/>
         <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
         <translation>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="654"/>
+        <location filename="../../calib_gui/core_notes.py" line="655"/>
         <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
         <translation>sim option {0!r}: expected 3 numbers, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="655"/>
+        <location filename="../../calib_gui/core_notes.py" line="656"/>
         <source>sim option {0!r}: expected a finite number, got {1!r}</source>
         <translation>sim option {0!r}: expected a finite number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="656"/>
+        <location filename="../../calib_gui/core_notes.py" line="657"/>
         <source>sim option {0!r}: expected a number, got {1!r}</source>
         <translation>sim option {0!r}: expected a number, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="657"/>
+        <location filename="../../calib_gui/core_notes.py" line="658"/>
         <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
         <translation>sim option {0!r}: expected x,y,z, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="658"/>
+        <location filename="../../calib_gui/core_notes.py" line="659"/>
         <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
         <translation>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="659"/>
+        <location filename="../../calib_gui/core_notes.py" line="660"/>
         <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
         <translation>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="660"/>
+        <location filename="../../calib_gui/core_notes.py" line="661"/>
         <source>unknown sim option {0!r}</source>
         <translation>unknown sim option {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="663"/>
+        <location filename="../../calib_gui/core_notes.py" line="664"/>
         <source>hole axis direction must not be zero</source>
         <translation>hole axis direction must not be zero</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="666"/>
+        <location filename="../../calib_gui/core_notes.py" line="667"/>
         <source>capture range must be &gt; 0 mm, got {0!r}</source>
         <translation>capture range must be &gt; 0 mm, got {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="669"/>
+        <location filename="../../calib_gui/core_notes.py" line="670"/>
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>no uncertainty for the circle fit: {0}</translation>
     </message>

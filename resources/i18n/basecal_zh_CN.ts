@@ -262,17 +262,17 @@
         <translation>工作站(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="260"/>
+        <location filename="../../calib_gui/main_window.py" line="261"/>
         <source>Language</source>
         <translation>语言</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="260"/>
+        <location filename="../../calib_gui/main_window.py" line="261"/>
         <source>Start BaseCal again now, in {0}? The session file is opened again; unsaved changes are asked about first.</source>
         <translation>现在以{0}重新启动 BaseCal？会话文件会重新打开；未保存的更改会先询问。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="274"/>
+        <location filename="../../calib_gui/main_window.py" line="275"/>
         <source>Could not start BaseCal again: start it yourself to use the new language</source>
         <translation>无法重新启动 BaseCal：请手动启动以使用新语言</translation>
     </message>
@@ -492,23 +492,23 @@
         <translation> 操作员(&amp;E) </translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="246"/>
+        <location filename="../../calib_gui/main_window.py" line="247"/>
         <source>Untitled</source>
         <translation>未命名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="247"/>
+        <location filename="../../calib_gui/main_window.py" line="248"/>
         <source>{0}[*] — BaseCal</source>
         <translation>{0}[*] — BaseCal</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/window/scene.py" line="99"/>
+        <location filename="../../calib_gui/window/scene.py" line="100"/>
         <source>3D view not updated: {0}</source>
         <extracomment>The 3D view is redrawn this long after the last result (one redraw per pause in typing; a redraw itself takes ~5-10 ms in the 2-D fallback, ~4 ms with OpenGL, on the sample cells).</extracomment>
         <translation>三维视图未更新：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/main_window.py" line="256"/>
+        <location filename="../../calib_gui/main_window.py" line="257"/>
         <source>Language: {0}. It applies when BaseCal is started again.</source>
         <translation>语言：{0}。重新启动 BaseCal 后生效。</translation>
     </message>
@@ -881,8 +881,8 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
     </message>
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="24"/>
-        <source>violet target ({0}): {1}, as the results ask</source>
-        <translation>紫色靶标（{0}）：{1}，结果请求的触碰</translation>
+        <source>violet target ({0}): {1}</source>
+        <translation>紫色靶标（{0}）：{1}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/views/drawing.py" line="27"/>
@@ -1225,7 +1225,7 @@ and guide the touches one by one</source>
         <translation>未连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="547"/>
+        <location filename="../../calib_gui/core_notes.py" line="548"/>
         <location filename="../../calib_gui/panels/device_dock.py" line="154"/>
         <source>{0} - {1}</source>
         <translation>{0} - {1}</translation>
@@ -1970,7 +1970,7 @@ and guide the touches one by one</source>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="158"/>
         <location filename="../../calib_gui/core_notes.py" line="459"/>
-        <location filename="../../calib_gui/core_notes.py" line="535"/>
+        <location filename="../../calib_gui/core_notes.py" line="536"/>
         <location filename="../../calib_gui/panels/results.py" line="160"/>
         <source>none</source>
         <extracomment>PASS / FAIL / &quot;&quot; per quantity, as shown (for tests and reports).</extracomment>
@@ -2203,33 +2203,33 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation> 按 {0} 的测量：相差 {1} {2}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="36"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="38"/>
         <source>&amp;Guided mode</source>
         <translation>引导模式(&amp;G)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="39"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="41"/>
         <source>Show the next touch to make, in large type ({0}: skip, {1}: back)</source>
         <translation>以大字显示下一个要做的触碰点（{0}：跳过，{1}：返回）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="80"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="82"/>
         <source>Plan not used: {0}</source>
         <extracomment>The touch the guided mode is on: (axis, row).</extracomment>
         <translation>未采用规划：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="98"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="100"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="202"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="206"/>
         <source>{0}: one more touch at {1}; the panel above the tables says where</source>
         <translation>{0}：在 {1} 处再触碰一次；表格上方的面板会说明位置</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/guided.py" line="203"/>
+        <location filename="../../calib_gui/tabs/guided.py" line="207"/>
         <source>{0}: one more touch at {1}: touch it and type X Y Z</source>
         <translation>{0}：在 {1} 再触碰一次：触碰后输入 X Y Z</translation>
     </message>
@@ -2305,7 +2305,7 @@ its pendant shows, and the fit finds the track&apos;s direction with the base</s
     </message>
     <message>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="154"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="144"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
         <source>Results</source>
         <translation>结果</translation>
     </message>
@@ -2350,7 +2350,7 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
     <message>
         <location filename="../../calib_gui/tabs/common.py" line="93"/>
         <location filename="../../calib_gui/tabs/multi_robot.py" line="156"/>
-        <location filename="../../calib_gui/tabs/positioner.py" line="146"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="148"/>
         <source>Diagnostics</source>
         <translation>诊断</translation>
     </message>
@@ -2370,28 +2370,28 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
         <translation>无诊断：这部分尚未求解（见“结果”）。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="73"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="75"/>
         <source>Add &amp;positioner</source>
         <extracomment>The results column keeps at least this width when the touch tables take what they need. Called before focusing a widget of this tab (the window makes the tab current).</extracomment>
         <translation>添加变位机(&amp;P)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="76"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="78"/>
         <source>Remove positioner</source>
         <translation>删除变位机</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="78"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="80"/>
         <source>Add a&amp;xis</source>
         <translation>添加轴(&amp;X)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="81"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="83"/>
         <source>Plan &amp;touches…</source>
         <translation>规划触碰点(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="82"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="84"/>
         <source>Predict and compare the uncertainty of touch plans for this positioner</source>
         <translation>预测并比较此变位机各触碰计划的不确定度</translation>
     </message>
@@ -2407,7 +2407,7 @@ the fit finds the track&apos;s direction from them (with the pair touches that r
         <translation>圆</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="103"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="105"/>
         <source>known angles: maximum-likelihood fit using the joint values (default);
 circle: plane + circle per axis, as in the paper</source>
         <extracomment>The plan dialog last opened (non-modal), if still open.</extracomment>
@@ -2415,66 +2415,66 @@ circle: plane + circle per axis, as in the paper</source>
 circle：每轴平面 + 圆拟合，与论文相同</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="106"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="108"/>
         <source>The positioner whose axes are shown below (a cell can have several; Ctrl+Shift+P adds one)</source>
         <translation>下方显示其轴的变位机（一个工作站可有多个；Ctrl+Shift+P 添加）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="107"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="109"/>
         <source>The positioner&apos;s name: used in results, exports and controller files</source>
         <translation>变位机名称：用于结果、导出和控制器文件</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="108"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="110"/>
         <source>The robot whose TCP touched this positioner&apos;s features: its base frame is the
 frame the touches&apos; X Y Z are in</source>
         <translation>用 TCP 触碰此变位机特征的机器人：触碰点的 X Y Z
 位于该机器人的基坐标系中</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="112"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="114"/>
         <source>Posi&amp;tioner</source>
         <translation>变位机(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="113"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="115"/>
         <source>&amp;Name</source>
         <translation>名称(&amp;N)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="117"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="119"/>
         <source>&amp;Measured by</source>
         <translation>测量机器人(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="118"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="120"/>
         <source>F&amp;it</source>
         <translation>拟合(&amp;I)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="126"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="128"/>
         <source>No positioner yet. Add one with &apos;Add positioner&apos; (Ctrl+Shift+P).</source>
         <translation>还没有变位机。请用“添加变位机”（Ctrl+Shift+P）添加。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="315"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="317"/>
         <source>Axis {0}  (Alt+{0}: its table)</source>
         <translation>轴 {0}（Alt+{0}：跳到其表格）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="320"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="322"/>
         <source>Name of axis {0} (its joint column in both tables); axes go in kinematic order, ground first,
 e.g. tilt, then turn</source>
         <translation>轴 {0} 的名称（即两个表格中的关节列名）；轴按运动链顺序排列，从地面开始，
 例如先 tilt 后 turn</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="324"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="326"/>
         <source>Remove axis</source>
         <translation>删除轴</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/tabs/positioner.py" line="327"/>
+        <location filename="../../calib_gui/tabs/positioner.py" line="329"/>
         <source>Axis {0} name</source>
         <translation>轴 {0} 名称</translation>
     </message>
@@ -4744,7 +4744,7 @@ e.g. tilt, then turn</source>
     </message>
     <message>
         <location filename="../../calib_gui/core_notes.py" line="437"/>
-        <location filename="../../calib_gui/core_notes.py" line="527"/>
+        <location filename="../../calib_gui/core_notes.py" line="528"/>
         <source>axis</source>
         <translation>轴</translation>
     </message>
@@ -5008,670 +5008,675 @@ e.g. tilt, then turn</source>
         <translation>在此触碰</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="497"/>
+        <location filename="../../calib_gui/core_notes.py" line="495"/>
+        <source>touch {0} here</source>
+        <translation>在此触碰 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/core_notes.py" line="498"/>
         <source>RWS connection lost ({0})</source>
         <translation>RWS 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="498"/>
+        <location filename="../../calib_gui/core_notes.py" line="499"/>
         <source>RWS error {0}: {1}</source>
         <translation>RWS 错误 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="499"/>
+        <location filename="../../calib_gui/core_notes.py" line="500"/>
         <source>RWS refused the login (user/password?)</source>
         <translation>RWS 拒绝登录（用户名/密码？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="500"/>
+        <location filename="../../calib_gui/core_notes.py" line="501"/>
         <source>RWS: {0}</source>
         <translation>RWS：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="501"/>
+        <location filename="../../calib_gui/core_notes.py" line="502"/>
         <source>expected an abb:// URL</source>
         <translation>应为 abb:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="502"/>
+        <location filename="../../calib_gui/core_notes.py" line="503"/>
         <source>expected an ms-robtargets answer, got {0!r}</source>
         <translation>应为 ms-robtargets 应答，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="503"/>
+        <location filename="../../calib_gui/core_notes.py" line="504"/>
         <source>external axes: expected 6 finite numbers, got {0}</source>
         <translation>外部轴：应为 6 个有限数值，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="504"/>
+        <location filename="../../calib_gui/core_notes.py" line="505"/>
         <source>is Robot Web Services reachable (WAN port)?</source>
         <translation>Robot Web Services 是否可达（WAN 口）？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="505"/>
+        <location filename="../../calib_gui/core_notes.py" line="506"/>
         <source>malformed robtarget answer: {0}</source>
         <translation>robtarget 应答格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="506"/>
+        <location filename="../../calib_gui/core_notes.py" line="507"/>
         <source>malformed robtarget: {0}</source>
         <translation>robtarget 格式错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="507"/>
+        <location filename="../../calib_gui/core_notes.py" line="508"/>
         <source>option &apos;coordinate&apos;: use Base, World, Wobj or Tool, got {0!r}</source>
         <translation>选项 coordinate：可用 Base、World、Wobj 或 Tool，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="508"/>
+        <location filename="../../calib_gui/core_notes.py" line="509"/>
         <source>orientation: expected 4 finite numbers q1..q4, got {0}</source>
         <translation>姿态：应为 4 个有限数值 q1..q4，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="509"/>
+        <location filename="../../calib_gui/core_notes.py" line="510"/>
         <source>orientation: quaternion norm is {0:.6f}, not 1</source>
         <translation>姿态：四元数模长为 {0:.6f}，不是 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="510"/>
+        <location filename="../../calib_gui/core_notes.py" line="511"/>
         <source>position: expected 3 finite numbers, got {0}</source>
         <translation>位置：应为 3 个有限数值，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="511"/>
+        <location filename="../../calib_gui/core_notes.py" line="512"/>
         <source>robtarget answer lacks &apos;{0}&apos;</source>
         <translation>robtarget 应答缺少“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="514"/>
-        <location filename="../../calib_gui/core_notes.py" line="625"/>
+        <location filename="../../calib_gui/core_notes.py" line="515"/>
+        <location filename="../../calib_gui/core_notes.py" line="626"/>
         <source>internal error: {0}</source>
         <translation>内部错误：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="515"/>
+        <location filename="../../calib_gui/core_notes.py" line="516"/>
         <source>no answer for {0:g} s (controller hung?)</source>
         <translation>{0:g} s 无应答（控制器死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="516"/>
+        <location filename="../../calib_gui/core_notes.py" line="517"/>
         <source>no reading within {0:g} s (state {1})</source>
         <translation>{0:g} s 内无读数（状态 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="517"/>
-        <location filename="../../calib_gui/core_notes.py" line="586"/>
+        <location filename="../../calib_gui/core_notes.py" line="518"/>
+        <location filename="../../calib_gui/core_notes.py" line="587"/>
         <source>robot URL must not be empty</source>
         <translation>机器人地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="520"/>
+        <location filename="../../calib_gui/core_notes.py" line="521"/>
         <source>the {0} client library is not installed ({1}); install it with: pip install &apos;basecal[{2}]&apos;</source>
         <translation>未安装 {0} 客户端库（{1}）；安装命令：pip install &apos;basecal[{2}]&apos;</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="523"/>
+        <location filename="../../calib_gui/core_notes.py" line="524"/>
         <source>KUKAVARPROXY closed the connection</source>
         <translation>KUKAVARPROXY 关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="524"/>
+        <location filename="../../calib_gui/core_notes.py" line="525"/>
         <source>KUKAVARPROXY closed the connection at once</source>
         <translation>KUKAVARPROXY 立即关闭了连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="525"/>
+        <location filename="../../calib_gui/core_notes.py" line="526"/>
         <source>KUKAVARPROXY connection lost ({0})</source>
         <translation>KUKAVARPROXY 连接中断（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="526"/>
+        <location filename="../../calib_gui/core_notes.py" line="527"/>
         <source>KUKAVARPROXY did not confirm reading {0} (unknown variable or answer to another request)</source>
         <translation>KUKAVARPROXY 未确认读取 {0}（变量未知，或应答属于另一个请求）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="528"/>
+        <location filename="../../calib_gui/core_notes.py" line="529"/>
         <source>cannot decode the KUKAVARPROXY answer ({0})</source>
         <translation>无法解析 KUKAVARPROXY 应答（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="529"/>
+        <location filename="../../calib_gui/core_notes.py" line="530"/>
         <source>cannot read field {0!r} (expected NAME number)</source>
         <translation>无法读取字段 {0!r}（应为 名称 数值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="530"/>
+        <location filename="../../calib_gui/core_notes.py" line="531"/>
         <source>expected a KRL structure in braces, got {0!r}</source>
         <translation>应为花括号中的 KRL 结构，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="531"/>
+        <location filename="../../calib_gui/core_notes.py" line="532"/>
         <source>expected a kuka:// URL</source>
         <translation>应为 kuka:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="532"/>
+        <location filename="../../calib_gui/core_notes.py" line="533"/>
         <source>field {0} appears twice</source>
         <translation>字段 {0} 出现了两次</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="533"/>
+        <location filename="../../calib_gui/core_notes.py" line="534"/>
         <source>is KUKAVARPROXY running on the controller, port 7000 open?</source>
         <translation>控制器上是否运行 KUKAVARPROXY，7000 端口是否开放？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="534"/>
+        <location filename="../../calib_gui/core_notes.py" line="535"/>
         <source>no {0} in the pose (fields: {1})</source>
         <translation>位姿中没有 {0}（字段：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="536"/>
+        <location filename="../../calib_gui/core_notes.py" line="537"/>
         <source>option &apos;var&apos;: not a KRL variable name: {0!r}</source>
         <translation>选项 var：不是 KRL 变量名：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="537"/>
+        <location filename="../../calib_gui/core_notes.py" line="538"/>
         <source>pose values must be finite</source>
         <translation>位姿数值必须是有限数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="538"/>
+        <location filename="../../calib_gui/core_notes.py" line="539"/>
         <source>the structure has no fields</source>
         <translation>该结构没有字段</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="539"/>
+        <location filename="../../calib_gui/core_notes.py" line="540"/>
         <source>{0} is a joint value ({1}), not a pose; read $POS_ACT</source>
         <translation>{0} 是关节值（{1}），不是位姿；请读取 $POS_ACT</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="540"/>
+        <location filename="../../calib_gui/core_notes.py" line="541"/>
         <source>{0}: {1}</source>
         <translation>{0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="543"/>
+        <location filename="../../calib_gui/core_notes.py" line="544"/>
         <source>cannot connect to port {0} ({1})</source>
         <translation>无法连接端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="544"/>
-        <location filename="../../calib_gui/core_notes.py" line="573"/>
+        <location filename="../../calib_gui/core_notes.py" line="545"/>
+        <location filename="../../calib_gui/core_notes.py" line="574"/>
         <source>connection refused on port {0}</source>
         <translation>端口 {0} 拒绝连接</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="545"/>
+        <location filename="../../calib_gui/core_notes.py" line="546"/>
         <source>no answer on port {0} (timed out; wrong address or firewall?)</source>
         <translation>端口 {0} 无应答（超时；地址错误或被防火墙拦截？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="546"/>
+        <location filename="../../calib_gui/core_notes.py" line="547"/>
         <source>unknown host name</source>
         <translation>未知主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="550"/>
+        <location filename="../../calib_gui/core_notes.py" line="551"/>
         <source>cell &apos;{0}&apos; already exists with {1}={2:g}</source>
         <translation>工作站“{0}”已存在，其 {1}={2:g}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="551"/>
+        <location filename="../../calib_gui/core_notes.py" line="552"/>
         <source>cell &apos;{0}&apos; has no feature &apos;{1}&apos; (features: {2})</source>
         <translation>工作站“{0}”没有特征“{1}”（特征：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="552"/>
+        <location filename="../../calib_gui/core_notes.py" line="553"/>
         <source>cell &apos;{0}&apos; has no robot &apos;{1}&apos; (robots: {2})</source>
         <translation>工作站“{0}”没有机器人“{1}”（机器人：{2}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="553"/>
+        <location filename="../../calib_gui/core_notes.py" line="554"/>
         <source>connection lost (simulated)</source>
         <translation>连接中断（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="554"/>
+        <location filename="../../calib_gui/core_notes.py" line="555"/>
         <source>connection refused (simulated)</source>
         <translation>拒绝连接（模拟）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="555"/>
+        <location filename="../../calib_gui/core_notes.py" line="556"/>
         <source>expected 2 finite joint values (tilt, turn), got {0}</source>
         <translation>应为 2 个有限关节值（tilt, turn），收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="556"/>
+        <location filename="../../calib_gui/core_notes.py" line="557"/>
         <source>expected a sim:// URL</source>
         <translation>应为 sim:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="557"/>
+        <location filename="../../calib_gui/core_notes.py" line="558"/>
         <source>option &apos;robot&apos;: cell &apos;{0}&apos; has robots {1}, not {2!r}</source>
         <translation>选项 robot：工作站“{0}”的机器人为 {1}，没有 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="558"/>
+        <location filename="../../calib_gui/core_notes.py" line="559"/>
         <source>option &apos;seed&apos;: must be a whole number</source>
         <translation>选项 seed：必须为整数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="559"/>
+        <location filename="../../calib_gui/core_notes.py" line="560"/>
         <source>option &apos;tol&apos;: must be &gt; 0</source>
         <translation>选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="560"/>
+        <location filename="../../calib_gui/core_notes.py" line="561"/>
         <source>unknown fault {0!r} (use {1})</source>
         <translation>未知故障 {0!r}（可用：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="563"/>
+        <location filename="../../calib_gui/core_notes.py" line="564"/>
         <source>external axis {0} is not in use on this controller</source>
         <translation>该控制器未使用外部轴 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="564"/>
+        <location filename="../../calib_gui/core_notes.py" line="565"/>
         <source>no external axis &apos;{0}&apos; (the controller reports {1})</source>
         <translation>没有外部轴“{0}”（控制器报告的是 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="565"/>
+        <location filename="../../calib_gui/core_notes.py" line="566"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos;</source>
         <translation>控制器未报告外部轴，因此没有“{0}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="566"/>
+        <location filename="../../calib_gui/core_notes.py" line="567"/>
         <source>the controller reports no external axes, so there is no &apos;{0}&apos; (a UR arm has no external axes: type the positioner joints)</source>
         <translation>控制器未报告外部轴，因此没有“{0}”（UR 机械臂没有外部轴：请手动输入变位机关节值）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="569"/>
+        <location filename="../../calib_gui/core_notes.py" line="570"/>
         <source>RTDE connection lost</source>
         <translation>RTDE 连接中断</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="570"/>
+        <location filename="../../calib_gui/core_notes.py" line="571"/>
         <source>RTDE read failed ({0})</source>
         <translation>RTDE 读取失败（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="571"/>
+        <location filename="../../calib_gui/core_notes.py" line="572"/>
         <source>actual_TCP_pose: {0}</source>
         <translation>actual_TCP_pose：{0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="572"/>
+        <location filename="../../calib_gui/core_notes.py" line="573"/>
         <source>cannot connect to RTDE port {0} ({1})</source>
         <translation>无法连接 RTDE 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="574"/>
+        <location filename="../../calib_gui/core_notes.py" line="575"/>
         <source>expected 6 finite numbers [x,y,z,rx,ry,rz], got {0}</source>
         <translation>应为 6 个有限数值 [x,y,z,rx,ry,rz]，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="575"/>
+        <location filename="../../calib_gui/core_notes.py" line="576"/>
         <source>expected a ur:// URL</source>
         <translation>应为 ur:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="576"/>
+        <location filename="../../calib_gui/core_notes.py" line="577"/>
         <source>is the controller on and RTDE reachable?</source>
         <translation>控制器是否开机，RTDE 是否可达？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="577"/>
+        <location filename="../../calib_gui/core_notes.py" line="578"/>
         <source>ur-rtde always connects to port {0}; remove &apos;:{1}&apos;</source>
         <translation>ur-rtde 固定连接端口 {0}；请去掉“:{1}”</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="580"/>
+        <location filename="../../calib_gui/core_notes.py" line="581"/>
         <source>host name {0!r}: expected one word of visible characters</source>
         <translation>主机名 {0!r}：应为一个由可见字符组成的词</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="581"/>
+        <location filename="../../calib_gui/core_notes.py" line="582"/>
         <source>missing host name</source>
         <translation>缺少主机名</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="582"/>
+        <location filename="../../calib_gui/core_notes.py" line="583"/>
         <source>option &apos;{0}&apos;: expected a number, got {1!r}</source>
         <translation>选项 {0}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="583"/>
+        <location filename="../../calib_gui/core_notes.py" line="584"/>
         <source>option &apos;{0}&apos;: expected at most {1} visible characters, got {2!r}</source>
         <translation>选项 {0}：最多 {1} 个可见字符，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="584"/>
+        <location filename="../../calib_gui/core_notes.py" line="585"/>
         <source>option &apos;{0}&apos;: must be &gt;= {1:g}, got {2}</source>
         <translation>选项 {0}：必须 &gt;= {1:g}，输入为 {2}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="585"/>
+        <location filename="../../calib_gui/core_notes.py" line="586"/>
         <source>port must be a number 0-65535</source>
         <translation>端口必须是 0-65535 的数字</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="587"/>
+        <location filename="../../calib_gui/core_notes.py" line="588"/>
         <source>unknown controller scheme &apos;{0}&apos; (use {1})</source>
         <translation>未知控制器协议“{0}”（可用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="588"/>
+        <location filename="../../calib_gui/core_notes.py" line="589"/>
         <source>unknown option &apos;{0}&apos; (allowed: {1})</source>
         <translation>未知选项“{0}”（允许：{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="591"/>
+        <location filename="../../calib_gui/core_notes.py" line="592"/>
         <source>HSES 0x75 instance {0}: expected 52 data bytes, got {1}</source>
         <translation>HSES 0x75 实例 {0}：应为 52 个数据字节，实际 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="592"/>
+        <location filename="../../calib_gui/core_notes.py" line="593"/>
         <source>HSES 0x75 instance {0}: {1}</source>
         <translation>HSES 0x75 实例 {0}：{1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="593"/>
+        <location filename="../../calib_gui/core_notes.py" line="594"/>
         <source>answer has {0} data bytes, its header says {1}</source>
         <translation>应答有 {0} 个数据字节，其报头写的是 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="594"/>
+        <location filename="../../calib_gui/core_notes.py" line="595"/>
         <source>answer of {0} bytes is shorter than the 32-byte header</source>
         <translation>{0} 字节的应答比 32 字节的报头还短</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="595"/>
+        <location filename="../../calib_gui/core_notes.py" line="596"/>
         <source>answer to request {0}, expected {1}</source>
         <translation>是对请求 {0} 的应答，应为 {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="596"/>
+        <location filename="../../calib_gui/core_notes.py" line="597"/>
         <source>answer to service 0x{0:02x}, expected 0x{1:02x}</source>
         <translation>是对服务 0x{0:02x} 的应答，应为 0x{1:02x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="597"/>
+        <location filename="../../calib_gui/core_notes.py" line="598"/>
         <source>cannot reach UDP port {0} ({1})</source>
         <translation>无法访问 UDP 端口 {0}（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="598"/>
+        <location filename="../../calib_gui/core_notes.py" line="599"/>
         <source>controller error: status 0x{0:02x}, added status 0x{1:04x}</source>
         <translation>控制器错误：状态 0x{0:02x}，附加状态 0x{1:04x}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="599"/>
+        <location filename="../../calib_gui/core_notes.py" line="600"/>
         <source>expected a yaskawa:// URL</source>
         <translation>应为 yaskawa:// 地址</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="600"/>
+        <location filename="../../calib_gui/core_notes.py" line="601"/>
         <source>expected at least 6 axis values, got {0}</source>
         <translation>应至少有 6 个轴值，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="601"/>
+        <location filename="../../calib_gui/core_notes.py" line="602"/>
         <source>no HSES server on UDP port {0} (is the High-Speed Ethernet Server function enabled?)</source>
         <translation>UDP 端口 {0} 上没有 HSES 服务（是否已启用高速以太网服务器功能？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="602"/>
+        <location filename="../../calib_gui/core_notes.py" line="603"/>
         <source>not a robot-control answer (ACK {0}, division {1})</source>
         <translation>不是机器人控制应答（ACK {0}，division {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="603"/>
+        <location filename="../../calib_gui/core_notes.py" line="604"/>
         <source>not an HSES answer (starts with {0!r})</source>
         <translation>不是 HSES 应答（以 {0!r} 开头）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="604"/>
+        <location filename="../../calib_gui/core_notes.py" line="605"/>
         <source>option &apos;ppu&apos; (pulses per deg or mm of each station axis) is required with &apos;station&apos;</source>
         <translation>使用 station 时必须给出选项 ppu（各工位轴每 deg 或每 mm 的脉冲数）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="605"/>
+        <location filename="../../calib_gui/core_notes.py" line="606"/>
         <source>option &apos;ppu&apos;: 1 to 8 positive numbers</source>
         <translation>选项 ppu：1 到 8 个正数</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="606"/>
+        <location filename="../../calib_gui/core_notes.py" line="607"/>
         <source>option &apos;ppu&apos;: expected numbers separated by commas, got {0!r}</source>
         <translation>选项 ppu：应为逗号分隔的数字，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="607"/>
+        <location filename="../../calib_gui/core_notes.py" line="608"/>
         <source>option &apos;{0}&apos;: expected {1}..{2}, got {3!r}</source>
         <translation>选项 {0}：应在 {1}..{2} 之间，输入为 {3!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="608"/>
+        <location filename="../../calib_gui/core_notes.py" line="609"/>
         <source>robot R{0}: data type {1}, expected 16 (base coordinates)</source>
         <translation>机器人 R{0}：数据类型 {1}，应为 16（基坐标）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="609"/>
+        <location filename="../../calib_gui/core_notes.py" line="610"/>
         <source>station S{0}: data type {1}, expected 0 (pulses)</source>
         <translation>工位 S{0}：数据类型 {1}，应为 0（脉冲）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="612"/>
+        <location filename="../../calib_gui/core_notes.py" line="613"/>
         <source>sensor URL must not be empty</source>
         <translation>传感器地址不能为空</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="615"/>
+        <location filename="../../calib_gui/core_notes.py" line="616"/>
         <source>cannot open ({0})</source>
         <translation>无法打开（{0}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="616"/>
+        <location filename="../../calib_gui/core_notes.py" line="617"/>
         <source>no reply for {0:g} s (board hung?)</source>
         <translation>{0:g} s 无应答（板卡死机？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="617"/>
+        <location filename="../../calib_gui/core_notes.py" line="618"/>
         <source>no such port</source>
         <translation>无此端口</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="618"/>
+        <location filename="../../calib_gui/core_notes.py" line="619"/>
         <source>no valid line for {0:g} s: received {1} bytes that are not the LaserBuzz protocol, ending {2!r} (wrong baud rate or another device?)</source>
         <translation>{0:g} s 内无有效行：收到 {1} 字节不符合 LaserBuzz 协议，结尾为 {2!r}（波特率错误或接了其他设备？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="619"/>
+        <location filename="../../calib_gui/core_notes.py" line="620"/>
         <source>permission denied (add yourself to the dialout group)</source>
         <translation>权限不足（请将当前用户加入 dialout 组）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="620"/>
+        <location filename="../../calib_gui/core_notes.py" line="621"/>
         <source>port busy (another program has it open?)</source>
         <translation>端口被占用（其他程序已打开？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="623"/>
+        <location filename="../../calib_gui/core_notes.py" line="624"/>
         <source>dead_after ({0}) must be &gt;= stale_after ({1})</source>
         <translation>dead_after（{0}）必须 &gt;= stale_after（{1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="624"/>
+        <location filename="../../calib_gui/core_notes.py" line="625"/>
         <source>device lost (unplugged?)</source>
         <translation>设备丢失（已拔出？）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="626"/>
+        <location filename="../../calib_gui/core_notes.py" line="627"/>
         <source>no HELLO within {0:g} s - wrong device or baud rate?</source>
         <translation>{0:g} s 内未收到 HELLO - 设备或波特率错误？</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="627"/>
+        <location filename="../../calib_gui/core_notes.py" line="628"/>
         <source>unsupported LaserBuzz protocol version {0} (this program speaks {1})</source>
         <translation>不支持的 LaserBuzz 协议版本 {0}（本程序使用 {1}）</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="628"/>
+        <location filename="../../calib_gui/core_notes.py" line="629"/>
         <source>{0} must be &gt; 0, got {1!r}</source>
         <translation>{0} 必须 &gt; 0，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="631"/>
+        <location filename="../../calib_gui/core_notes.py" line="632"/>
         <source>ERR needs a numeric code, got {0!r}</source>
         <translation>ERR 需要数字代码，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="632"/>
+        <location filename="../../calib_gui/core_notes.py" line="633"/>
         <source>LEVEL must be 0-100, got {0}</source>
         <translation>LEVEL 必须为 0-100，收到 {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="633"/>
+        <location filename="../../calib_gui/core_notes.py" line="634"/>
         <source>LEVEL needs an integer, got {0!r}</source>
         <translation>LEVEL 需要整数，收到 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="634"/>
+        <location filename="../../calib_gui/core_notes.py" line="635"/>
         <source>bad protocol version {0!r} in {1!r}</source>
         <translation>{1!r} 中的协议版本 {0!r} 无效</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="635"/>
+        <location filename="../../calib_gui/core_notes.py" line="636"/>
         <source>empty line</source>
         <translation>空行</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="636"/>
+        <location filename="../../calib_gui/core_notes.py" line="637"/>
         <source>expected 0 or 1, got {0!r} in {1!r}</source>
         <translation>应为 0 或 1，{1!r} 中为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="637"/>
+        <location filename="../../calib_gui/core_notes.py" line="638"/>
         <source>line is {0} bytes, at most {1} allowed</source>
         <translation>该行有 {0} 字节，最多允许 {1} 字节</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="638"/>
+        <location filename="../../calib_gui/core_notes.py" line="639"/>
         <source>line must not contain a line break: {0!r}</source>
         <translation>行中不得含有换行符：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="639"/>
+        <location filename="../../calib_gui/core_notes.py" line="640"/>
         <source>not a LaserBuzz greeting: {0!r}</source>
         <translation>不是 LaserBuzz 握手：{0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="640"/>
+        <location filename="../../calib_gui/core_notes.py" line="641"/>
         <source>unknown command {0!r}</source>
         <translation>未知命令 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="641"/>
+        <location filename="../../calib_gui/core_notes.py" line="642"/>
         <source>unknown message {0!r}</source>
         <translation>未知消息 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="642"/>
+        <location filename="../../calib_gui/core_notes.py" line="643"/>
         <source>{0} needs an argument 0 or 1</source>
         <translation>{0} 需要参数 0 或 1</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="643"/>
+        <location filename="../../calib_gui/core_notes.py" line="644"/>
         <source>{0} needs one argument 0 or 1, got {1!r}</source>
         <translation>{0} 需要一个参数 0 或 1，收到 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="644"/>
+        <location filename="../../calib_gui/core_notes.py" line="645"/>
         <source>{0} takes no argument, got {1!r}</source>
         <translation>{0} 不带参数，收到 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="647"/>
+        <location filename="../../calib_gui/core_notes.py" line="648"/>
         <source>expected a sim:// URL, got {0!r}</source>
         <translation>应为 sim:// 地址，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="648"/>
+        <location filename="../../calib_gui/core_notes.py" line="649"/>
         <source>sim option &apos;beam&apos;: expected 0 or 1, got {0!r}</source>
         <translation>模拟选项 beam：应为 0 或 1，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="649"/>
+        <location filename="../../calib_gui/core_notes.py" line="650"/>
         <source>sim option &apos;capture&apos;: must be &gt; 0 mm (the offset from which no light arrives), got {0!r}</source>
         <translation>模拟选项 capture：必须 &gt; 0 mm（超过此偏移便收不到光），输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="650"/>
+        <location filename="../../calib_gui/core_notes.py" line="651"/>
         <source>sim option &apos;fault&apos;: expected one of {0}, got {1!r}</source>
         <translation>模拟选项 fault：应为 {0} 之一，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="651"/>
+        <location filename="../../calib_gui/core_notes.py" line="652"/>
         <source>sim option &apos;fw&apos;: expected 1-32 letters, digits or . _ + -, got {0!r}</source>
         <translation>模拟选项 fw：应为 1-32 个字母、数字或 . _ + -，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="652"/>
+        <location filename="../../calib_gui/core_notes.py" line="653"/>
         <source>sim option &apos;tol&apos;: must be &gt; 0</source>
         <translation>模拟选项 tol：必须 &gt; 0</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="653"/>
+        <location filename="../../calib_gui/core_notes.py" line="654"/>
         <source>sim option {0!r}: expected 3 finite numbers within +-{1:g} mm, got {2!r}</source>
         <translation>模拟选项 {0!r}：应为 ±{1:g} mm 以内的 3 个有限数值，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="654"/>
+        <location filename="../../calib_gui/core_notes.py" line="655"/>
         <source>sim option {0!r}: expected 3 numbers, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为 3 个数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="655"/>
+        <location filename="../../calib_gui/core_notes.py" line="656"/>
         <source>sim option {0!r}: expected a finite number, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为有限数值，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="656"/>
+        <location filename="../../calib_gui/core_notes.py" line="657"/>
         <source>sim option {0!r}: expected a number, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为数字，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="657"/>
+        <location filename="../../calib_gui/core_notes.py" line="658"/>
         <source>sim option {0!r}: expected x,y,z, got {1!r}</source>
         <translation>模拟选项 {0!r}：应为 x,y,z，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="658"/>
+        <location filename="../../calib_gui/core_notes.py" line="659"/>
         <source>sim option {0!r}: must be &gt;= {1:g}, got {2!r}</source>
         <translation>模拟选项 {0!r}：必须 &gt;= {1:g}，输入为 {2!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="659"/>
+        <location filename="../../calib_gui/core_notes.py" line="660"/>
         <source>sim option {0!r}: the hole axis direction must not be zero, got {1!r}</source>
         <translation>模拟选项 {0!r}：孔轴方向不能为零，输入为 {1!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="660"/>
+        <location filename="../../calib_gui/core_notes.py" line="661"/>
         <source>unknown sim option {0!r}</source>
         <translation>未知模拟选项 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="663"/>
+        <location filename="../../calib_gui/core_notes.py" line="664"/>
         <source>hole axis direction must not be zero</source>
         <translation>孔轴线方向不能为零</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="666"/>
+        <location filename="../../calib_gui/core_notes.py" line="667"/>
         <source>capture range must be &gt; 0 mm, got {0!r}</source>
         <translation>捕获范围必须 &gt; 0 mm，输入为 {0!r}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/core_notes.py" line="669"/>
+        <location filename="../../calib_gui/core_notes.py" line="670"/>
         <source>no uncertainty for the circle fit: {0}</source>
         <translation>圆拟合无法给出不确定度：{0}</translation>
     </message>

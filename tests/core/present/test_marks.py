@@ -74,7 +74,7 @@ def test_the_scene_draws_three_rings_about_it_a_label_and_a_legend_line():
     assert np.allclose(np.ptp(np.vstack([m.points for m in scene.marks]), axis=0), 2 * MARK_RADIUS_MM, atol=0.5)
     (label,) = [x for x in scene.labels if x.kind == "mark"]
     assert str(label.text) == "touch at tilt 15 deg"
-    assert "violet target (HBS150): touch at tilt 15 deg, as the results ask" in [str(n) for n in scene.notes]
+    assert "violet target (HBS150): touch at tilt 15 deg" in [str(n) for n in scene.notes]
     lo, hi = scene.focus_box("HBS150")
     assert np.all(lo <= xyz - MARK_RADIUS_MM + 1e-9) and np.all(xyz + MARK_RADIUS_MM <= hi + 1e-9)
     plain = build_scene(s, r)
@@ -135,3 +135,17 @@ def test_on_a_stage_of_slides_and_a_turntable_the_turntables_touch_is_placed_and
     _, xyz, text = wanted_position(s, r, Wanted("positioners[0].axes[1]", 100.0))
     assert np.linalg.norm(xyz - truth.locate("F2", [0.0, 100.0, 0.0, 0.0])) < 1e-6 and str(text) == "touch at j2 100 deg"
     assert wanted_position(s, r, Wanted("positioners[0].axes[0]", 100.0)) is None
+
+
+def test_a_row_still_to_type_is_placed_at_its_own_joint_values():
+    """The guided mode asks for the touch of its step's row: a tilt row at 15 deg with the turn at 40 deg (its
+    readings empty) is where the true kinematics put B there; a row whose joints are not all typed is not placed."""
+    truth = hbs150_truth()
+    s = positioner_session(np.random.default_rng(1), 1e-9)
+    r = core.solve(s)
+    s.positioners[0].axes[0].touches.append(Touch([15.0, 40.0], [None, None, None], label="B5", feature="B"))
+    _, xyz, text = wanted_position(s, r, Wanted("positioners[0].axes[0].touches[4]"))
+    assert np.linalg.norm(xyz - truth.locate("B", [15.0, 40.0])) < 1e-3 and str(text) == "touch B5 here"
+    s.positioners[0].axes[0].touches[4].joints = [15.0, None]
+    assert wanted_position(s, r, Wanted("positioners[0].axes[0].touches[4]")) is None
+    assert wanted_position(s, r, Wanted("positioners[0].axes[0].touches[9]")) is None

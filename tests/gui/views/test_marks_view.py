@@ -54,7 +54,7 @@ def test_the_projections_draw_the_target_over_the_points_with_its_label(qtbot, m
         assert item.opts["pen"].color().getRgbF()[:3] == pytest.approx(MARK_RGBA[:3], abs=1 / 255)
     texts = [t.toPlainText() for t in view.items["XZ"]["labels"]]
     assert "touch at tilt 15 deg" in texts
-    assert "violet target (HBS150): touch at tilt 15 deg, as the results ask" in view.notes_label.text()
+    assert "violet target (HBS150): touch at tilt 15 deg" in view.notes_label.text()
     violet = count_colour(view.grab_image(QSize(1100, 800)), MARK_RGBA, tol=30)
     view.set_scene(dataclasses.replace(scene, marks=()))
     assert "marks" not in view.items["XY"]  # its pooled curve hidden: the count below
@@ -104,3 +104,28 @@ def test_the_window_marks_the_telling_touch_until_it_is_typed(main_window, qtbot
     assert w.ctl.diagnostics.verdicts[0].suspect_labels == ("B1",)
     assert w.wanted == () and w.view3d.scene.marks == ()
     assert "violet target" not in w.view3d.notes_label.text()
+
+
+def test_the_guided_mode_marks_its_touch_the_offered_one_too_until_the_mode_is_off(main_window, qtbot):
+    """The paper's 8 touches, all made and consistent, in guided mode: the guide offers one more tilt touch at
+    15 deg and the 3-D view marks it; once its row is added the row's target stays ("touch B5 here", in the same
+    place) while its reading is to type; the guided mode off, nothing is marked."""
+    from ..panels.test_guide import guided_window
+
+    clean = core.solve(load_session(SAMPLES / "hbs150_paper.yaml")).positioners[0][1]
+    w, tab = guided_window(main_window, qtbot, load_session(SAMPLES / "hbs150_paper.yaml"))
+    w.flush()
+    assert w.wanted == (Wanted("positioners[0].axes[0]", 15.0),)
+    (before,) = [x for x in w.view3d.scene.labels if x.kind == "mark"]
+    assert str(before.text) == "touch at tilt 15 deg"
+    qtbot.mouseClick(tab.guide.add_button, Qt.MouseButton.LeftButton)
+    w.ctl.wait_idle(30_000)
+    w.flush()
+    assert w.wanted == (Wanted("positioners[0].axes[0].touches[4]"),)
+    (after,) = [x for x in w.view3d.scene.labels if x.kind == "mark"]
+    assert str(after.text) == "touch B5 here" and np.allclose(after.xyz, before.xyz, atol=1e-9)
+    centre = np.mean(np.vstack([m.points[:-1] for m in w.view3d.scene.marks]), axis=0)
+    assert np.linalg.norm(centre - feature_at(clean, "B", [15.0, 0.0])) < 0.01  # the fit on screen is the clean one
+    tab.guide_action.setChecked(False)
+    w.flush()
+    assert w.wanted == () and w.view3d.scene.marks == ()
