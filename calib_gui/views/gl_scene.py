@@ -13,6 +13,7 @@ import pyqtgraph as pg
 import pyqtgraph.opengl as gl
 from PySide6.QtGui import QFont
 
+from core.present.label_layout import MARK_SIZE_PX
 from core.present.scene import GREY, TRIAD_RGBA, Label, Scene
 
 from .drawing import hollow_rings, nice_step, segments
@@ -75,8 +76,11 @@ class GLScene:
             pos = [segments(c.points) for c in scene.circles]
             col = [np.tile(c.rgba, (len(p), 1)) for c, p in zip(scene.circles, pos)]
             lines("circles", np.vstack(pos), np.vstack(col), 3.0)
-        if scene.marks:
-            lines("marks", np.vstack([segments(m.points) for m in scene.marks]), scene.marks[0].rgba, 2.5)
+        if scene.marks:  # a translucent disc twice a point's size, over what it covers
+            mk = gl.GLScatterPlotItem(pos=np.array([m.xyz for m in scene.marks], float), color=scene.marks[0].rgba[:3] + (0.55,),
+                                      size=MARK_SIZE_PX, pxMode=True, glOptions="translucent")
+            view.addItem(mk)
+            self.items["marks"] = mk
         if scene.axes:
             pos = np.vstack([np.vstack([[a.start, a.end], a.head]) for a in scene.axes])
             lines("axes", pos, scene.axes[0].rgba, 2.0)

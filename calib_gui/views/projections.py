@@ -11,11 +11,12 @@ from collections.abc import Callable
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TR_NOOP, QSize, QTimer
-from PySide6.QtGui import QColor, QFont
+from PySide6.QtCore import QT_TR_NOOP, QRectF, QSize, QTimer
+from PySide6.QtGui import QColor, QFont, QPainterPath
 from PySide6.QtWidgets import QGridLayout, QWidget
 
 from calib_gui.tr import tr
+from core.present.label_layout import MARK_SIZE_PX
 from core.present.scene import GREY, TRIAD_RGBA, Label, Scene
 
 from ..core_text import shown
@@ -43,6 +44,20 @@ Z_ORDER = {"cones": 0, "circles": 1, "axes": 2, "triads": 3, "points": 4, "cloud
 #: two-axis positioner's scene draws): made while the first scene is drawn they stalled the event loop
 #: ~0.4 s (pyqtgraph's ``PlotDataItem``/``TextItem`` constructors and ``addItem``, ~10-20 ms each).
 WARM_ITEMS = {"cones": 1, "circles": 2, "axes": 1, "triads": 3, "cloud": 1, "labels": 6}
+
+
+def _target() -> QPainterPath:
+    """A circle with a cross through it, in the unit square about 0 (a ``ScatterPlotItem`` symbol)."""
+    path = QPainterPath()
+    path.addEllipse(QRectF(-0.4, -0.4, 0.8, 0.8))
+    for a, b in (((-0.5, 0.0), (0.5, 0.0)), ((0.0, -0.5), (0.0, 0.5))):
+        path.moveTo(*a)
+        path.lineTo(*b)
+    return path
+
+
+#: The symbol of a touch asked for (:class:`core.present.scene.Mark`).
+TARGET = _target()
 
 
 class Projections:
@@ -146,7 +161,7 @@ class Projections:
             shared["axes"] = nan_join(polys)
         shared["triads"] = [nan_join([t.segments()[axis] for t in scene.triads]) for axis in range(3)] if scene.triads else []
         shared["circles"] = [np.asarray(c.points, float) for c in scene.circles]
-        shared["marks"] = nan_join([m.points for m in scene.marks]) if scene.marks else None
+        shared["marks"] = np.array([m.xyz for m in scene.marks], float) if scene.marks else None
         shared["cloud"] = len(scene.points) > QUANTISE_POINTS
         if shared["cloud"]:
             shared["groups"] = point_groups if point_groups is not None else self.point_groups(scene)
@@ -175,7 +190,10 @@ class Projections:
             drawn["axes"] = curve("axes", shared["axes"], scene.axes[0].rgba, 1.5)
         drawn["triads"] = [curve("triads", xyz, TRIAD_RGBA[axis], 2.5) for axis, xyz in enumerate(shared["triads"])]
         if shared["marks"] is not None:  # over the points: the target may sit on a touch
-            drawn["marks"] = curve("marks", shared["marks"], scene.marks[0].rgba, 2.0)
+            item = self._pooled(name, pool, used, "marks", lambda: pg.ScatterPlotItem(size=MARK_SIZE_PX, symbol=TARGET))
+            item.setData(x=shared["marks"][:, i], y=shared["marks"][:, j], size=MARK_SIZE_PX, symbol=TARGET,
+                         pen=self._pen(scene.marks[0].rgba, 2.0), brush=self._brush(None))
+            drawn["marks"] = item
         if shared["cloud"]:
             sorted_points, groups = shared["groups"]
             item = self._pooled(name, pool, used, "cloud", lambda: PointCloudItem(POINT_SIZE))

@@ -20,6 +20,9 @@ LABEL_PRIORITY = {"mark": -1, "frame": 0, "axis": 1, "point": 2}
 #: the gap: right-above first (as a plotted point's label), then the other corners, then centred (above or below:
 #: slid along the area's edge when it would cross it, so a touch at the edge keeps its label over it).
 LABEL_SPOTS = ((0.0, -1.0), (0.0, 0.0), (-1.0, -1.0), (-1.0, 0.0), (-0.5, -1.0), (-0.5, 0.0), (0.0, -0.5), (-1.0, -0.5))
+#: The size on screen of a target where a touch is asked for (:class:`core.present.scene.Mark`): its label
+#: starts beyond it, half of it further from the anchor than other labels.
+MARK_SIZE_PX = 24.0
 #: Rings of spots tried, each one box height further out than the last.
 LABEL_RINGS = 3
 #: Pixels by which a label must be nearer its own anchor than any other anchor of its kind (see names_its_own):
@@ -116,7 +119,7 @@ def layout_labels(anchors: NDArray[np.float64], sizes: NDArray[np.float64], kind
         ok = np.isfinite(a).all(axis=1) & (np.hypot(*(a - a[i]).T) >= clearance) & rivals
         others = a[ok]
         for ring in range(LABEL_RINGS):
-            d = gap + ring * h
+            d = gap + ring * h + (MARK_SIZE_PX / 2.0 if kind[i] == "mark" else 0.0)
             for fx, fy in LABEL_SPOTS:
                 x = ax + fx * w + (d if fx == 0.0 else -d if fx == -1.0 else 0.0)
                 y = ay + fy * h + (-d if fy == -1.0 else d if fy == 0.0 else 0.0)

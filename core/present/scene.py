@@ -44,6 +44,7 @@ from core.present.scene_items import UNUSED as UNUSED
 from core.present.scene_items import AxisArrow as AxisArrow
 from core.present.scene_items import Cone as Cone
 from core.present.scene_items import Label as Label
+from core.present.scene_items import Mark as Mark
 from core.present.scene_items import Polyline as Polyline
 from core.present.scene_items import Scene as Scene
 from core.present.scene_items import Triad as Triad
@@ -58,8 +59,6 @@ from core.solve import Results
 #: Notes of what is drawn in its measuring robot's base, because that robot is not placed in the world.
 POSITIONER_IN_OWN_BASE = "positioner '{0}' is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"
 PAIR_IN_OWN_BASE = "pair {0} is drawn in robot '{1}''s base: '{1}' is not placed in the world '{2}'"
-#: The radius of the rings that mark a touch the diagnostics ask for.
-MARK_RADIUS_MM = 25.0
 
 # -- the scene ---------------------------------------------------------------------------
 
@@ -81,7 +80,7 @@ class _Builder:
     triads: list[Triad] = field(default_factory=list)
     labels: list[Label] = field(default_factory=list)
     cones: list[Cone] = field(default_factory=list)
-    marks: list[Polyline] = field(default_factory=list)
+    marks: list[Mark] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     local: list[str] = field(default_factory=list)
     cone_specs: list[tuple[str, Vector3, Vector3, float, float]] = field(default_factory=list)  # name, apex, u, length, sigma
@@ -222,19 +221,15 @@ class _Builder:
                            math.sqrt(2.0) * self.session.sigma(t.alignment))
 
     def add_wanted(self, wanted: Wanted, keys: dict[str, str]) -> None:
-        """A target where ``wanted`` is (:mod:`core.present.marks`): three rings of :data:`MARK_RADIUS_MM` about it
-        (a circle with a cross in each projection) and its label."""
+        """A target where ``wanted`` is (:mod:`core.present.marks`), its label and a legend line."""
         found = wanted_position(self.session, self.results, wanted)
         key = keys.get(wanted.owner)
         if found is None or key is None:
             return
         robot, xyz, text = found
-        centre = apply(self.to_scene(robot, key, "pair" if wanted.point is not None else "positioner"), xyz)
-        r = MARK_RADIUS_MM / self.session.units.length_to_mm
-        for u, v in ((0, 1), (0, 2), (1, 2)):
-            ring = circle_polyline(centre, np.eye(3)[u], np.eye(3)[v], r, 24)
-            self.marks.append(Polyline(f"{key}/wanted", _frozen(ring), MARK_RGBA))
-        self.labels.append(Label(text, _frozen(centre + r * np.array([1.0, 1.0, 1.0]) / math.sqrt(3.0)), "mark", MARK_RGBA))
+        centre = _frozen(apply(self.to_scene(robot, key, "pair" if wanted.point is not None else "positioner"), xyz))
+        self.marks.append(Mark(f"{key}/wanted", centre))
+        self.labels.append(Label(text, centre, "mark", MARK_RGBA))
         # in the legend too: a narrow projection (1280 px wide) has no room for the label beside the target
         self.notes.append(Note("violet target ({0}): {1}", key, text))
 

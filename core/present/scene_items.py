@@ -112,6 +112,17 @@ class Cone:
 
 
 @dataclass(frozen=True, eq=False)
+class Mark:
+    """Where a touch is asked for (:mod:`core.present.marks`): the views draw a target there, of
+    :data:`core.present.label_layout.MARK_SIZE_PX` on screen whatever the zoom (a cell 2 m wide fits 100 px of
+    a projection at 1280x800: a target of 25 mm would be a dot)."""
+
+    name: str
+    xyz: Vector3
+    rgba: RGBA = MARK_RGBA
+
+
+@dataclass(frozen=True, eq=False)
 class Scene:
     """Everything the 3-D view draws, in the frame ``frame`` (lengths in ``units``).
 
@@ -133,7 +144,7 @@ class Scene:
     triads: tuple[Triad, ...] = ()
     labels: tuple[Label, ...] = ()
     cones: tuple[Cone, ...] = ()
-    marks: tuple[Polyline, ...] = ()  # targets of the touches the diagnostics ask for: three rings about each
+    marks: tuple[Mark, ...] = ()  # targets of the touches asked for (core.present.marks)
     frame: str | None = None  # robot whose base the scene is in (None: each item in its robot's base)
     units: str = "mm"
     cone_exaggeration: float = 1.0
@@ -160,7 +171,7 @@ class Scene:
         parts += [np.vstack([a.start, a.end, a.head]) for a in self.axes]
         parts += [t.segments().reshape(-1, 3) for t in self.triads]
         parts += [c.vertices for c in self.cones]
-        parts += [m.points for m in self.marks]
+        parts += [np.array([m.xyz for m in self.marks]).reshape(-1, 3)]
         parts += [lab.xyz.reshape(1, 3) for lab in self.labels]
         return np.vstack(parts) if parts else np.zeros((0, 3))
 
@@ -182,7 +193,7 @@ class Scene:
         parts += [np.vstack([a.start, a.end, a.head]) for a in self.axes if mine(a.name)]
         parts += [t.segments().reshape(-1, 3) for t in self.triads if mine(t.name)]
         parts += [c.vertices for c in self.cones if mine(c.name)]
-        parts += [m.points for m in self.marks if mine(m.name)]
+        parts += [np.array([m.xyz for m in self.marks if mine(m.name)]).reshape(-1, 3)]
         v = np.vstack(parts)
         if len(v) == 0:
             return None

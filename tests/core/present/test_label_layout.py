@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import core
-from core.present.label_layout import layout_labels
+from core.present.label_layout import MARK_SIZE_PX, layout_labels
 from core.present.scene import build_scene
 from tests.support.synthetic_extra import dual_session
 
@@ -137,7 +137,8 @@ def test_a_targets_label_never_sits_over_a_touch_and_no_touch_label_over_the_tar
     anchors = np.array([[200.0, 300.0], [240.0, 300.0]])  # the target, P2
     sizes = np.array([[70.0, 14.0], [20.0, 14.0]])
     mark, p2 = layout_labels(anchors, sizes, ["mark", "point"], area=(0.0, 0.0, 400.0, 400.0), gap=3.0, clearance=8.0)
-    assert mark == (200.0 - 3.0 - 70.0, 283.0, 70.0, 14.0)  # above-left, clear of P2
+    d = 3.0 + MARK_SIZE_PX / 2  # a target's label starts beyond the target drawn about its anchor
+    assert mark == (200.0 - d - 70.0, 300.0 - d - 14.0, 70.0, 14.0)  # above-left, clear of P2
     assert p2 == (243.0, 283.0, 20.0, 14.0)
     # a frame's label, read only against frames, keeps its first spot over the touch
     first, _ = layout_labels(anchors, sizes, ["frame", "point"], area=(0.0, 0.0, 400.0, 400.0), gap=3.0, clearance=8.0)

@@ -14,7 +14,7 @@ import pytest
 import core
 from core.model.session import Axis, Positioner, Session, Touch, Units
 from core.present.marks import Wanted, offered_point, wanted_position, wanted_touches
-from core.present.scene import MARK_RADIUS_MM, MARK_RGBA, build_scene
+from core.present.scene import MARK_RGBA, build_scene
 from tests.support.synthetic import hbs150_truth
 from tests.support.synthetic_extra import as_typed, cell_session, dual_session, positioner_session
 
@@ -62,21 +62,19 @@ def test_the_other_joints_are_the_axis_first_touch_and_an_angle_unit_changes_not
     assert np.allclose(xyz_rad, xyz, atol=1e-6) and str(text_rad) == "touch at turn 2.09 rad"
 
 
-def test_the_scene_draws_three_rings_about_it_a_label_and_a_legend_line():
+def test_the_scene_draws_a_target_there_a_label_and_a_legend_line():
     s = _slipped_b1()
     r = core.solve(s, diagnostics=True)
     wanted = wanted_touches(s, r.diagnostics)
     _, xyz, _ = wanted_position(s, r, wanted[0])
     scene = build_scene(s, r, wanted=wanted)
-    assert len(scene.marks) == 3 and all(m.name == "HBS150/wanted" and m.rgba == MARK_RGBA for m in scene.marks)
-    for m in scene.marks:
-        assert np.allclose(np.linalg.norm(m.points - xyz, axis=1), MARK_RADIUS_MM)
-    assert np.allclose(np.ptp(np.vstack([m.points for m in scene.marks]), axis=0), 2 * MARK_RADIUS_MM, atol=0.5)
+    (mark,) = scene.marks
+    assert mark.name == "HBS150/wanted" and mark.rgba == MARK_RGBA and np.allclose(mark.xyz, xyz)
     (label,) = [x for x in scene.labels if x.kind == "mark"]
-    assert str(label.text) == "touch at tilt 15 deg"
+    assert str(label.text) == "touch at tilt 15 deg" and np.allclose(label.xyz, xyz)
     assert "violet target (HBS150): touch at tilt 15 deg" in [str(n) for n in scene.notes]
     lo, hi = scene.focus_box("HBS150")
-    assert np.all(lo <= xyz - MARK_RADIUS_MM + 1e-9) and np.all(xyz + MARK_RADIUS_MM <= hi + 1e-9)
+    assert np.all(lo <= xyz) and np.all(xyz <= hi)
     plain = build_scene(s, r)
     assert plain.marks == () and not [x for x in plain.labels if x.kind == "mark"]
 
@@ -87,12 +85,11 @@ def test_a_pair_point_is_drawn_in_the_world_through_its_masters_base():
     r = core.solve(s)
     p = (400.0, -100.0, 250.0)
     scene = build_scene(s, r, wanted=[Wanted("pairs[1]", point=p)])
-    centre = np.mean(np.vstack([m.points[:-1] for m in scene.marks]), axis=0)
     B = np.asarray(r.frames["B"])
-    assert np.allclose(centre, B[:3, :3] @ p + B[:3, 3], atol=1e-6)
+    assert np.allclose(scene.marks[0].xyz, B[:3, :3] @ p + B[:3, 3], atol=1e-9)
     assert scene.marks[0].name == "B-C/wanted"
     local = build_scene(s, r, wanted=[Wanted("pairs[1]", point=p)], world=False)
-    assert np.allclose(np.mean(np.vstack([m.points[:-1] for m in local.marks]), axis=0), p, atol=1e-6)
+    assert np.allclose(local.marks[0].xyz, p, atol=1e-12)
 
 
 @pytest.mark.parametrize("where", ["pairs[3]", "positioners[2].axes[0]", "positioners[0].axes[5]", "tracks[0]", "nonsense"])

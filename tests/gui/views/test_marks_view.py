@@ -14,12 +14,13 @@ from PySide6.QtCore import QSize, Qt
 import core
 from calib_gui.views.view3d import View3D
 from core.io.session_file import load_session
+from core.present.label_layout import MARK_SIZE_PX
 from core.present.marks import Wanted, wanted_touches
 from core.present.scene import MARK_RGBA, build_scene
 from tests.support.synthetic_extra import feature_at
 
 from ..conftest import SAMPLES, require_gl, type_cells
-from .test_view3d import count_colour
+from .test_view3d import count_colour, pixels
 
 
 def _b1_slipped():
@@ -42,22 +43,22 @@ def test_the_projections_draw_the_target_over_the_points_with_its_label(qtbot, m
     qtbot.addWidget(view)
     view.resize(1100, 800)
     scene = _marked_scene()
-    assert len(scene.marks) == 3
+    (mark,) = scene.marks
     view.set_scene(scene)
-    rings = np.vstack([np.vstack([m.points, np.full((1, 3), np.nan)]) for m in scene.marks])
     for plane, (i, j) in {"XY": (0, 1), "XZ": (0, 2), "YZ": (1, 2)}.items():
         item = view.items[plane]["marks"]
         assert item.isVisible() and item.zValue() > view.items[plane]["points"].zValue()
         x, y = item.getData()
-        np.testing.assert_allclose(x[np.isfinite(x)], rings[np.isfinite(rings[:, 0]), i])
-        np.testing.assert_allclose(y[np.isfinite(y)], rings[np.isfinite(rings[:, 0]), j])
-        assert item.opts["pen"].color().getRgbF()[:3] == pytest.approx(MARK_RGBA[:3], abs=1 / 255)
+        np.testing.assert_allclose([x[0], y[0]], [mark.xyz[i], mark.xyz[j]])
+        (spot,) = item.points()
+        assert spot.size() == MARK_SIZE_PX  # on screen, whatever the zoom
+        assert spot.pen().color().getRgbF()[:3] == pytest.approx(MARK_RGBA[:3], abs=1 / 255)
     texts = [t.toPlainText() for t in view.items["XZ"]["labels"]]
     assert "touch at tilt 15 deg" in texts
     assert "violet target (HBS150): touch at tilt 15 deg" in view.notes_label.text()
     violet = count_colour(view.grab_image(QSize(1100, 800)), MARK_RGBA, tol=30)
     view.set_scene(dataclasses.replace(scene, marks=()))
-    assert "marks" not in view.items["XY"]  # its pooled curve hidden: the count below
+    assert "marks" not in view.items["XY"]  # its pooled item hidden: the count below
     assert violet > 150 and count_colour(view.grab_image(QSize(1100, 800)), MARK_RGBA, tol=30) < violet / 3
 
 
@@ -72,12 +73,13 @@ def test_the_gl_view_draws_the_target(qtbot, monkeypatch):
     scene = _marked_scene()
     view.set_scene(scene)
     qtbot.waitUntil(lambda: "marks" in view.items)
-    np.testing.assert_allclose(view.items["marks"].pos[:2], scene.marks[0].points[:2])
+    np.testing.assert_allclose(view.items["marks"].pos, [scene.marks[0].xyz])
     assert any(lab.kind == "mark" for lab in view.items["labels"].labels)
-    with_target = count_colour(view.grab_image(), MARK_RGBA, tol=30)
-    view.set_scene(dataclasses.replace(scene, marks=()))
+    with_target = pixels(view.grab_image()).astype(int)
+    view.set_scene(dataclasses.replace(scene, marks=()))  # its label stays: what changes is the disc
     assert "marks" not in view.items
-    assert with_target > 40 and count_colour(view.grab_image(), MARK_RGBA, tol=30) < with_target / 3
+    changed = np.any(np.abs(pixels(view.grab_image()).astype(int) - with_target) > 40, axis=2)
+    assert changed.sum() > 0.5 * np.pi * (MARK_SIZE_PX / 2) ** 2  # most of a disc of the target's size
 
 
 def test_the_window_marks_the_telling_touch_until_it_is_typed(main_window, qtbot, monkeypatch):
@@ -91,13 +93,13 @@ def test_the_window_marks_the_telling_touch_until_it_is_typed(main_window, qtbot
     w.flush()
     scene = w.view3d.scene
     assert w.wanted == (Wanted("positioners[0].axes[0]", 15.0),)
-    centre = np.mean(np.vstack([m.points[:-1] for m in scene.marks]), axis=0)
-    assert len(scene.marks) == 3 and np.linalg.norm(centre - p) < 1.0  # the fit on screen leaves B1 out
+    (mark,) = scene.marks
+    assert np.linalg.norm(mark.xyz - p) < 1.0  # the fit on screen leaves B1 out
     banner = w.positioner_tab.results.verdict_banner
     qtbot.mouseClick(banner.buttons[0], Qt.MouseButton.LeftButton)  # "Add a tilt touch at 15 deg"
     w.ctl.wait_idle(30_000)
     w.flush()
-    assert len(w.view3d.scene.marks) == 3  # the row is empty: the touch is still asked for
+    assert len(w.view3d.scene.marks) == 1  # the row is empty: the touch is still asked for
     type_cells(qtbot, [f"{v:.3f}" for v in p])
     w.ctl.wait_idle(30_000)
     w.flush()
@@ -124,8 +126,8 @@ def test_the_guided_mode_marks_its_touch_the_offered_one_too_until_the_mode_is_o
     assert w.wanted == (Wanted("positioners[0].axes[0].touches[4]"),)
     (after,) = [x for x in w.view3d.scene.labels if x.kind == "mark"]
     assert str(after.text) == "touch B5 here" and np.allclose(after.xyz, before.xyz, atol=1e-9)
-    centre = np.mean(np.vstack([m.points[:-1] for m in w.view3d.scene.marks]), axis=0)
-    assert np.linalg.norm(centre - feature_at(clean, "B", [15.0, 0.0])) < 0.01  # the fit on screen is the clean one
+    (mark,) = w.view3d.scene.marks
+    assert np.linalg.norm(mark.xyz - feature_at(clean, "B", [15.0, 0.0])) < 0.01  # the fit on screen is the clean one
     tab.guide_action.setChecked(False)
     w.flush()
     assert w.wanted == () and w.view3d.scene.marks == ()
