@@ -127,6 +127,11 @@ def as_typed(s: Session, digits: int = 3) -> Session:
     return s
 
 
+def slipped(values, column: int, mm: float, digits: int = 3) -> list:
+    """``values`` (a reading) with ``column`` typed ``mm`` off, rounded as a pendant shows it: a tens digit slip."""
+    return [round(v + mm, digits) if i == column else v for i, v in enumerate(values)]
+
+
 def feature_at(fit, feature: str, joints_deg, digits: int = 3) -> list[float]:
     """Where positioner ``fit`` puts ``feature`` at joint values ``joints_deg`` (paper eq. 8), rounded as a pendant
     shows it: the reading of a touch made there."""

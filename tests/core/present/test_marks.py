@@ -16,14 +16,14 @@ from core.model.session import Axis, Positioner, Session, Touch, Units
 from core.present.marks import Wanted, offered_point, wanted_position, wanted_touches
 from core.present.scene import MARK_RGBA, build_scene
 from tests.support.synthetic import hbs150_truth
-from tests.support.synthetic_extra import as_typed, cell_session, dual_session, positioner_session
+from tests.support.synthetic_extra import as_typed, cell_session, dual_session, positioner_session, slipped
 
 
 def _slipped_b1():
     """The synthetic HBS150 (seed 0), B1's Y typed 10 mm high: along the tilt axis, so B1 or B2 could be it."""
     s = as_typed(positioner_session(np.random.default_rng(0), 0.1))
     b1 = s.positioners[0].axes[0].touches[0]
-    b1.xyz = [b1.xyz[0], round(b1.xyz[1] + 10.0, 3), b1.xyz[2]]
+    b1.xyz = slipped(b1.xyz, 1, 10.0)
     return s
 
 
@@ -112,8 +112,7 @@ def test_the_pairs_offered_point_waits_for_every_point_and_gives_way_to_a_red_ve
     half.pairs[0].touches[2].slave = [None, None, None]
     assert offered_point(half, d, 0) is None and wanted_touches(half, d) == ()
     bad = copy.deepcopy(s)
-    t = bad.pairs[0].touches[3]
-    t.master = [t.master[0], t.master[1], round(t.master[2] + 10.0, 3)]
+    bad.pairs[0].touches[3].master = slipped(bad.pairs[0].touches[3].master, 2, 10.0)
     d_bad = core.solve(bad, diagnostics=True).diagnostics
     (v,) = d_bad.verdicts
     assert v.state == "inconsistent" and len(v.suspects) == 4 and offered_point(bad, d_bad, 0) is None

@@ -17,17 +17,16 @@ from core.io.session_file import load_session
 from core.present.label_layout import MARK_SIZE_PX
 from core.present.marks import Wanted, wanted_touches
 from core.present.scene import MARK_RGBA, build_scene
-from tests.support.synthetic_extra import feature_at
+from tests.support.synthetic_extra import feature_at, slipped
 
-from ..conftest import SAMPLES, require_gl, type_cells
-from .test_view3d import count_colour, pixels
+from ..conftest import SAMPLES, type_cells
+from .test_view3d import count_colour, pixels, shown_gl_view
 
 
 def _b1_slipped():
     """The paper's sample, B1's Y typed 10 mm high: any 3 of the 4 tilt touches fit, the verdict names all four."""
     s = load_session(SAMPLES / "hbs150_paper.yaml")
-    b1 = s.positioners[0].axes[0].touches[0]
-    b1.xyz = [b1.xyz[0], round(b1.xyz[1] + 10.0, 3), b1.xyz[2]]
+    s.positioners[0].axes[0].touches[0].xyz = slipped(s.positioners[0].axes[0].touches[0].xyz, 1, 10.0)
     return s
 
 
@@ -64,12 +63,7 @@ def test_the_projections_draw_the_target_over_the_points_with_its_label(qtbot, m
 
 @pytest.mark.gl
 def test_the_gl_view_draws_the_target(qtbot, monkeypatch):
-    require_gl(monkeypatch)
-    view = View3D()
-    qtbot.addWidget(view)
-    view.resize(900, 650)
-    view.show()
-    qtbot.waitExposed(view)
+    view = shown_gl_view(qtbot, monkeypatch)
     scene = _marked_scene()
     view.set_scene(scene)
     qtbot.waitUntil(lambda: "marks" in view.items)

@@ -235,14 +235,20 @@ def test_no_visible_label_overlaps_another_in_the_fallback(make_view, monkeypatc
 # -- OpenGL (CI: QT_QPA_PLATFORM=xcb BASECAL_REQUIRE_GL=1 xvfb-run ... -m gl) -----------------------
 
 
-@pytest.mark.gl
-def test_gl_view_renders_the_paper_sample(qtbot, monkeypatch):
+def shown_gl_view(qtbot, monkeypatch) -> View3D:
+    """An OpenGL 3-D view of 900 x 650, shown (:func:`require_gl` first)."""
     require_gl(monkeypatch)
     view = View3D()
     qtbot.addWidget(view)
     view.resize(900, 650)
     view.show()
     qtbot.waitExposed(view)
+    return view
+
+
+@pytest.mark.gl
+def test_gl_view_renders_the_paper_sample(qtbot, monkeypatch):
+    view = shown_gl_view(qtbot, monkeypatch)
     assert view.uses_gl and view.fallback_reason == "" and view.banner.isHidden()
     scene = sample_scene()
     view.set_scene(scene)
