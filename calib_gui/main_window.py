@@ -134,7 +134,7 @@ class MainWindow(SessionFiles, Exporting, SceneUpdates, QMainWindow):
             self.autosaver.failed.connect(self.show_status)
 
         controller.statusMessage.connect(self.show_status)
-        controller.openFailed.connect(lambda text: QMessageBox.critical(self, "Cannot open", text))
+        controller.openFailed.connect(lambda text: QMessageBox.critical(self, tr("Cannot open"), text))
         controller.edited.connect(self.statusBar().clearMessage)  # an edit that worked: old complaints go
         controller.errorChanged.connect(self._show_error)
         controller.dirtyChanged.connect(lambda _d: self._update_title())

@@ -19,6 +19,8 @@ from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import Slot
 
+from calib_gui.tr import tr
+
 from .document import ListRef
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -28,7 +30,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["SENSOR_CONNECTED", "LaserAlignment"]
 
-#: Sensor states in which a sensor counts as connected (typed touches become "visual").
+# Sensor states in which a sensor counts as connected (typed touches become "visual").
 SENSOR_CONNECTED = ("ready", "stale")
 
 
@@ -109,17 +111,17 @@ class LaserAlignment:
             self.arm_auto_record()
             return
         if self.robot_panel is not None and self.robot_panel.connected:  # F9 records the touch with this alignment
-            self.statusMessage.emit(f"Laser aligned - F9 records {self.describe_target() or 'the selected row'}")
+            self.statusMessage.emit(tr("Laser aligned - F9 records {0}").format(self.describe_target() or tr("the selected row")))
             return
         cur = self.existing_current_touch()
         if cur is None:
-            self.statusMessage.emit("Laser aligned - select a touch row to record it")
+            self.statusMessage.emit(tr("Laser aligned - select a touch row to record it"))
             return
         ref, row, _ = cur
         touch = self.document.touches(ref)[row]
-        self.set_fields(ref, [(row, "alignment", "laser"), (row, "aligned_at", timestamp)],
-                        f"Laser-confirm {touch.label or f'row {row + 1}'}")
-        self.statusMessage.emit(f"{touch.label or f'Row {row + 1}'}: laser alignment recorded at {timestamp}")
+        what = touch.label or tr("row {0}").format(row + 1)
+        self.set_fields(ref, [(row, "alignment", "laser"), (row, "aligned_at", timestamp)], tr("Laser-confirm {0}").format(what))
+        self.statusMessage.emit(tr("{0}: laser alignment recorded at {1}").format(what, timestamp))
 
     def existing_current_touch(self) -> tuple[ListRef, int, str] | None:
         """:attr:`current_touch` when it is an existing row (not a new row to come), else None."""

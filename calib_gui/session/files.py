@@ -149,7 +149,8 @@ class SessionFiles:
         touches = load_point_csv(path, n_joints=len(pos.axes), units=session.units)
         rows = self.document.touches(ref)
         name = Path(path).name
-        self.push(InsertRowsCommand(self.document, ref, len(rows), touches, f"Import {len(touches)} points from {name}"))
-        self.statusMessage.emit(f"Imported {len(touches)} touches from {name} into {pos.name} / {pos.axes[ref.axis].name}")
+        self.push(InsertRowsCommand(self.document, ref, len(rows), touches, tr("Import {0} points from {1}").format(len(touches), name)))
+        self.statusMessage.emit(tr("Imported {0} touches from {1} into {2} / {3}").format(len(touches), name, pos.name,
+                                                                                         pos.axes[ref.axis].name))
         return len(touches)
 

@@ -82,17 +82,17 @@ class GuidedMode:
             self.ctl.statusMessage.emit(tr("Plan not used: {0}").format(error_text(exc)))
             return False
         stack = self.ctl.undo_stack
-        stack.beginMacro(f"Use plan '{plan.name}'")
+        stack.beginMacro(tr("Use plan '{0}'").format(plan.name))
         for k, axis in enumerate(pos.axes):
             n = len(axis.touches)
             while n and self._blank(axis.touches[n - 1], k):
                 n -= 1
             if n < len(axis.touches):
-                self.ctl.remove_touches(self.ref(k), list(range(n, len(axis.touches))), "remove empty rows")
+                self.ctl.remove_touches(self.ref(k), list(range(n, len(axis.touches))), tr("remove empty rows"))
         first = (0, len(pos.axes[0].touches))
         parts = [self.ctl.insert_touches_command(self.ref(k), len(pos.axes[k].touches), rows, f"add {a.name} rows")
                  for k, (a, rows) in enumerate(zip(pos.axes, new)) if rows]
-        self.ctl.compound("add the plan's rows", parts)
+        self.ctl.compound(tr("add the plan's rows"), parts)
         stack.endMacro()
         self.guide_action.setChecked(True)
         self.go_to(*first)
@@ -201,7 +201,7 @@ class GuidedMode:
         touch = plan_touches(pos, plan, s.units.angle, ref.alignment)[k][0]
         touch.joints = [touch.joints[k] if i == k else v for i, v in enumerate(ref.joints)]
         row = len(axis.touches)
-        self.ctl.insert_touches(self.ref(k), row, [touch], f"add a {axis.name} touch")
+        self.ctl.insert_touches(self.ref(k), row, [touch], tr("add a {0} touch").format(axis.name))
         self.go_to(k, row)
         said = (tr("{0}: one more touch at {1}; the panel above the tables says where") if self.guide.isVisible()
                 else tr("{0}: one more touch at {1}: touch it and type X Y Z"))

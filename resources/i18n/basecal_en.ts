@@ -248,7 +248,6 @@
     <message>
         <location filename="../../calib_gui/main_window.py" line="158"/>
         <source>&amp;Positioner</source>
-        <extracomment>First start: this share of the screen&apos;s available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>&amp;Positioner</translation>
     </message>
     <message>
@@ -533,8 +532,10 @@
         <translation>Open session</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/main_window.py" line="137"/>
         <location filename="../../calib_gui/window/files.py" line="86"/>
         <source>Cannot open</source>
+        <extracomment>First start: this share of the screen&apos;s available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>Cannot open</translation>
     </message>
     <message>
@@ -787,17 +788,17 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>Unknown base: {0}.</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="31"/>
+        <location filename="../../calib_gui/views/projections.py" line="32"/>
         <source>top</source>
         <translation>top</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="31"/>
+        <location filename="../../calib_gui/views/projections.py" line="32"/>
         <source>front</source>
         <translation>front</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="31"/>
+        <location filename="../../calib_gui/views/projections.py" line="32"/>
         <source>side</source>
         <translation>side</translation>
     </message>
@@ -930,6 +931,16 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <location filename="../../calib_gui/session/files.py" line="136"/>
         <source>Saved {0}</source>
         <translation>Saved {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/files.py" line="152"/>
+        <source>Import {0} points from {1}</source>
+        <translation>Import {0} points from {1}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/files.py" line="153"/>
+        <source>Imported {0} touches from {1} into {2} / {3}</source>
+        <translation>Imported {0} touches from {1} into {2} / {3}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan.py" line="37"/>
@@ -1598,6 +1609,7 @@ and guide the touches one by one</translation>
         <location filename="../../calib_gui/models/editing.py" line="53"/>
         <location filename="../../calib_gui/models/editing.py" line="69"/>
         <location filename="../../calib_gui/panels/guide.py" line="85"/>
+        <location filename="../../calib_gui/session/alignment.py" line="122"/>
         <location filename="../../calib_gui/session/document.py" line="107"/>
         <location filename="../../calib_gui/session/document.py" line="112"/>
         <location filename="../../calib_gui/session/document.py" line="118"/>
@@ -2219,9 +2231,29 @@ empty: the rule is |deviation| &lt;= 3 sigma</translation>
         <translation>Plan not used: {0}</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="85"/>
+        <source>Use plan &apos;{0}&apos;</source>
+        <translation>Use plan &apos;{0}&apos;</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="91"/>
+        <source>remove empty rows</source>
+        <translation>remove empty rows</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="95"/>
+        <source>add the plan&apos;s rows</source>
+        <translation>add the plan&apos;s rows</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/tabs/guided.py" line="100"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="204"/>
+        <source>add a {0} touch</source>
+        <translation>add a {0} touch</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/guided.py" line="206"/>
@@ -6050,6 +6082,31 @@ The record is in {1}, without controller files. Export again with the controller
         <location filename="../../calib_gui/panels/verdict.py" line="64"/>
         <source>Add a point near ({0})</source>
         <translation>Add a point near ({0})</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="114"/>
+        <source>Laser aligned - F9 records {0}</source>
+        <translation>Laser aligned - F9 records {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="114"/>
+        <source>the selected row</source>
+        <translation>the selected row</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="118"/>
+        <source>Laser aligned - select a touch row to record it</source>
+        <translation>Laser aligned - select a touch row to record it</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="123"/>
+        <source>Laser-confirm {0}</source>
+        <translation>Laser-confirm {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="124"/>
+        <source>{0}: laser alignment recorded at {1}</source>
+        <translation>{0}: laser alignment recorded at {1}</translation>
     </message>
 </context>
 </TS>

@@ -248,7 +248,6 @@
     <message>
         <location filename="../../calib_gui/main_window.py" line="158"/>
         <source>&amp;Positioner</source>
-        <extracomment>First start: this share of the screen&apos;s available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>变位机(&amp;P)</translation>
     </message>
     <message>
@@ -533,8 +532,10 @@
         <translation>打开会话</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/main_window.py" line="137"/>
         <location filename="../../calib_gui/window/files.py" line="86"/>
         <source>Cannot open</source>
+        <extracomment>First start: this share of the screen&apos;s available area, at most MAX_FIRST_SIZE. How long a status-bar message stays (ms).</extracomment>
         <translation>无法打开</translation>
     </message>
     <message>
@@ -787,17 +788,17 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <translation>基座未知：{0}。</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="31"/>
+        <location filename="../../calib_gui/views/projections.py" line="32"/>
         <source>top</source>
         <translation>俯视</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="31"/>
+        <location filename="../../calib_gui/views/projections.py" line="32"/>
         <source>front</source>
         <translation>前视</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/views/projections.py" line="31"/>
+        <location filename="../../calib_gui/views/projections.py" line="32"/>
         <source>side</source>
         <translation>侧视</translation>
     </message>
@@ -930,6 +931,16 @@ A robot whose base is not known yet can be chosen too: the cell is solved again.
         <location filename="../../calib_gui/session/files.py" line="136"/>
         <source>Saved {0}</source>
         <translation>已保存 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/files.py" line="152"/>
+        <source>Import {0} points from {1}</source>
+        <translation>从 {1} 导入 {0} 个点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/files.py" line="153"/>
+        <source>Imported {0} touches from {1} into {2} / {3}</source>
+        <translation>已从 {1} 导入 {0} 个触点到 {2} / {3}</translation>
     </message>
     <message>
         <location filename="../../calib_gui/dialogs/plan.py" line="37"/>
@@ -1598,6 +1609,7 @@ and guide the touches one by one</source>
         <location filename="../../calib_gui/models/editing.py" line="53"/>
         <location filename="../../calib_gui/models/editing.py" line="69"/>
         <location filename="../../calib_gui/panels/guide.py" line="85"/>
+        <location filename="../../calib_gui/session/alignment.py" line="122"/>
         <location filename="../../calib_gui/session/document.py" line="107"/>
         <location filename="../../calib_gui/session/document.py" line="112"/>
         <location filename="../../calib_gui/session/document.py" line="118"/>
@@ -2219,9 +2231,29 @@ empty: the rule is |deviation| &lt;= 3 sigma</source>
         <translation>未采用规划：{0}</translation>
     </message>
     <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="85"/>
+        <source>Use plan &apos;{0}&apos;</source>
+        <translation>使用规划“{0}”</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="91"/>
+        <source>remove empty rows</source>
+        <translation>删除空行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="95"/>
+        <source>add the plan&apos;s rows</source>
+        <translation>添加规划的行</translation>
+    </message>
+    <message>
         <location filename="../../calib_gui/tabs/guided.py" line="100"/>
         <source>Plan &apos;{0}&apos;: {1} touches to make; the panel above the tables says which</source>
         <translation>规划“{0}”：需触碰 {1} 次；表格上方的面板会提示每一步</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/tabs/guided.py" line="204"/>
+        <source>add a {0} touch</source>
+        <translation>添加一个 {0} 触点</translation>
     </message>
     <message>
         <location filename="../../calib_gui/tabs/guided.py" line="206"/>
@@ -6050,6 +6082,31 @@ The record is in {1}, without controller files. Export again with the controller
         <location filename="../../calib_gui/panels/verdict.py" line="64"/>
         <source>Add a point near ({0})</source>
         <translation>在 ({0}) 附近添加一个点</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="114"/>
+        <source>Laser aligned - F9 records {0}</source>
+        <translation>激光已对准 - 按 F9 记录 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="114"/>
+        <source>the selected row</source>
+        <translation>所选行</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="118"/>
+        <source>Laser aligned - select a touch row to record it</source>
+        <translation>激光已对准 - 请选择一个触点行以记录</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="123"/>
+        <source>Laser-confirm {0}</source>
+        <translation>激光确认 {0}</translation>
+    </message>
+    <message>
+        <location filename="../../calib_gui/session/alignment.py" line="124"/>
+        <source>{0}: laser alignment recorded at {1}</source>
+        <translation>{0}：已于 {1} 记录激光对准</translation>
     </message>
 </context>
 </TS>

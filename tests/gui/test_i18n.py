@@ -2,6 +2,7 @@
 choice, and a font that shows Chinese names (a positioner called 左变位机) instead of boxes."""
 from __future__ import annotations
 
+import ast
 import re
 import shutil
 import subprocess
@@ -10,6 +11,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from PySide6.QtCore import Qt
 from PySide6.QtGui import QFont, QFontMetrics, QRawFont
 from PySide6.QtWidgets import QApplication, QMessageBox
 
@@ -50,6 +52,35 @@ def test_every_message_is_translated(code):
         if code == "zh_CN" and "&" in src.replace("&&", ""):
             assert "&" in tr.replace("&&", ""), src  # the mnemonic stays (as "(&F)")
     assert i18n.qm_path(code).is_file()
+
+
+#: Calls whose text arguments reach the operator: status lines, the undo texts Edit > Undo shows, signal payloads.
+SHOWN_CALLS = {"emit", "showMessage", "show_status", "beginMacro", "set_fields", "insert_touches", "remove_touches", "compound"}
+MESSAGE_BOXES = {"critical", "warning", "information", "question"}  # of QMessageBox (a logger's warning is not shown)
+
+
+def _prose(node: ast.AST) -> bool:
+    """An English text written in place: a string with a word and a space, or an f-string with a word."""
+    if isinstance(node, ast.Constant) and isinstance(node.value, str):
+        return re.search(r"[A-Za-z]{2,}.*\s", node.value) is not None
+    return isinstance(node, ast.JoinedStr) and any(
+        isinstance(v, ast.Constant) and re.search(r"[A-Za-z]{2,}", v.value) for v in node.values)
+
+
+def test_no_english_text_reaches_the_operator_without_tr():
+    """A status line, an undo text or a message box written as a plain string stays English in zh_CN: "撤销 add a
+    tilt touch" on the Undo button.  Every such text goes through tr() (the undo commands' constructors too)."""
+    bad = []
+    for p in sorted((ROOT / "calib_gui").rglob("*.py")):
+        for n in ast.walk(ast.parse(p.read_text(encoding="utf-8"))):
+            if not isinstance(n, ast.Call):
+                continue
+            f = n.func
+            name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", "")
+            owner = f.value.id if isinstance(f, ast.Attribute) and isinstance(f.value, ast.Name) else ""
+            shown = name in SHOWN_CALLS or name.endswith("Command") or (name in MESSAGE_BOXES and owner == "QMessageBox")
+            bad += [f"{p.relative_to(ROOT)}:{n.lineno}: {ast.unparse(a)}" for a in n.args if shown and _prose(a)]
+    assert bad == []
 
 
 @pytest.mark.skipif(shutil.which("pyside6-lupdate", path=str(TOOLS)) is None, reason="PySide6 tools not installed")
@@ -147,3 +178,18 @@ def test_choosing_a_language_offers_a_restart_that_reopens_the_session_file(main
     assert settings.value(i18n.SETTINGS_KEY) == "en"
     w.language_actions["en"].trigger()  # the language it already has: no question
     assert len(dialogs.shown) == 4
+
+
+def test_the_undo_button_names_the_guides_touch_in_chinese(main_window, qtbot, chinese):
+    """The guide's *Add a tilt touch at 15 deg* in zh_CN: the Undo button and the status line say it in Chinese
+    (they read "撤销 add a tilt touch")."""
+    from .conftest import activate, key
+
+    w = main_window(sample("hbs150_paper.yaml"))
+    activate(qtbot, w)
+    w.positioner_tab.views[0].setFocus()
+    key(qtbot, Qt.Key.Key_G, Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.ShiftModifier)
+    w.ctl.wait_idle(30_000)
+    qtbot.mouseClick(w.positioner_tab.guide.add_button, Qt.MouseButton.LeftButton)
+    assert "添加一个 tilt 触点" in w.undo_action.text()
+    assert w.statusBar().currentMessage() == "tilt：在 15 deg 处再触碰一次；表格上方的面板会说明位置"
