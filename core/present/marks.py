@@ -1,4 +1,4 @@
-"""Where the diagnostics ask for one more touch: the touch or point to mark in the 3-D scene (no Qt).
+"""Where one more touch is asked for: the touch or point to mark in the 3-D scene (no Qt).
 
 Three offers ask the operator for one more touch, and the panels show each as a
 text and a button:
@@ -16,13 +16,14 @@ text and a button:
 The guided mode also asks for each touch of its plan in turn: the row of the
 step it shows, until its reading is typed.
 
-:func:`wanted_touches` lists them as :class:`Wanted`; :func:`wanted_position`
-says where each one is.  A pair's point is where it was suggested (in the
-master's base).  A positioner's touch is where its fit puts the axis' feature
-at that joint value (paper eq. 8).  The other joints take the values of the
-axis' first touch, as in the row that the button adds; a row's are its own.  The fit is the one on
-screen, and a slip may drag it, so the mark is only as close as that fit: it
-shows where to jog, and the readings typed are what the pendant shows there.
+:func:`wanted_touches` lists the first two as :class:`Wanted` (the guided mode
+adds its own); :func:`wanted_position` says where each one is.  A pair's point
+is where it was suggested (in the master's base).  A positioner's touch is
+where its fit puts the axis' feature at that joint value (paper eq. 8).  The
+other joints take the values of the axis' first touch, as in the row that the
+button adds; a row's are its own.  The fit is the one on screen, and a slip may
+drag it, so the mark is only as close as that fit: it shows where to jog, and
+the readings typed are what the pendant shows there.
 :func:`core.present.scene.build_scene` draws each one as a target with a
 label.
 """
