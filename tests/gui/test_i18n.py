@@ -54,17 +54,26 @@ def test_every_message_is_translated(code):
     assert i18n.qm_path(code).is_file()
 
 
-#: Calls whose text arguments reach the operator: status lines, the undo texts Edit > Undo shows, signal payloads.
-SHOWN_CALLS = {"emit", "showMessage", "show_status", "beginMacro", "set_fields", "insert_touches", "remove_touches", "compound"}
+#: Calls whose text arguments reach the operator: status lines, the undo texts Edit > Undo shows, signal payloads,
+#: and the texts of widgets, menus and tabs.
+SHOWN_CALLS = {"emit", "showMessage", "show_status", "beginMacro", "set_fields", "insert_touches", "remove_touches", "compound",
+               "setText", "setToolTip", "setWindowTitle", "setPlaceholderText", "setStatusTip", "setTitle", "setLabelText",
+               "addItem", "addTab", "setTabText", "addAction", "addMenu", "setHorizontalHeaderLabels",
+               "QLabel", "QPushButton", "QAction", "QCheckBox", "QGroupBox", "QRadioButton"}
 MESSAGE_BOXES = {"critical", "warning", "information", "question"}  # of QMessageBox (a logger's warning is not shown)
 
 
 def _prose(node: ast.AST) -> bool:
-    """An English text written in place: a string with a word and a space, or an f-string with a word."""
+    """An English text written in place: words and a space (an f-string's fields count as words), leaving out
+    names and formulas (``T_{0}_in_{1}``, ``slave.0``)."""
     if isinstance(node, ast.Constant) and isinstance(node.value, str):
-        return re.search(r"[A-Za-z]{2,}.*\s", node.value) is not None
-    return isinstance(node, ast.JoinedStr) and any(
-        isinstance(v, ast.Constant) and re.search(r"[A-Za-z]{2,}", v.value) for v in node.values)
+        text = node.value
+    elif isinstance(node, ast.JoinedStr):
+        text = "".join(v.value if isinstance(v, ast.Constant) else "{}" for v in node.values)
+    else:
+        return False
+    words = [w for w in text.split() if "_" not in w and "." not in w]
+    return len(words) > 1 and any(re.search(r"[A-Za-z]{2,}", w) for w in words)
 
 
 def test_no_english_text_reaches_the_operator_without_tr():
