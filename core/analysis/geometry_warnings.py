@@ -157,9 +157,6 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             q[j] = angle
             return [(tuple(q), feat)]
 
-        def ang(v_deg: float) -> str:
-            return joint_text(v_deg, session)
-
         if a.linear:  # joint values in mm; arcs, radii and angle gaps do not apply
             if span < MIN_TRAVEL_MM:
                 target = min(qs) + TARGET_TRAVEL_MM
@@ -175,7 +172,8 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             out.append(GeometryWarning(
                 "short_arc", where,
                 Note("axis '{0}': its touches span only {1}: touch at {2} too (if the axis reaches it): the origin sigma "
-                     "across the axis drops from {3} to {4} {5}", a.name, ang(span), ang(target), _fmt(current), _fmt(pred), L), "origin_across", current, pred))
+                     "across the axis drops from {3} to {4} {5}", a.name, joint_text(span, session), joint_text(target, session),
+                     _fmt(current), _fmt(pred), L), "origin_across", current, pred))
         r_mm = a.radius * to_mm
         if r_mm < MIN_RADIUS_MM:
             # with known angles the centre does not depend on the radius; the direction does (its lever arm)
@@ -199,9 +197,10 @@ def positioner_warnings(pos: Positioner, p_index: int, fit: PositionerFit, sessi
             out.append(GeometryWarning(
                 "close_joint_values", where,
                 Note("axis '{0}': touches at {1} and {2} are nearly the same joint value: move the one at {2} to {3}: the "
-                     "origin sigma across the axis goes from {4} to {5} {6}", a.name, ang(u), ang(v), ang(target), _fmt(current), _fmt(pred), L),
+                     "origin sigma across the axis goes from {4} to {5} {6}", a.name, joint_text(u, session), joint_text(v, session),
+                     joint_text(target, session), _fmt(current), _fmt(pred), L),
                 "origin_across", current, pred))
-        unnamed = unnamed_slip_warning(pos, k, j, where, blocks[j], current_plan, session, ang)
+        unnamed = unnamed_slip_warning(pos, k, j, where, blocks[j], current_plan, session)
         if unnamed is not None:
             out.append(unnamed)
     return out
@@ -242,7 +241,7 @@ def further_touch(pos: Positioner, p_index: int, fit: PositionerFit, session: Se
     j = fit.axis_indices.index(k)
     layout_mm, blocks, sigma_mm = _plan_inputs(pos, fit, session)
     w = unnamed_slip_warning(pos, k, j, f"positioners[{p_index}].axes[{k}]", blocks[j], _lazy_plan(layout_mm, blocks, sigma_mm), session,
-                             lambda v: joint_text(v, session), unnamed_from=0.0)
+                             unnamed_from=0.0)
     return None if w is None else w.further_touch
 
 
@@ -253,7 +252,7 @@ def joint_text(v_deg: float, session: Session) -> str:
 
 
 def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Block,
-                         plan: Callable[[], PlanInformation | None], session: Session, ang: Any,
+                         plan: Callable[[], PlanInformation | None], session: Session,
                          unnamed_from: float = NAMED_SLIP_MM) -> GeometryWarning | None:
     """An axis whose touches cannot name a slip of :data:`NAMED_SLIP_MM` (a tens digit) in one typed coordinate
     (:meth:`PlanInformation.named_slip`), with the joint value of a further touch that would, or None.
@@ -305,7 +304,7 @@ def unnamed_slip_warning(pos: Positioner, k: int, j: int, where: str, block: Blo
         return GeometryWarning("unnamed_slip", where, head, "named_slip", worst / to_mm, None)
     return GeometryWarning("unnamed_slip", where,
                            Note("{0}; touch at {1} too (if the axis reaches it): then a slip of {2:.2g} {3} or more is named",
-                                head, ang(best[1]), best[0] / to_mm, L),
+                                head, joint_text(best[1], session), best[0] / to_mm, L),
                            "named_slip", worst / to_mm, best[0] / to_mm, float(f"{best[1]:.9g}") if best[0] <= NAMED_SLIP_MM else None)
 
 
