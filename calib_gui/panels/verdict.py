@@ -25,11 +25,11 @@ from PySide6.QtWidgets import QLabel, QMainWindow, QPushButton, QVBoxLayout, QWi
 
 from calib_gui.core_text import shown, word
 from calib_gui.tr import tr
-from core.analysis.geometry_warnings import joint_text
+from core.analysis.geometry_warnings import joint_text, point_text
 from core.analysis.slips import typed_text
 from core.model.paths import SessionPath
 
-__all__ = ["VerdictBanner", "VerdictLabel", "add_point_text", "bad_verdicts", "near_text", "suggestion_button_text",
+__all__ = ["VerdictBanner", "VerdictLabel", "add_point_text", "bad_verdicts", "suggestion_button_text",
            "telling_button_text", "verdict_status"]
 
 RED = "#b00020"
@@ -54,14 +54,9 @@ def suggestion_button_text(s: Any, one_of: bool = False) -> str:
     return tr("Apply: {0}{1} {2} \u2192 {3}").format(s.label, side, comps, new)
 
 
-def near_text(point: Any) -> str:
-    """``1347, 29, 637``: a point to touch, to the millimetre (as the core's messages give it)."""
-    return ", ".join(f"{v:.0f}" for v in point)
-
-
 def add_point_text(point: Any) -> str:
     """``Add a point near (1347, 29, 637)``: the button that adds a row for a pair point to touch."""
-    return tr("Add a point near ({0})").format(near_text(point))
+    return tr("Add a point near ({0})").format(point_text(point))
 
 
 def telling_button_text(telling: Any, session: Any) -> str:

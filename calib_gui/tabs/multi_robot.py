@@ -32,13 +32,13 @@ from PySide6.QtWidgets import (
 )
 
 from calib_gui.tr import tr
+from core.analysis.geometry_warnings import point_text
 from core.model.paths import SessionPath
 from core.model.session import PAIR_METHODS
 
 from ..controller import SessionController
 from ..models.touch_tables import PairTableModel
 from ..panels.pair_results import PairResultsPanel, method_name
-from ..panels.verdict import near_text
 from ..views.point_table import PointTableView
 from .common import DiagnosticsSide, button, enter_table, labelled, select_row, table_tabs
 from .track_box import TrackBox
@@ -273,7 +273,7 @@ class MultiRobotTab(DiagnosticsSide, QWidget):
         view.setFocus()
         view.set_cell(row, model.column_of("master.0"))
         self.ctl.statusMessage.emit(tr("{0}: touch it near ({1}) in {2}'s base and type both pendants' readings").format(
-            touch.label, near_text(point), self.ctl.session.pairs[q].master))
+            touch.label, point_text(point), self.ctl.session.pairs[q].master))
         return True
 
     def _add_telling_point(self, telling: Any) -> None:

@@ -19,7 +19,7 @@ import numpy as np
 
 from core.analysis.checks import CheckResult, pair_checks, positioner_checks
 from core.analysis.deletion import BlockDeletion, block_deletion, resolved_by_chi2, resolved_by_slip
-from core.analysis.geometry_warnings import GeometryWarning, further_touch, joint_text, pair_warnings, positioner_warnings
+from core.analysis.geometry_warnings import GeometryWarning, further_touch, joint_text, pair_warnings, point_text, positioner_warnings
 from core.analysis.nominal import nominal_checks
 from core.analysis.outliers import pair_touches, positioner_touches
 from core.analysis.solutions import AxisSolutions, LinkSolutions, solution_tables
@@ -239,7 +239,7 @@ def telling(session: Session, results: Any, where: str, suspects: Sequence[str],
         w = next((w for w in warnings if w.code == "hidden_slip" and w.where == where and w.further_point is not None), None)
         if w is None or w.further_point is None:
             return None
-        text = Note("one more point near ({0}) in {1}'s base would tell which", ", ".join(f"{v:.0f}" for v in w.further_point),
+        text = Note("one more point near ({0}) in {1}'s base would tell which", point_text(w.further_point),
                     session.pairs[path.pair].master)
         return Telling(text, point=w.further_point)
     axes = {SessionPath.parse(x).axis for x in suspects}

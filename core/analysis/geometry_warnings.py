@@ -245,6 +245,11 @@ def further_touch(pos: Positioner, p_index: int, fit: PositionerFit, session: Se
     return None if w is None else w.further_touch
 
 
+def point_text(xyz: Any) -> str:
+    """``1347, 29, 637``: a point to touch, to the whole unit (the messages' "near (...)")."""
+    return ", ".join(f"{v:.0f}" for v in xyz)
+
+
 def joint_text(v_deg: float, session: Session) -> str:
     """A rotary joint value (deg) in the session's angle unit: ``15 deg``, ``22.5 deg`` (to 0.1 deg), ``0.262 rad``."""
     unit = session.units.angle
@@ -341,7 +346,7 @@ def pair_warnings(pair: Any, fit: PairFit, session: Session) -> list[GeometryWar
     return [GeometryWarning(
         "collinear_points", f"pairs[{fit.index}]",
         Note("pair {0}-{1}: the touched points are {2} (rotation condition number {3:.3g}): touch a point about "
-             "{4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}", fit.master, fit.slave, what, cond, extent / to_mm, session.units.length, ', '.join(f'{v / to_mm:.0f}' for v in new_pt), _fmt(current), _fmt(pred), ang_unit), "rotation", current, pred)]
+             "{4:.3g} {5} off the line, near ({6}) in {0}'s base: the rotation sigma drops from {7} to {8} {9}", fit.master, fit.slave, what, cond, extent / to_mm, session.units.length, point_text(new_pt / to_mm), _fmt(current), _fmt(pred), ang_unit), "rotation", current, pred)]
 
 
 def _slip_chi2(x: NDArray[np.float64], sigma: NDArray[np.float64], i: int, step: NDArray[np.float64]) -> float:
@@ -429,5 +434,5 @@ def pair_hidden_slip(pair: Any, fit: PairFit, session: Session) -> list[Geometry
         Note("pair {0}-{1}: a slip of up to {2:.3g} {3} along {4} in a reading of {5} passes the test unseen (a tens digit typed "
              "wrong there is not found): touch a point about {6:.3g} {3} off along {4}, near ({7}) in {0}'s base: then a slip "
              "hides only up to {8:.3g} {3}", fit.master, fit.slave, size / to_mm, unit_l, _direction(u), label, extent / to_mm,
-             ', '.join(f'{v / to_mm:.0f}' for v in new_pt), after / to_mm), "slip", size / to_mm, after / to_mm,
+             point_text(new_pt / to_mm), after / to_mm), "slip", size / to_mm, after / to_mm,
         further_point=tuple(float(v / to_mm) for v in new_pt))]  # type: ignore[arg-type]

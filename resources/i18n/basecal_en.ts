@@ -1808,7 +1808,7 @@ and guide the touches one by one</translation>
     </message>
     <message>
         <location filename="../../calib_gui/panels/guide.py" line="238"/>
-        <location filename="../../calib_gui/panels/verdict.py" line="73"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="68"/>
         <source>Add a {0} touch at {1}</source>
         <translation>Add a {0} touch at {1}</translation>
     </message>
@@ -3000,12 +3000,12 @@ e.g. tilt, then turn</translation>
         <translation>Apply: {0}{1} {2} → {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="126"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="121"/>
         <source>One click changes this value (Undo takes it back)</source>
         <translation>One click changes this value (Undo takes it back)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="118"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="113"/>
         <source>A new row for that touch, its readings empty: touch it and type what the pendant reads</source>
         <translation>A new row for that touch, its readings empty: touch it and type what the pendant reads</translation>
     </message>
@@ -3015,23 +3015,23 @@ e.g. tilt, then turn</translation>
         <translation>If {0}: {1}{2} → {3}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="128"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="123"/>
         <source>Only one of {0} is typed wrong: click this only if you know it is {1}</source>
         <translation>Only one of {0} is typed wrong: click this only if you know it is {1}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="155"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="150"/>
         <source>: suspect {0}</source>
         <translation>: suspect {0}</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="156"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="151"/>
         <location filename="../../calib_gui/session/scheduler.py" line="190"/>
         <source> (+{0} more)</source>
         <translation> (+{0} more)</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="157"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="152"/>
         <source>✖ {0} {1}{2}{3}</source>
         <translation>✖ {0} {1}{2}{3}</translation>
     </message>
@@ -6079,7 +6079,7 @@ The record is in {1}, without controller files. Export again with the controller
         <translation>A new row for that point: jog both robots to it and type what their pendants read</translation>
     </message>
     <message>
-        <location filename="../../calib_gui/panels/verdict.py" line="64"/>
+        <location filename="../../calib_gui/panels/verdict.py" line="59"/>
         <source>Add a point near ({0})</source>
         <translation>Add a point near ({0})</translation>
     </message>
